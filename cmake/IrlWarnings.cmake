@@ -1,0 +1,13 @@
+# One set of warnings (and sanitizers) for every target of the project.
+function(irl_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                           -Wcast-align -Wunused -Woverloaded-virtual)
+  if(IRL_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(IRL_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${IRL_SANITIZE} -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=${IRL_SANITIZE})
+  endif()
+endfunction()

@@ -1,0 +1,45 @@
+# The host: the library irl_core (plugin API, registry, config, loop, runner,
+# results) and the irl executable.
+add_custom_target(irl_plugins)
+
+add_library(irl_core SHARED
+  src/config_node.cpp
+  src/errors.cpp
+  src/experiment_load.cpp
+  src/experiment_resolve.cpp
+  src/feedback_channel.cpp
+  src/interactive_loop.cpp
+  src/params.cpp
+  src/params_check.cpp
+  src/registry.cpp
+  src/results.cpp
+  src/runner.cpp
+  src/stats.cpp)
+target_include_directories(irl_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(irl_core PUBLIC fmt::fmt Boost::filesystem ${CMAKE_DL_LIBS} Threads::Threads
+                               PRIVATE yaml-cpp)
+target_compile_definitions(irl_core PUBLIC
+  IRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IRL_BUILD_PLUGIN_DIR="${IRL_PLUGIN_OUTPUT_DIR}")
+set_target_properties(irl_core PROPERTIES INSTALL_RPATH "$ORIGIN")
+irl_set_warnings(irl_core)
+
+add_executable(irl
+  src/cli/args.cpp
+  src/cli/bench_command.cpp
+  src/cli/env_command.cpp
+  src/cli/main.cpp
+  src/cli/plugins_command.cpp
+  src/cli/progress.cpp
+  src/cli/run_command.cpp)
+target_link_libraries(irl PRIVATE irl_core)
+set_target_properties(irl PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+irl_set_warnings(irl)
+# Building irl builds the plugins it loads.
+add_dependencies(irl irl_plugins)
+
+install(TARGETS irl irl_core RUNTIME DESTINATION bin LIBRARY DESTINATION lib)
+install(DIRECTORY include/irl DESTINATION include)

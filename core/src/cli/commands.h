@@ -1,0 +1,19 @@
+// The irl tool's commands; each returns the process exit status and leaves bad
+// input to the exceptions that main turns into messages and status 2.
+#pragma once
+
+#include "../registry.h"
+#include "args.h"
+
+namespace irl::cli {
+
+int run_command(int argc, char** argv);       ///< irl run FILE [key=value ...]
+int validate_command(int argc, char** argv);  ///< irl validate FILE [key=value ...]
+int plugins_command(int argc, char** argv);   ///< irl plugins
+int env_command(int argc, char** argv);       ///< irl env table NAME [key=value ...]
+int bench_command(int argc, char** argv);     ///< irl bench [FILE]
+
+/// The registry from --plugin-path, IRL_PLUGIN_PATH and the default directories.
+Registry load_registry(const Args& args);
+
+}  // namespace irl::cli

@@ -1,0 +1,64 @@
+// irl: the host of the interactive reinforcement learning framework.
+#include <cstring>
+#include <exception>
+
+#include <fmt/format.h>
+
+#include "../errors.h"
+#include "commands.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: irl COMMAND [ARGS]
+
+commands:
+  run FILE [key.path=value ...]    run an experiment; results go to results/<name>/
+        --results DIR              results root (default: results)
+        --threads N                worker threads (overrides run.threads)
+        --quiet                    no progress line
+  validate FILE [key.path=value]   check an experiment without running it
+  plugins                          list the plugins found, with their parameters
+  env table NAME [key=value ...]   print an environment's transition table as CSV
+  bench [FILE] [--repeat N]        nanoseconds per agent-step, single thread
+  help                             this text
+
+every command takes --plugin-path DIR[:DIR...] (searched before IRL_PLUGIN_PATH
+and the build and install directories). Exit status: 0 ok, 1 failure while
+running, 2 bad input (nothing is written).
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace irl;
+  if (argc < 2 || std::strcmp(argv[1], "help") == 0 || std::strcmp(argv[1], "--help") == 0 ||
+      std::strcmp(argv[1], "-h") == 0) {
+    fmt::print("{}", kUsage);
+    return argc < 2 ? kExitBadInput : kExitOk;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "run") return cli::run_command(argc, argv);
+    if (command == "validate") return cli::validate_command(argc, argv);
+    if (command == "plugins") return cli::plugins_command(argc, argv);
+    if (command == "env") return cli::env_command(argc, argv);
+    if (command == "bench") return cli::bench_command(argc, argv);
+    const std::string hint =
+        did_you_mean(command, {"run", "validate", "plugins", "env", "bench", "help"});
+    fmt::print(stderr, "irl: unknown command '{}'{}\n{}", command,
+               hint.empty() ? "" : " (" + hint + ")", kUsage);
+    return kExitBadInput;
+  } catch (const ConfigError& e) {
+    for (const auto& d : e.diagnostics()) fmt::print(stderr, "irl: error: {}\n", d.format());
+    return kExitBadInput;
+  } catch (const PluginError& e) {
+    fmt::print(stderr, "irl: plugin error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "irl: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "irl: failed: {}\n", e.what());
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,206 @@
+#include "config_node.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace irl {
+
+ConfigNode ConfigNode::scalar(std::string value, Origin origin) {
+  ConfigNode n;
+  n.type_ = Type::scalar;
+  n.scalar_ = std::move(value);
+  n.origin_ = std::move(origin);
+  return n;
+}
+
+ConfigNode ConfigNode::null(Origin origin) {
+  ConfigNode n;
+  n.origin_ = std::move(origin);
+  return n;
+}
+
+ConfigNode ConfigNode::sequence(Origin origin) {
+  ConfigNode n;
+  n.type_ = Type::sequence;
+  n.origin_ = std::move(origin);
+  return n;
+}
+
+ConfigNode ConfigNode::mapping(Origin origin) {
+  ConfigNode n;
+  n.type_ = Type::mapping;
+  n.origin_ = std::move(origin);
+  return n;
+}
+
+std::string ConfigNode::type_name() const {
+  switch (type_) {
+    case Type::null: return "nothing";
+    case Type::scalar: return "a scalar";
+    case Type::sequence: return "a list";
+    case Type::mapping: return "a mapping";
+  }
+  return "?";
+}
+
+const ConfigNode* ConfigNode::find(const std::string& key) const {
+  for (const auto& e : entries_)
+    if (e.key == key) return &e.value;
+  return nullptr;
+}
+
+ConfigNode* ConfigNode::find(const std::string& key) {
+  for (auto& e : entries_)
+    if (e.key == key) return &e.value;
+  return nullptr;
+}
+
+void ConfigNode::set(const std::string& key, ConfigNode value, Origin key_origin) {
+  if (type_ == Type::null) type_ = Type::mapping;
+  for (auto& e : entries_) {
+    if (e.key == key) {
+      e.value = std::move(value);
+      e.key_origin = std::move(key_origin);
+      return;
+    }
+  }
+  entries_.push_back({key, std::move(key_origin), std::move(value)});
+}
+
+void ConfigNode::erase(const std::string& key) {
+  std::erase_if(entries_, [&](const Entry& e) { return e.key == key; });
+}
+
+void ConfigNode::set_path(const std::string& path, ConfigNode value, const Origin& key_origin) {
+  const auto parts = split_path(path);
+  ConfigNode* node = this;
+  std::string walked;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!walked.empty()) walked += '.';
+    walked += parts[i];
+    ConfigNode* child = node->find(parts[i]);
+    if (child == nullptr) {
+      node->set(parts[i], ConfigNode::mapping(key_origin), key_origin);
+      child = node->find(parts[i]);
+    } else if (child->is_null()) {
+      *child = ConfigNode::mapping(key_origin);
+    } else if (!child->is_mapping()) {
+      throw ConfigError(Diagnostic{key_origin, path,
+                                   "cannot set: '" + walked + "' is " + child->type_name() +
+                                       " (at " + child->origin().where() + "), not a mapping"});
+    }
+    node = child;
+  }
+  ConfigNode* existing = node->find(parts.back());
+  if (existing != nullptr && existing->is_mapping() && value.is_mapping()) {
+    existing->merge(value);
+  } else {
+    node->set(parts.back(), std::move(value), key_origin);
+  }
+}
+
+void ConfigNode::merge(const ConfigNode& over) {
+  if (!is_mapping() || !over.is_mapping()) {
+    *this = over;
+    return;
+  }
+  for (const auto& e : over.entries_) {
+    ConfigNode* mine = find(e.key);
+    if (mine != nullptr && mine->is_mapping() && e.value.is_mapping()) {
+      mine->merge(e.value);
+    } else {
+      set(e.key, e.value, e.key_origin);
+    }
+  }
+}
+
+static void emit(YAML::Emitter& out, const ConfigNode& n) {
+  switch (n.type()) {
+    case ConfigNode::Type::null: out << YAML::Null; break;
+    case ConfigNode::Type::scalar: out << n.text(); break;
+    case ConfigNode::Type::sequence:
+      out << YAML::Flow << YAML::BeginSeq;
+      for (const auto& item : n.items()) emit(out, item);
+      out << YAML::EndSeq;
+      break;
+    case ConfigNode::Type::mapping:
+      out << YAML::BeginMap;
+      for (const auto& e : n.entries()) {
+        out << YAML::Key << e.key << YAML::Value;
+        emit(out, e.value);
+      }
+      out << YAML::EndMap;
+      break;
+  }
+}
+
+std::string ConfigNode::to_yaml() const {
+  YAML::Emitter out;
+  emit(out, *this);
+  return std::string(out.c_str()) + "\n";
+}
+
+static Origin origin_of(const YAML::Mark& mark, const std::string& file) {
+  return Origin{file, mark.line + 1, mark.column + 1};
+}
+
+static ConfigNode convert(const YAML::Node& node, const std::string& file) {
+  const Origin origin = origin_of(node.Mark(), file);
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined: return ConfigNode::null(origin);
+    case YAML::NodeType::Scalar: return ConfigNode::scalar(node.Scalar(), origin);
+    case YAML::NodeType::Sequence: {
+      ConfigNode n = ConfigNode::sequence(origin);
+      for (const auto& item : node) n.items().push_back(convert(item, file));
+      return n;
+    }
+    case YAML::NodeType::Map: {
+      ConfigNode n = ConfigNode::mapping(origin);
+      for (const auto& kv : node) {
+        const Origin key_origin = origin_of(kv.first.Mark(), file);
+        if (!kv.first.IsScalar())
+          throw ConfigError(Diagnostic{key_origin, "", "a key must be a plain name"});
+        const std::string key = kv.first.Scalar();
+        if (n.find(key) != nullptr)
+          throw ConfigError(Diagnostic{key_origin, key, "duplicate key"});
+        n.set(key, convert(kv.second, file), key_origin);
+      }
+      return n;
+    }
+  }
+  return {};
+}
+
+ConfigNode parse_yaml(const std::string& text, const std::string& display_name) {
+  try {
+    return convert(YAML::Load(text), display_name);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(Diagnostic{origin_of(e.mark, display_name), "",
+                                 "malformed YAML: " + e.msg});
+  }
+}
+
+ConfigNode load_yaml_file(const std::filesystem::path& path, const std::string& display_name) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(Diagnostic{Origin{display_name}, "", "cannot open file"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_yaml(text.str(), display_name);
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+}  // namespace irl

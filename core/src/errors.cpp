@@ -1,0 +1,47 @@
+#include "errors.h"
+
+#include <fmt/format.h>
+
+#include "irl/edit_distance.h"
+
+namespace irl {
+
+std::string Origin::where() const {
+  if (file.empty()) return "command line";
+  if (line == 0) return file;
+  return fmt::format("{}:{}:{}", file, line, column);
+}
+
+std::string Diagnostic::format() const {
+  if (key.empty()) return fmt::format("{}: {}", origin.where(), message);
+  return fmt::format("{}: {}: {}", origin.where(), key, message);
+}
+
+static std::string join_diagnostics(const std::vector<Diagnostic>& diagnostics) {
+  std::string text;
+  for (const auto& d : diagnostics) {
+    if (!text.empty()) text += '\n';
+    text += d.format();
+  }
+  return text;
+}
+
+ConfigError::ConfigError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(join_diagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_distance = 0;
+  for (const auto& candidate : known) {
+    const std::size_t d = edit_distance(name, candidate);
+    if (best.empty() || d < best_distance) {
+      best = candidate;
+      best_distance = d;
+    }
+  }
+  // Close means at most a third of the name differs (and at least one edit allowed).
+  if (best.empty() || best_distance > std::max<std::size_t>(1, name.size() / 3)) return "";
+  return fmt::format("did you mean '{}'?", best);
+}
+
+}  // namespace irl

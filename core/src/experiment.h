@@ -1,0 +1,92 @@
+// An experiment file, loaded: includes merged, command-line overrides applied,
+// conditions and sweep axes expanded into points, and every point validated against
+// the host's and the plugins' parameter specifications before anything runs.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "config_node.h"
+#include "registry.h"
+
+namespace irl {
+
+/// The run size.
+struct RunSize {
+  int agents = 100;
+  int episodes = 500;
+  int max_steps = 100;
+  int threads = 0;  ///< 0: all cores
+};
+
+/// How the trainer's advice reaches the agent (SPEC section 2, step 1).
+struct FeedbackSettings {
+  double probability = 0;  ///< chance per decision that the trainer advises
+  double theta_min = 0;    ///< advice is accepted when its confidence exceeds this
+  std::string delivery;    ///< "perfect": the advised class with confidence 1
+};
+
+/// A plugin picked for one role, with its validated parameters.
+struct PluginChoice {
+  const PluginEntry* entry = nullptr;
+  Params params;
+  const Descriptor& descriptor() const { return *entry->descriptor; }
+};
+
+/// One point of the experiment: a condition and one value per sweep axis, resolved.
+struct Point {
+  std::string id;         ///< "irl", "rl,feedback.theta_min=0.25": also the folder name
+  std::string condition;  ///< the condition's name, or "" when there are none
+  std::vector<std::pair<std::string, std::string>> assignment;  ///< sweep key, value
+  std::uint64_t seed = 1;                                       ///< the experiment seed
+  RunSize run;
+  FeedbackSettings feedback;
+  PluginChoice environment, learner, trainer;
+  ConfigNode resolved;      ///< every key with its value or default: written as config.yaml
+  std::string config_hash;  ///< hash of the resolved config
+
+  /// The key from which this point's agent seeds derive (a hash of its id).
+  std::uint64_t seed_key() const;
+};
+
+struct Experiment {
+  std::string name;
+  std::filesystem::path file;
+  std::vector<Point> points;
+};
+
+/// Loads and validates an experiment. Every problem in every point is collected and
+/// thrown as one ConfigError; nothing is created on disk.
+Experiment load_experiment(const std::filesystem::path& file,
+                           const std::vector<std::string>& overrides, const Registry& registry);
+
+/// The raw tree of an experiment file with its includes merged (no validation).
+ConfigNode load_with_includes(const std::filesystem::path& file);
+
+/// Applies `key.path=value` overrides to a tree.
+void apply_overrides(ConfigNode& tree, const std::vector<std::string>& overrides);
+
+/// A point before validation: its id, condition, assignment and tree.
+struct RawPoint {
+  std::string id, condition;
+  std::vector<std::pair<std::string, std::string>> assignment;
+  ConfigNode tree;
+};
+
+/// Expands conditions x sweep axes (cartesian, first axis outermost).
+std::vector<RawPoint> expand_points(const ConfigNode& tree);
+
+/// Validates one raw point against the registry; problems are appended.
+Point resolve_point(const RawPoint& raw, const std::string& default_name, const Registry& registry,
+                    std::vector<Diagnostic>& problems);
+
+/// The host's own sections of an experiment file and their specifications.
+std::vector<std::pair<std::string, const std::vector<ParamSpec>*>> host_sections();
+
+/// FNV-1a 64 of a string.
+std::uint64_t fnv1a(const std::string& text);
+
+}  // namespace irl

@@ -1,0 +1,210 @@
+// Loading an experiment file: includes, overrides and the expansion into points.
+#include <algorithm>
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+#include "experiment.h"
+
+namespace irl {
+
+namespace fs = std::filesystem;
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+// An include is looked up beside the including file, then in the current directory,
+// then in the project's source tree (so experiments/x.yaml can include configs/y.yaml).
+static fs::path find_include(const std::string& name, const fs::path& including,
+                             const Origin& origin) {
+  const fs::path p(name);
+  std::vector<fs::path> tried;
+  if (p.is_absolute()) {
+    tried.push_back(p);
+  } else {
+    tried.push_back(including.parent_path() / p);
+    tried.push_back(fs::current_path() / p);
+    tried.push_back(fs::path(IRL_SOURCE_DIR) / p);
+  }
+  for (const auto& t : tried)
+    if (fs::is_regular_file(t)) return t;
+  std::vector<std::string> names;
+  for (const auto& t : tried) names.push_back(t.lexically_normal().string());
+  throw ConfigError(Diagnostic{origin, "include",
+                               fmt::format("include file '{}' not found; tried: {}", name,
+                                           fmt::join(names, ", "))});
+}
+
+static ConfigNode load_recursive(const fs::path& file, const std::string& display,
+                                 std::vector<fs::path>& stack) {
+  ConfigNode tree = load_yaml_file(file, display);
+  if (tree.is_null()) tree = ConfigNode::mapping(Origin{display, 1, 1});
+  if (!tree.is_mapping())
+    throw ConfigError(Diagnostic{tree.origin(), "", "an experiment file must be a mapping"});
+  const ConfigNode* include = tree.find("include");
+  if (include == nullptr) return tree;
+
+  std::vector<ConfigNode> names;
+  if (include->is_scalar()) names.push_back(*include);
+  else if (include->is_sequence()) names = include->items();
+  else if (!include->is_null())
+    throw ConfigError(Diagnostic{include->origin(), "include", "expected a file name or a list"});
+
+  ConfigNode merged = ConfigNode::mapping(tree.origin());
+  for (const auto& n : names) {
+    if (!n.is_scalar())
+      throw ConfigError(Diagnostic{n.origin(), "include", "expected a file name"});
+    const fs::path path = find_include(n.text(), file, n.origin());
+    const fs::path canonical = fs::weakly_canonical(path);
+    if (std::find(stack.begin(), stack.end(), canonical) != stack.end())
+      throw ConfigError(Diagnostic{n.origin(), "include", "include cycle through " + n.text()});
+    stack.push_back(canonical);
+    merged.merge(load_recursive(path, path.lexically_normal().string(), stack));
+    stack.pop_back();
+  }
+  tree.erase("include");
+  merged.merge(tree);
+  return merged;
+}
+
+ConfigNode load_with_includes(const fs::path& file) {
+  std::vector<fs::path> stack{fs::weakly_canonical(file)};
+  return load_recursive(file, file.string(), stack);
+}
+
+void apply_overrides(ConfigNode& tree, const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) {
+    const Origin origin{"", 0, 0};
+    const std::size_t eq = o.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError(Diagnostic{origin, o, "an override is written key.path=value"});
+    const std::string key = o.substr(0, eq);
+    ConfigNode value = parse_yaml(o.substr(eq + 1), "");
+    if (value.is_null()) value = ConfigNode::scalar("", origin);
+    tree.set_path(key, std::move(value), origin);
+  }
+}
+
+static bool valid_condition_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+std::vector<RawPoint> expand_points(const ConfigNode& tree) {
+  ConfigNode base = tree;
+  base.erase("conditions");
+  base.erase("sweep");
+
+  struct Condition {
+    std::string name;
+    const ConfigNode* overrides;
+  };
+  std::vector<Condition> conditions;
+  if (const ConfigNode* c = tree.find("conditions"); c != nullptr && !c->is_null()) {
+    if (!c->is_mapping())
+      throw ConfigError(Diagnostic{c->origin(), "conditions",
+                                   "expected a mapping of condition names to overrides"});
+    for (const auto& e : c->entries()) {
+      if (!valid_condition_name(e.key))
+        throw ConfigError(Diagnostic{e.key_origin, "conditions." + e.key,
+                                     "a condition name uses letters, digits, '_' and '-'"});
+      if (!e.value.is_mapping() && !e.value.is_null())
+        throw ConfigError(Diagnostic{e.value.origin(), "conditions." + e.key,
+                                     "expected a mapping of keys to values"});
+      conditions.push_back({e.key, &e.value});
+    }
+  }
+  if (conditions.empty()) conditions.push_back({"", nullptr});
+
+  struct Axis {
+    std::string key;
+    Origin key_origin;
+    std::vector<ConfigNode> values;
+  };
+  std::vector<Axis> axes;
+  if (const ConfigNode* s = tree.find("sweep"); s != nullptr && !s->is_null()) {
+    if (!s->is_mapping())
+      throw ConfigError(Diagnostic{s->origin(), "sweep", "expected a mapping of keys to lists"});
+    for (const auto& e : s->entries()) {
+      if (!e.value.is_sequence() || e.value.items().empty())
+        throw ConfigError(Diagnostic{e.value.origin(), "sweep." + e.key,
+                                     "expected a non-empty list of values"});
+      for (const auto& v : e.value.items())
+        if (!v.is_scalar())
+          throw ConfigError(Diagnostic{v.origin(), "sweep." + e.key, "expected a scalar value"});
+      axes.push_back({e.key, e.key_origin, e.value.items()});
+    }
+  }
+
+  std::vector<RawPoint> points;
+  std::vector<std::size_t> index(axes.size(), 0);
+  while (true) {
+    for (const auto& condition : conditions) {
+      RawPoint p;
+      p.condition = condition.name;
+      p.tree = base;
+      if (condition.overrides != nullptr) {
+        for (const auto& e : condition.overrides->entries())
+          p.tree.set_path(e.key, e.value, e.key_origin);
+      }
+      std::vector<std::string> parts;
+      if (!condition.name.empty()) parts.push_back(condition.name);
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        const ConfigNode& v = axes[a].values[index[a]];
+        p.tree.set_path(axes[a].key, v, axes[a].key_origin);
+        p.assignment.emplace_back(axes[a].key, v.text());
+        std::string value = v.text();
+        std::replace(value.begin(), value.end(), '/', '_');
+        parts.push_back(axes[a].key + "=" + value);
+      }
+      p.id = parts.empty() ? "default" : fmt::format("{}", fmt::join(parts, ","));
+      points.push_back(std::move(p));
+    }
+    std::size_t a = axes.size();
+    while (a > 0) {
+      --a;
+      if (++index[a] < axes[a].values.size()) break;
+      index[a] = 0;
+      if (a == 0) return points;
+    }
+    if (axes.empty()) return points;
+  }
+}
+
+Experiment load_experiment(const fs::path& file, const std::vector<std::string>& overrides,
+                           const Registry& registry) {
+  ConfigNode tree = load_with_includes(file);
+  apply_overrides(tree, overrides);
+  Experiment experiment;
+  experiment.file = file;
+  std::vector<Diagnostic> problems;
+  for (const auto& raw : expand_points(tree)) {
+    experiment.points.push_back(resolve_point(raw, file.stem().string(), registry, problems));
+  }
+  // One message per problem, even when it recurs in every point.
+  std::vector<Diagnostic> unique;
+  for (auto& d : problems) {
+    const bool seen = std::any_of(unique.begin(), unique.end(),
+                                  [&](const Diagnostic& u) { return u.format() == d.format(); });
+    if (!seen) unique.push_back(std::move(d));
+  }
+  if (!unique.empty()) throw ConfigError(std::move(unique));
+  std::vector<std::string> ids;
+  for (const auto& p : experiment.points) {
+    if (std::find(ids.begin(), ids.end(), p.id) != ids.end())
+      throw ConfigError(Diagnostic{Origin{file.string()}, "sweep",
+                                   "two points share the id '" + p.id + "' (a value listed twice?)"});
+    ids.push_back(p.id);
+  }
+  experiment.name = experiment.points.front().resolved.find("name")->text();
+  return experiment;
+}
+
+}  // namespace irl

@@ -1,0 +1,174 @@
+// Validating one point: the host's own sections against the host's specifications,
+// and each plugin section against its plugin's.
+#include <fmt/format.h>
+
+#include "experiment.h"
+#include "params_check.h"
+
+namespace irl {
+
+namespace {
+
+const std::vector<ParamSpec>& top_level_specs() {
+  static const std::vector<ParamSpec> specs = {
+      text("name", "", "experiment name: results go to RESULTS/<name>/ (default: file stem)"),
+      text("description", "", "free text"),
+      integer("seed", 1, "experiment seed; agent seeds derive from (seed, point, agent)")
+          .at_least(0),
+  };
+  return specs;
+}
+
+const std::vector<ParamSpec>& run_specs() {
+  static const std::vector<ParamSpec> specs = {
+      integer("agents", 100, "independent agents per point").at_least(1),
+      integer("episodes", 500, "episodes per agent").at_least(1),
+      integer("max_steps", 100, "steps before an episode is truncated").at_least(1),
+      integer("threads", 0, "worker threads; 0 uses every core").at_least(0).at_most(1024),
+  };
+  return specs;
+}
+
+const std::vector<ParamSpec>& feedback_specs() {
+  static const std::vector<ParamSpec> specs = {
+      real("probability", 0.3, "chance per decision that the trainer advises").probability(),
+      real("theta_min", 0.0, "advice is accepted when its confidence exceeds theta_min")
+          .probability(),
+      choice("delivery", {"perfect"}, "perfect",
+             "how advice reaches the agent; perfect: the advised class, confidence 1"),
+  };
+  return specs;
+}
+
+struct Role {
+  const char* key;
+  Kind kind;
+  const char* default_plugin;  // nullptr: the section is required
+};
+
+constexpr Role kRoles[] = {
+    {"environment", Kind::environment, nullptr},
+    {"learner", Kind::learner, nullptr},
+    {"trainer", Kind::trainer, "oracle"},
+};
+
+const char* const kStructuralKeys[] = {"conditions", "sweep", "include"};
+
+}  // namespace
+
+/// The host's own sections and their specifications, for `irl plugins` and docs.
+std::vector<std::pair<std::string, const std::vector<ParamSpec>*>> host_sections() {
+  return {{"(top level)", &top_level_specs()},
+          {"run", &run_specs()},
+          {"feedback", &feedback_specs()}};
+}
+
+static PluginChoice resolve_role(const ConfigNode& tree, const Role& role,
+                                 const Registry& registry, std::vector<Diagnostic>& problems,
+                                 ConfigNode& resolved) {
+  PluginChoice choice;
+  const ConfigNode* section = tree.find(role.key);
+  ConfigNode empty = ConfigNode::mapping(tree.origin());
+  if (section == nullptr || section->is_null()) {
+    if (role.default_plugin == nullptr) {
+      problems.push_back({tree.origin(), role.key,
+                          fmt::format("missing; name a {} plugin: {}: {{plugin: NAME}}",
+                                      kind_name(role.kind), role.key)});
+      return choice;
+    }
+    empty.set("plugin", ConfigNode::scalar(role.default_plugin, {}), {});
+    section = &empty;
+  }
+  if (!section->is_mapping()) {
+    problems.push_back({section->origin(), role.key,
+                        "expected a mapping with 'plugin' and its parameters, got " +
+                            section->type_name()});
+    return choice;
+  }
+  const ConfigNode* plugin = section->find("plugin");
+  std::string name = role.default_plugin != nullptr ? role.default_plugin : "";
+  Origin origin = section->origin();
+  if (plugin != nullptr) {
+    if (!plugin->is_scalar()) {
+      problems.push_back({plugin->origin(), std::string(role.key) + ".plugin",
+                          "expected a plugin name, got " + plugin->type_name()});
+      return choice;
+    }
+    name = plugin->text();
+    origin = plugin->origin();
+  } else if (name.empty()) {
+    problems.push_back({section->origin(), std::string(role.key) + ".plugin",
+                        fmt::format("missing; known: {}", fmt::join(registry.names(role.kind), ", "))});
+    return choice;
+  }
+  choice.entry = registry.find(role.kind, name);
+  if (choice.entry == nullptr) {
+    problems.push_back({origin, std::string(role.key) + ".plugin",
+                        registry.unknown_message(role.kind, name)});
+    return choice;
+  }
+  ConfigNode out = ConfigNode::mapping({});
+  out.set("plugin", ConfigNode::scalar(name, origin), {});
+  choice.params = check_params(*section, role.key, choice.descriptor().params, {"plugin"},
+                               problems, out);
+  resolved.set(role.key, std::move(out), {});
+  return choice;
+}
+
+static Params check_section(const ConfigNode& tree, const std::string& key,
+                            const std::vector<ParamSpec>& specs,
+                            std::vector<Diagnostic>& problems, ConfigNode& resolved) {
+  const ConfigNode* section = tree.find(key);
+  ConfigNode empty = ConfigNode::mapping(tree.origin());
+  if (section == nullptr || section->is_null()) section = &empty;
+  if (!section->is_mapping()) {
+    problems.push_back({section->origin(), key, "expected a mapping, got " + section->type_name()});
+    section = &empty;
+  }
+  ConfigNode out = ConfigNode::mapping({});
+  Params params = check_params(*section, key, specs, {}, problems, out);
+  resolved.set(key, std::move(out), {});
+  return params;
+}
+
+Point resolve_point(const RawPoint& raw, const std::string& default_name, const Registry& registry,
+                    std::vector<Diagnostic>& problems) {
+  const ConfigNode& tree = raw.tree;
+  Point point;
+  point.id = raw.id;
+  point.condition = raw.condition;
+  point.assignment = raw.assignment;
+
+  std::set<std::string> sections{"run", "feedback"};
+  for (const auto& role : kRoles) sections.insert(role.key);
+  for (const char* k : kStructuralKeys) sections.insert(k);
+  ConfigNode resolved = ConfigNode::mapping({});
+  Params top = check_params(tree, "", top_level_specs(), sections, problems, resolved);
+  if (top.has("name") && top.get_text("name").empty())
+    resolved.set("name", ConfigNode::scalar(default_name, {}), {});
+  if (top.has("seed")) point.seed = static_cast<std::uint64_t>(top.get_int("seed"));
+
+  const Params run = check_section(tree, "run", run_specs(), problems, resolved);
+  if (run.has("agents") && run.has("episodes") && run.has("max_steps") && run.has("threads")) {
+    point.run = RunSize{static_cast<int>(run.get_int("agents")),
+                        static_cast<int>(run.get_int("episodes")),
+                        static_cast<int>(run.get_int("max_steps")),
+                        static_cast<int>(run.get_int("threads"))};
+  }
+  point.environment = resolve_role(tree, kRoles[0], registry, problems, resolved);
+  point.learner = resolve_role(tree, kRoles[1], registry, problems, resolved);
+  point.trainer = resolve_role(tree, kRoles[2], registry, problems, resolved);
+  const Params feedback = check_section(tree, "feedback", feedback_specs(), problems, resolved);
+  if (feedback.has("probability") && feedback.has("theta_min") && feedback.has("delivery")) {
+    point.feedback = FeedbackSettings{feedback.get_real("probability"),
+                                      feedback.get_real("theta_min"),
+                                      feedback.get_text("delivery")};
+  }
+  point.resolved = std::move(resolved);
+  point.config_hash = fmt::format("{:016x}", fnv1a(point.resolved.to_yaml()));
+  return point;
+}
+
+std::uint64_t Point::seed_key() const { return fnv1a(id); }
+
+}  // namespace irl

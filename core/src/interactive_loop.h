@@ -1,0 +1,56 @@
+// The interactive reinforcement learning loop of Cruz, Parisi and Wermter (2018),
+// SPEC section 2: per decision the trainer may advise (with feedback probability),
+// the advice is accepted when its confidence exceeds theta_min, otherwise the
+// learner chooses; the action is executed and the learner updates on-policy.
+// This is the hot path: no allocation, no I/O, no lookups by name.
+#pragma once
+
+#include <cstdint>
+
+#include "feedback_channel.h"
+#include "irl/environment.h"
+#include "irl/learner.h"
+#include "irl/trainer.h"
+
+namespace irl {
+
+/// What one episode did (SPEC section 2, "per episode record").
+struct EpisodeRecord {
+  double ret = 0;  ///< sum of rewards
+  std::int32_t steps = 0;
+  bool success = false;  ///< entered a final state
+  bool failure = false;  ///< entered a failed state
+  std::int32_t advice_offered = 0;
+  std::int32_t advice_accepted = 0;  ///< confidence above theta_min
+  std::int32_t advice_correct = 0;   ///< accepted, and the label is the advised class
+  std::int32_t bypasses = 0;         ///< actions bypassed by the affordance model
+};
+
+/// The parts one agent's loop calls; the loop owns none of them.
+struct LoopParts {
+  const Environment& environment;
+  Learner& learner;
+  Trainer& trainer;
+  const FeedbackChannel& channel;
+  double feedback_probability = 0;
+  double theta_min = 0;
+  int max_steps = 100;
+};
+
+class InteractiveLoop final {
+ public:
+  InteractiveLoop(const LoopParts& parts, std::uint64_t seed);
+
+  /// Runs one episode from an initial state and returns its record.
+  EpisodeRecord run_episode();
+
+ private:
+  /// The action for `state`: accepted advice, else the learner's choice.
+  int decide(int state, EpisodeRecord& record);
+
+  LoopParts parts_;
+  ActionSet all_actions_;
+  Rng rng_;
+};
+
+}  // namespace irl

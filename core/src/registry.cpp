@@ -1,0 +1,164 @@
+#include "registry.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+#include <fmt/format.h>
+
+#include "errors.h"
+
+namespace irl {
+
+namespace fs = std::filesystem;
+
+Plugin::~Plugin() = default;
+
+std::string_view kind_name(Kind kind) {
+  switch (kind) {
+    case Kind::environment: return "environment";
+    case Kind::learner: return "learner";
+    case Kind::trainer: return "trainer";
+    case Kind::recognizer: return "recognizer";
+    case Kind::integration: return "integration";
+    case Kind::affordance: return "affordance";
+  }
+  return "unknown";
+}
+
+// Libraries stay loaded for the life of the process: objects and exceptions that
+// came from a plugin can then never outlive its code.
+static std::vector<boost::dll::shared_library>& loaded_libraries() {
+  static auto* libraries = new std::vector<boost::dll::shared_library>();
+  return *libraries;
+}
+
+bool is_plugin_file_name(const fs::path& file) {
+  const std::string name = file.filename().string();
+  return name.size() > 7 && name.rfind("irl_", 0) == 0 && file.extension() == ".so";
+}
+
+static const Descriptor& load_descriptor(const fs::path& file) {
+  boost::dll::shared_library library;
+  try {
+    library.load(file.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  } catch (const std::exception& e) {
+    throw PluginError(fmt::format("{}: cannot load as a plugin library: {}", file.string(),
+                                  e.what()));
+  }
+  if (!library.has("irl_plugin")) {
+    throw PluginError(fmt::format(
+        "{}: not an irl plugin: the library exports no symbol 'irl_plugin' (a plugin "
+        "declares its descriptor with IRL_PLUGIN(function))",
+        file.string()));
+  }
+  auto& describe = library.get_alias<DescriptorFunction>("irl_plugin");
+  loaded_libraries().push_back(library);
+  const Descriptor& descriptor = describe();
+  if (descriptor.api_version != kApiVersion) {
+    throw PluginError(fmt::format(
+        "{}: built for API {}, host speaks API {}; rebuild the plugin against this host's "
+        "headers",
+        file.string(), descriptor.api_version, kApiVersion));
+  }
+  if (descriptor.name.empty() || descriptor.create == nullptr) {
+    throw PluginError(fmt::format("{}: its descriptor has no name or no factory", file.string()));
+  }
+  return descriptor;
+}
+
+Registry Registry::load(const std::vector<fs::path>& dirs) {
+  Registry registry;
+  std::vector<fs::path> seen;
+  for (const auto& dir : dirs) {
+    registry.searched_.push_back(dir);
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& item : fs::directory_iterator(dir, ec))
+      if (item.is_regular_file() && is_plugin_file_name(item.path())) files.push_back(item.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& file : files) {
+      const fs::path canonical = fs::weakly_canonical(file);
+      if (std::find(seen.begin(), seen.end(), canonical) != seen.end()) continue;
+      seen.push_back(canonical);
+      const Descriptor& d = load_descriptor(file);
+      if (const PluginEntry* other = registry.find(d.kind, d.name)) {
+        throw PluginError(fmt::format("two {} plugins named '{}': {} and {}", kind_name(d.kind),
+                                      d.name, other->file.string(), file.string()));
+      }
+      registry.entries_.push_back({&d, file});
+    }
+  }
+  return registry;
+}
+
+const PluginEntry* Registry::find(Kind kind, const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e.descriptor->kind == kind && e.descriptor->name == name) return &e;
+  return nullptr;
+}
+
+std::vector<std::string> Registry::names(Kind kind) const {
+  std::vector<std::string> result;
+  for (const auto& e : entries_)
+    if (e.descriptor->kind == kind) result.push_back(e.descriptor->name);
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+std::string Registry::unknown_message(Kind kind, const std::string& name) const {
+  const auto known = names(kind);
+  std::string message = fmt::format("no {} named '{}'", kind_name(kind), name);
+  message += known.empty() ? fmt::format("; no {} plugins found", kind_name(kind))
+                           : fmt::format("; known: {}", fmt::join(known, ", "));
+  if (auto hint = did_you_mean(name, known); !hint.empty()) message += " (" + hint + ")";
+  std::vector<std::string> dirs;
+  for (const auto& d : searched_) dirs.push_back(d.string());
+  message += fmt::format("; searched: {}", fmt::join(dirs, ":"));
+  return message;
+}
+
+static void append_paths(std::vector<fs::path>& out, const std::string& list) {
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t colon = list.find(':', start);
+    const std::string part = list.substr(start, colon - start);
+    if (!part.empty()) out.emplace_back(part);
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+}
+
+std::vector<fs::path> plugin_search_path(const std::string& cli_paths) {
+  std::vector<fs::path> dirs;
+  append_paths(dirs, cli_paths);
+  if (const char* env = std::getenv("IRL_PLUGIN_PATH")) append_paths(dirs, env);
+  dirs.emplace_back(IRL_BUILD_PLUGIN_DIR);
+  const fs::path exe_dir = boost::dll::program_location().parent_path().string();
+  dirs.push_back(exe_dir.parent_path() / "lib" / "irl" / "plugins");
+  std::vector<fs::path> unique;
+  for (const auto& d : dirs) {
+    const fs::path normal = fs::weakly_canonical(d);
+    if (std::find(unique.begin(), unique.end(), normal) == unique.end()) unique.push_back(normal);
+  }
+  return unique;
+}
+
+std::string file_hash(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buffer[i]);
+      h *= 0x100000001b3ULL;
+    }
+  }
+  return fmt::format("{:016x}", h);
+}
+
+}  // namespace irl

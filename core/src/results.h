@@ -1,0 +1,45 @@
+// Result files: one folder per point (curve, per-agent returns, resolved config,
+// metadata), written to a temporary folder and renamed into place when complete,
+// and a summary over the points of a run.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiment.h"
+#include "runner.h"
+
+namespace irl {
+
+/// One row of summary.csv: a point's figures over the last episodes.
+struct PointSummary {
+  std::string id, condition;
+  std::vector<std::pair<std::string, std::string>> assignment;
+  int agents = 0, episodes = 0, window = 0;  ///< window: the last episodes averaged
+  double return_mean = 0, return_low = 0, return_high = 0;
+  double success = 0, failure = 0, steps = 0;
+  double advice_offered = 0, advice_accepted = 0, advice_correct = 0, bypasses = 0;
+};
+
+/// Figures over the last min(100, episodes) episodes, 95% intervals over agents.
+PointSummary summarize(const Point& point, const PointResult& result);
+
+/// Writes results/<experiment>/<point>/ atomically (replacing an older one).
+void write_point(const std::filesystem::path& experiment_dir, const Experiment& experiment,
+                 const Point& point, const PointResult& result);
+
+/// Writes summary.csv for `rows` (atomically).
+void write_summary(const std::filesystem::path& experiment_dir,
+                   const std::vector<PointSummary>& rows);
+
+/// The per-episode curve of a point as CSV text (episode, mean, std, ci95 ...).
+std::string curve_csv(const PointResult& result);
+
+/// The per-agent returns as CSV text (one row per agent, one column per episode).
+std::string returns_csv(const PointResult& result);
+
+/// Writes `text` to `path` (the folder must exist); an I/O failure throws.
+void write_text(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace irl

@@ -1,0 +1,98 @@
+#include "runner.h"
+
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "instantiate.h"
+
+namespace irl {
+
+namespace {
+
+constexpr std::uint64_t kLearnerStream = 1;
+constexpr std::uint64_t kTrainerStream = 2;
+constexpr std::uint64_t kLoopStream = 3;
+
+void run_agent(const Point& point, const PointSetup& setup, int agent,
+               std::vector<EpisodeRecord>& out, std::atomic<std::int64_t>& episodes_done) {
+  const std::uint64_t key = point.seed_key();
+  const Environment& env = *setup.environment;
+  auto learner = instantiate<Learner>(point.learner, &env,
+                                      derive_seed(point.seed, key, agent, kLearnerStream));
+  auto trainer = instantiate<Trainer>(point.trainer, &env,
+                                      derive_seed(point.seed, key, agent, kTrainerStream));
+  const LoopParts parts{env,
+                        *learner,
+                        *trainer,
+                        *setup.channel,
+                        point.feedback.probability,
+                        point.feedback.theta_min,
+                        point.run.max_steps};
+  InteractiveLoop loop(parts, derive_seed(point.seed, key, agent, kLoopStream));
+  out.resize(static_cast<std::size_t>(point.run.episodes));
+  for (auto& record : out) {
+    record = loop.run_episode();
+    episodes_done.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+}  // namespace
+
+int resolve_threads(int threads) {
+  if (threads > 0) return threads;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+PointSetup prepare_point(const Point& point) {
+  PointSetup setup;
+  setup.environment = instantiate<Environment>(point.environment, nullptr, point.seed);
+  const Environment& env = *setup.environment;
+  if (env.num_actions() < 1 || env.num_actions() > kMaxActions || env.num_states() < 1) {
+    throw PluginError(fmt::format("environment '{}' reports {} states and {} actions (1 to {} "
+                                  "actions are supported)",
+                                  point.environment.descriptor().name, env.num_states(),
+                                  env.num_actions(), kMaxActions));
+  }
+  setup.channel = make_feedback_channel(point.feedback.delivery);
+  // Creating agent 0's parts once surfaces plugin complaints before anything runs.
+  instantiate<Learner>(point.learner, &env, 0);
+  instantiate<Trainer>(point.trainer, &env, 0);
+  return setup;
+}
+
+PointResult run_point(const Point& point, const PointSetup& setup, int threads,
+                      std::atomic<std::int64_t>& episodes_done) {
+  PointResult result;
+  const int agents = point.run.agents;
+  result.agents.resize(static_cast<std::size_t>(agents));
+  result.threads = std::min(resolve_threads(threads), agents);
+
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    for (int a = next.fetch_add(1); a < agents; a = next.fetch_add(1)) {
+      try {
+        run_agent(point, setup, a, result.agents[static_cast<std::size_t>(a)], episodes_done);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next.store(agents);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < result.threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& agent : result.agents)
+    for (const auto& r : agent) result.steps += r.steps;
+  return result;
+}
+
+}  // namespace irl

@@ -1,0 +1,40 @@
+// Runs the agents of a point in parallel. Each agent's seed derives from
+// (experiment seed, point, agent) and each agent writes only its own slot, so the
+// results do not depend on the number of threads.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include "experiment.h"
+#include "interactive_loop.h"
+
+namespace irl {
+
+/// Per agent, per episode records of one point.
+struct PointResult {
+  std::vector<std::vector<EpisodeRecord>> agents;
+  double seconds = 0;
+  std::int64_t steps = 0;
+  int threads = 1;
+};
+
+/// The instances a point shares between its agents.
+struct PointSetup {
+  std::unique_ptr<Environment> environment;
+  std::unique_ptr<FeedbackChannel> channel;
+};
+
+/// Creates the environment and channel and checks that the per-agent plugins can
+/// be created; plugin complaints about their parameters are InputErrors.
+PointSetup prepare_point(const Point& point);
+
+/// Runs every agent of `point`; `episodes_done` is advanced as episodes finish.
+PointResult run_point(const Point& point, const PointSetup& setup, int threads,
+                      std::atomic<std::int64_t>& episodes_done);
+
+/// threads, or every core when 0.
+int resolve_threads(int threads);
+
+}  // namespace irl

@@ -1,0 +1,1 @@
+irl_add_plugin(cleaning_table SOURCES cleaning_table.cpp)

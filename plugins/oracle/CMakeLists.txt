@@ -1,0 +1,1 @@
+irl_add_plugin(oracle SOURCES oracle.cpp)

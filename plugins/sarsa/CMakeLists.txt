@@ -1,0 +1,1 @@
+irl_add_plugin(sarsa SOURCES sarsa.cpp)
