@@ -2,6 +2,11 @@
 function(irl_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Wcast-align -Wunused -Woverloaded-virtual)
+  # GCC 12 reports false -Wrestrict positives inside std::string's operator+ at -O2
+  # and above (GCC bug 105329).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(IRL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

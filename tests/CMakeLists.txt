@@ -1,1 +1,43 @@
+include(GoogleTest)
 
+# irl_add_test(NAME SOURCES ...): every test target is made the same way.
+function(irl_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE irl_core GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    IRL_EXE="$<TARGET_FILE:irl>"
+    IRL_FAULTY_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins")
+  add_dependencies(${name} irl irl_plugins irl_faulty_plugins)
+  target_sources(${name} PRIVATE test_support.cpp)
+  irl_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# Plugins built broken on purpose, each in a folder of its own.
+add_custom_target(irl_faulty_plugins)
+foreach(fault no_symbol wrong_api)
+  irl_add_plugin(fault_${fault} SOURCES faulty_plugins/${fault}/${fault}.cpp
+                 OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins/${fault})
+  add_dependencies(irl_faulty_plugins irl_fault_${fault})
+endforeach()
+foreach(copy a b)
+  irl_add_plugin(fault_duplicate_${copy} SOURCES faulty_plugins/duplicate/duplicate.cpp
+                 OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins/duplicate)
+  target_compile_definitions(irl_fault_duplicate_${copy} PRIVATE DUPLICATE_VERSION="0.0.${copy}")
+  add_dependencies(irl_faulty_plugins irl_fault_duplicate_${copy})
+endforeach()
+
+irl_add_test(core_tests SOURCES
+  core/config_test.cpp
+  core/experiment_test.cpp
+  core/registry_test.cpp
+  core/rng_stats_test.cpp)
+irl_add_test(plugin_tests SOURCES
+  plugins/cleaning_table_test.cpp
+  plugins/learners_test.cpp
+  plugins/oracle_test.cpp)
+irl_add_test(cli_tests SOURCES
+  cli/bad_input_test.cpp
+  cli/run_test.cpp)

@@ -39,8 +39,9 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
       best_distance = d;
     }
   }
-  // Close means at most a third of the name differs (and at least one edit allowed).
-  if (best.empty() || best_distance > std::max<std::size_t>(1, name.size() / 3)) return "";
+  // Close means at most a third of the name differs, and two edits are always allowed
+  // (a swapped pair of letters is two).
+  if (best.empty() || best_distance > std::max<std::size_t>(2, name.size() / 3)) return "";
   return fmt::format("did you mean '{}'?", best);
 }
 

@@ -38,7 +38,7 @@ struct PluginChoice {
 
 /// One point of the experiment: a condition and one value per sweep axis, resolved.
 struct Point {
-  std::string id;         ///< "irl", "rl,feedback.theta_min=0.25": also the folder name
+  std::string id;         ///< "irl", "rl+feedback.theta_min=0.25": also the folder name
   std::string condition;  ///< the condition's name, or "" when there are none
   std::vector<std::pair<std::string, std::string>> assignment;  ///< sweep key, value
   std::uint64_t seed = 1;                                       ///< the experiment seed

@@ -161,10 +161,11 @@ std::vector<RawPoint> expand_points(const ConfigNode& tree) {
         p.tree.set_path(axes[a].key, v, axes[a].key_origin);
         p.assignment.emplace_back(axes[a].key, v.text());
         std::string value = v.text();
-        std::replace(value.begin(), value.end(), '/', '_');
+        for (char& c : value)
+          if (c == '/' || c == ',' || c == '+' || c == ' ') c = '_';
         parts.push_back(axes[a].key + "=" + value);
       }
-      p.id = parts.empty() ? "default" : fmt::format("{}", fmt::join(parts, ","));
+      p.id = parts.empty() ? "default" : fmt::format("{}", fmt::join(parts, "+"));
       points.push_back(std::move(p));
     }
     std::size_t a = axes.size();

@@ -93,25 +93,35 @@ CleaningTable::CleaningTable(const std::string& initial_goblet, double reward_fi
     if (initial_goblet == kPlaceNames[place] || initial_goblet == "random") starts.push_back(s);
   }
   if (starts.empty()) throw std::invalid_argument("initial_goblet must be left, right or random");
-  // Breadth-first from the goblet-left state first, so ids do not depend on the option.
+  // Breadth-first from the goblet-left state, first without going past final states
+  // (ids 0..52 are the states episodes visit), then through them, so that ids do not
+  // depend on the option and every next state of the model has an id.
   std::deque<TableState> queue;
+  std::vector<TableState> finals;
+  bool past_finals = false;
   auto visit = [&](const TableState& s) {
     if (ids_[s.code()] != kFailedState) return;
     ids_[s.code()] = static_cast<int>(states_.size());
     states_.push_back(s);
-    queue.push_back(s);
+    if (is_final_state(s) && !past_finals) finals.push_back(s);
+    else queue.push_back(s);
   };
-  TableState left_start;
-  visit(left_start);
-  for (const auto& s : starts) visit(s);
-  while (!queue.empty()) {
-    const TableState s = queue.front();
-    queue.pop_front();
-    for (int a = 0; a < kNumActions; ++a) {
-      TableState next;
-      if (apply(s, a, next)) visit(next);
+  auto expand = [&] {
+    while (!queue.empty()) {
+      const TableState s = queue.front();
+      queue.pop_front();
+      for (int a = 0; a < kNumActions; ++a) {
+        TableState next;
+        if (apply(s, a, next)) visit(next);
+      }
     }
-  }
+  };
+  visit(TableState{});
+  for (const auto& s : starts) visit(s);
+  expand();
+  past_finals = true;
+  queue.assign(finals.begin(), finals.end());
+  expand();
   for (const auto& s : starts) initial_ids_.push_back(ids_[s.code()]);
 
   outcomes_.resize(states_.size() * kNumActions);
@@ -129,6 +139,8 @@ CleaningTable::CleaningTable(const std::string& initial_goblet, double reward_fi
     }
   }
 }
+
+std::vector<int> CleaningTable::initial_states() const { return initial_ids_; }
 
 int CleaningTable::initial_state(Rng& rng) const {
   if (initial_ids_.size() == 1) return initial_ids_[0];

@@ -8,10 +8,11 @@
 //   reward_failed   reward on entering a failed state (default -1)
 //   reward_step     reward of every other transition (default -0.01)
 //
-// States are the 53 non-failed states reachable from the initial states, numbered
-// in breadth-first order from the goblet-left initial state (id 0); the encoding is
-// the paper's 13 one-hot components (handObject, handPosition, gobletPosition,
-// leftSide, rightSide).
+// States are numbered breadth-first from the goblet-left initial state (id 0): first
+// the 53 that episodes visit, then 7 more that only transitions out of the final
+// states reach (the model knows them; episodes never take those transitions). The
+// encoding is the paper's 13 one-hot components (handObject, handPosition,
+// gobletPosition, leftSide, rightSide).
 #pragma once
 
 #include <array>
@@ -52,6 +53,7 @@ class CleaningTable final : public Environment {
   int num_states() const override { return static_cast<int>(states_.size()); }
   int num_actions() const override { return kNumActions; }
   int initial_state(Rng& rng) const override;
+  std::vector<int> initial_states() const override;
   Outcome step(int s, int a) const override {
     return outcomes_[static_cast<std::size_t>(s) * kNumActions + a];
   }

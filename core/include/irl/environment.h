@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "irl/plugin.h"
 #include "irl/rng.h"
@@ -24,8 +25,10 @@ struct Outcome {
   bool failed() const { return next == kFailedState; }
 };
 
-/// States are ids 0..num_states()-1: every non-failed state reachable from an
-/// initial state. step() is the true model: deterministic and free of side effects.
+/// States are ids 0..num_states()-1: every non-failed state the model reaches from
+/// an initial state, also through transitions out of final states (which episodes
+/// never take; see episode_states()). step() is the true model: deterministic and
+/// free of side effects.
 class IRL_API Environment : public Plugin {
  public:
   /// Number of non-failed states.
@@ -34,6 +37,8 @@ class IRL_API Environment : public Plugin {
   virtual int num_actions() const = 0;
   /// An initial state; environments with one initial state ignore rng.
   virtual int initial_state(Rng& rng) const = 0;
+  /// Every state initial_state() can return.
+  virtual std::vector<int> initial_states() const = 0;
   /// The model: what action a does in state s.
   virtual Outcome step(int s, int a) const = 0;
   /// True for goal states (terminal, not failed).
@@ -47,5 +52,9 @@ class IRL_API Environment : public Plugin {
   /// The action's name as the paper writes it ("go_left").
   virtual std::string_view action_name(int a) const = 0;
 };
+
+/// The states episodes can visit: breadth-first from the initial states, not
+/// continuing past terminal transitions. The cleaning table has 53.
+std::vector<int> episode_states(const Environment& env);
 
 }  // namespace irl

@@ -37,7 +37,8 @@ int env_command(int argc, char** argv) {
   const auto env = instantiate<Environment>(choice, nullptr, 0);
 
   std::string csv = "state,encoding,description,action,outcome,next_state,reward\n";
-  for (int s = 0; s < env->num_states(); ++s) {
+  // The states episodes visit: the cleaning table's 53 x 7 pairs.
+  for (int s : episode_states(*env)) {
     const std::string head = fmt::format("{},{},{}", s, encoding_text(*env, s), env->describe(s));
     for (int a = 0; a < env->num_actions(); ++a) {
       const Outcome o = env->step(s, a);

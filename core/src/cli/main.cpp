@@ -18,7 +18,7 @@ commands:
         --quiet                    no progress line
   validate FILE [key.path=value]   check an experiment without running it
   plugins                          list the plugins found, with their parameters
-  env table NAME [key=value ...]   print an environment's transition table as CSV
+  env table NAME [key=value ...]   the transition table of the states episodes visit, as CSV
   bench [FILE] [--repeat N]        nanoseconds per agent-step, single thread
   help                             this text
 

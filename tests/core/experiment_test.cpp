@@ -1,0 +1,149 @@
+// Experiments: includes, overrides, the expansion of conditions and sweep axes into
+// points, and validation of every key against the parameter specifications.
+#include <gtest/gtest.h>
+
+#include "experiment.h"
+#include "test_support.h"
+
+namespace irl {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kBase = R"(name: t
+environment: {plugin: cleaning_table}
+learner: {plugin: sarsa}
+run: {agents: 2, episodes: 3}
+)";
+
+Experiment load(const std::string& text, const std::vector<std::string>& overrides = {},
+                const fs::path& dir = test::temp_dir("exp")) {
+  test::write_file(dir / "e.yaml", text);
+  return load_experiment(dir / "e.yaml", overrides, test::built_plugins());
+}
+
+std::string problems_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    load(text, overrides);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Experiment, DefaultsAreFilledIn) {
+  const Experiment e = load(kBase);
+  ASSERT_EQ(e.points.size(), 1u);
+  const Point& p = e.points[0];
+  EXPECT_EQ(p.id, "default");
+  EXPECT_EQ(p.run.max_steps, 100);
+  EXPECT_DOUBLE_EQ(p.feedback.probability, 0.3);
+  EXPECT_DOUBLE_EQ(p.learner.params.get_real("alpha"), 0.3);
+  EXPECT_EQ(p.trainer.descriptor().name, "oracle");
+  EXPECT_EQ(p.resolved.find("learner")->find("epsilon")->text(), "0.1");
+  EXPECT_EQ(p.resolved.find("environment")->find("initial_goblet")->text(), "left");
+}
+
+TEST(Experiment, ConditionsTimesSweepAxesInOrder) {
+  const Experiment e = load(std::string(kBase) + R"(
+conditions:
+  rl: {feedback.probability: 0}
+  irl: {feedback: {probability: 0.3}}
+sweep:
+  feedback.theta_min: [0, 0.5]
+  learner.alpha: [0.1, 0.2]
+)");
+  std::vector<std::string> ids;
+  for (const auto& p : e.points) ids.push_back(p.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{
+                     "rl+feedback.theta_min=0+learner.alpha=0.1",
+                     "irl+feedback.theta_min=0+learner.alpha=0.1",
+                     "rl+feedback.theta_min=0+learner.alpha=0.2",
+                     "irl+feedback.theta_min=0+learner.alpha=0.2",
+                     "rl+feedback.theta_min=0.5+learner.alpha=0.1",
+                     "irl+feedback.theta_min=0.5+learner.alpha=0.1",
+                     "rl+feedback.theta_min=0.5+learner.alpha=0.2",
+                     "irl+feedback.theta_min=0.5+learner.alpha=0.2"}));
+  EXPECT_DOUBLE_EQ(e.points[0].feedback.probability, 0.0);
+  EXPECT_DOUBLE_EQ(e.points[1].feedback.probability, 0.3);
+  EXPECT_DOUBLE_EQ(e.points[7].feedback.theta_min, 0.5);
+  EXPECT_DOUBLE_EQ(e.points[7].learner.params.get_real("alpha"), 0.2);
+  EXPECT_NE(e.points[0].config_hash, e.points[1].config_hash);
+}
+
+TEST(Experiment, SweepOverThePluginItself) {
+  const Experiment e = load(std::string(kBase) + "sweep: {learner.plugin: [sarsa, q_learning]}\n");
+  ASSERT_EQ(e.points.size(), 2u);
+  EXPECT_EQ(e.points[1].learner.descriptor().name, "q_learning");
+}
+
+TEST(Experiment, CommandLineOverridesWin) {
+  const Experiment e = load(kBase, {"learner.alpha=0.7", "run.agents=5"});
+  EXPECT_DOUBLE_EQ(e.points[0].learner.params.get_real("alpha"), 0.7);
+  EXPECT_EQ(e.points[0].run.agents, 5);
+}
+
+TEST(Experiment, IncludesMergeUnderTheFile) {
+  const fs::path dir = test::temp_dir("include");
+  test::write_file(dir / "configs" / "l.yaml", "learner: {plugin: sarsa, alpha: 0.2, epsilon: 0.05}\n");
+  const Experiment e = load("include: configs/l.yaml\nlearner: {alpha: 0.4}\n"
+                            "environment: {plugin: cleaning_table}\n",
+                            {}, dir);
+  EXPECT_DOUBLE_EQ(e.points[0].learner.params.get_real("alpha"), 0.4);
+  EXPECT_DOUBLE_EQ(e.points[0].learner.params.get_real("epsilon"), 0.05);
+}
+
+TEST(Experiment, ProjectConfigsAreFoundFromAnyDirectory) {
+  const Experiment e = load("environment: {plugin: cleaning_table}\n"
+                            "include: [configs/learners/sarsa.yaml]\n");
+  EXPECT_EQ(e.points[0].learner.descriptor().name, "sarsa");
+}
+
+TEST(Experiment, EveryProblemIsReportedWithFileLineColumnAndKey) {
+  const std::string text = R"(environment: {plugin: cleaning_table}
+learner:
+  plugin: sarsa
+  alpha: 1.5
+  epsilom: 0.1
+run: {agents: 0, episodes: many}
+)";
+  const std::string errors = problems_of(text);
+  EXPECT_NE(errors.find("e.yaml:4:10: learner.alpha: expected real in (0, 1], got '1.5'"),
+            std::string::npos) << errors;
+  EXPECT_NE(errors.find("e.yaml:5:3: learner.epsilom: unknown key; did you mean 'epsilon'?"),
+            std::string::npos) << errors;
+  EXPECT_NE(errors.find("run.agents: expected integer >= 1, got '0'"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("run.episodes: expected integer >= 1, got 'many'"), std::string::npos)
+      << errors;
+}
+
+TEST(Experiment, UnknownPluginSuggestsTheClosestName) {
+  const std::string errors = problems_of("environment: {plugin: cleaning_table}\n"
+                                         "learner: {plugin: sarsaa}\n");
+  EXPECT_NE(errors.find("e.yaml:2:19: learner.plugin: no learner named 'sarsaa'; known: "
+                        "q_learning, sarsa (did you mean 'sarsa'?)"),
+            std::string::npos) << errors;
+}
+
+TEST(Experiment, SweepOverAMissingKeyPointsAtTheSweep) {
+  const std::string errors = problems_of(std::string(kBase) + "sweep:\n  learner.alpah: [0.1, 0.2]\n");
+  EXPECT_NE(errors.find("e.yaml:6:3: learner.alpah: unknown key; did you mean 'alpha'?"),
+            std::string::npos) << errors;
+  // Reported once, not once per point.
+  EXPECT_EQ(errors.find("alpah", errors.find("alpah") + 10), std::string::npos) << errors;
+}
+
+TEST(Experiment, MissingIncludeListsThePathsTried) {
+  const std::string errors = problems_of(std::string(kBase) + "include: nowhere.yaml\n");
+  EXPECT_NE(errors.find("include file 'nowhere.yaml' not found; tried:"), std::string::npos)
+      << errors;
+}
+
+TEST(Experiment, OverrideOfAnUnknownKeyNamesTheCommandLine) {
+  const std::string errors = problems_of(kBase, {"learner.gama=0.5"});
+  EXPECT_NE(errors.find("command line: learner.gama: unknown key; did you mean 'gamma'?"),
+            std::string::npos) << errors;
+}
+
+}  // namespace
+}  // namespace irl

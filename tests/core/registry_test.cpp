@@ -1,0 +1,81 @@
+// The registry: the built plugins load, and every kind of plugin fault is refused
+// with a message that names the file and the reason.
+#include <gtest/gtest.h>
+
+#include "errors.h"
+#include "registry.h"
+#include "test_support.h"
+
+namespace irl {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string load_error(const std::vector<fs::path>& dirs) {
+  try {
+    Registry::load(dirs);
+  } catch (const PluginError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Registry, FindsTheBuiltPlugins) {
+  const Registry& r = test::built_plugins();
+  EXPECT_EQ(r.names(Kind::environment), std::vector<std::string>{"cleaning_table"});
+  EXPECT_EQ(r.names(Kind::learner), (std::vector<std::string>{"q_learning", "sarsa"}));
+  EXPECT_EQ(r.names(Kind::trainer), std::vector<std::string>{"oracle"});
+  EXPECT_EQ(r.find(Kind::learner, "sarsa")->descriptor->api_version, kApiVersion);
+}
+
+TEST(Registry, UnknownNameSuggestsAndListsTheSearchPath) {
+  const std::string m = test::built_plugins().unknown_message(Kind::learner, "qlearning");
+  EXPECT_NE(m.find("no learner named 'qlearning'; known: q_learning, sarsa (did you mean "
+                   "'q_learning'?); searched: "),
+            std::string::npos) << m;
+}
+
+TEST(Registry, ALibraryWithoutTheEntryPointIsNoPlugin) {
+  const std::string m = load_error({fs::path(IRL_FAULTY_PLUGIN_DIR) / "no_symbol"});
+  EXPECT_NE(m.find("irl_fault_no_symbol.so: not an irl plugin: the library exports no symbol "
+                   "'irl_plugin'"),
+            std::string::npos) << m;
+}
+
+TEST(Registry, AFileThatIsNoLibraryIsRefused) {
+  const fs::path dir = test::temp_dir("garbage");
+  test::write_file(dir / "irl_garbage.so", "this is not an ELF file\n");
+  const std::string m = load_error({dir});
+  EXPECT_NE(m.find("irl_garbage.so: cannot load as a plugin library"), std::string::npos) << m;
+}
+
+TEST(Registry, APluginBuiltForAnotherApiIsRefused) {
+  const std::string m = load_error({fs::path(IRL_FAULTY_PLUGIN_DIR) / "wrong_api"});
+  EXPECT_NE(m.find(fmt::format("irl_fault_wrong_api.so: built for API {}, host speaks API {}",
+                               kApiVersion + 1, kApiVersion)),
+            std::string::npos) << m;
+}
+
+TEST(Registry, TwoPluginsWithOneNameAreAClash) {
+  const std::string m = load_error({fs::path(IRL_FAULTY_PLUGIN_DIR) / "duplicate"});
+  EXPECT_NE(m.find("two learner plugins named 'sarsa': "), std::string::npos) << m;
+  EXPECT_NE(m.find("irl_fault_duplicate_a.so and "), std::string::npos) << m;
+  EXPECT_NE(m.find("irl_fault_duplicate_b.so"), std::string::npos) << m;
+}
+
+TEST(Registry, OtherFilesInThePluginDirectoryAreIgnored) {
+  const fs::path dir = test::temp_dir("others");
+  test::write_file(dir / "README.txt", "not a plugin\n");
+  test::write_file(dir / "libsomething.so", "not ours\n");
+  EXPECT_TRUE(Registry::load({dir}).entries().empty());
+}
+
+TEST(Registry, SearchPathPutsTheCommandLineFirst) {
+  const auto dirs = plugin_search_path("/tmp/a:/tmp/b");
+  ASSERT_GE(dirs.size(), 3u);
+  EXPECT_EQ(dirs[0], fs::path("/tmp/a"));
+  EXPECT_EQ(dirs[1], fs::path("/tmp/b"));
+}
+
+}  // namespace
+}  // namespace irl

@@ -1,0 +1,61 @@
+// Helpers for the tests: the registry of the built plugins, and running the irl
+// executable as a user would, capturing its output and exit status.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "registry.h"
+
+namespace irl::test {
+
+/// The registry of the plugins this build made (loaded once).
+const Registry& built_plugins();
+
+/// A fresh, empty directory under the system's temporary directory.
+std::filesystem::path temp_dir(const std::string& name);
+
+struct Run {
+  int status = -1;
+  std::string out, err;
+};
+
+/// Runs `irl ARGS...` in `cwd` (default: a fresh temporary directory).
+Run run_irl(const std::vector<std::string>& args, const std::filesystem::path& cwd = {});
+
+/// Writes `text` to `path`, creating folders.
+void write_file(const std::filesystem::path& path, const std::string& text);
+
+/// The whole content of a file.
+std::string read_file(const std::filesystem::path& path);
+
+/// The source tree's path of `relative`.
+std::filesystem::path source_path(const std::string& relative);
+
+}  // namespace irl::test
+
+#include "experiment.h"
+#include "instantiate.h"
+#include "params_check.h"
+
+namespace irl::test {
+
+/// A built plugin's instance with its defaults and `overrides` (key=value).
+template <class T>
+std::unique_ptr<T> make_plugin(Kind kind, const std::string& name,
+                               const std::vector<std::string>& overrides = {},
+                               const Environment* environment = nullptr, std::uint64_t seed = 1) {
+  PluginChoice choice;
+  choice.entry = built_plugins().find(kind, name);
+  if (choice.entry == nullptr) throw std::runtime_error("plugin not built: " + name);
+  ConfigNode section = ConfigNode::mapping({});
+  apply_overrides(section, overrides);
+  std::vector<Diagnostic> problems;
+  ConfigNode resolved = ConfigNode::mapping({});
+  choice.params = check_params(section, name, choice.descriptor().params, {}, problems, resolved);
+  if (!problems.empty()) throw ConfigError(problems);
+  return instantiate<T>(choice, environment, seed);
+}
+
+}  // namespace irl::test
