@@ -14,5 +14,10 @@ function(irl_set_warnings target)
     target_compile_options(${target} PRIVATE -fsanitize=${IRL_SANITIZE} -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${IRL_SANITIZE})
+    # GCC's sanitizer instrumentation makes -Wmaybe-uninitialized report false
+    # positives inside std::variant and std::optional.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
   endif()
 endfunction()

@@ -41,3 +41,7 @@ irl_add_test(plugin_tests SOURCES
 irl_add_test(cli_tests SOURCES
   cli/bad_input_test.cpp
   cli/run_test.cpp)
+
+add_test(NAME PlotTool.DrawsCurvesAndRefusesBadInput
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(PlotTool.DrawsCurvesAndRefusesBadInput PROPERTIES TIMEOUT 120)

@@ -20,9 +20,8 @@ const Registry& built_plugins() {
 
 fs::path temp_dir(const std::string& name) {
   static std::atomic<int> counter{0};
-  const fs::path dir = fs::temp_directory_path() /
-                       ("irl-test-" + std::to_string(getpid()) + "-" +
-                        std::to_string(counter++) + "-" + name);
+  const fs::path dir = fs::temp_directory_path() / ("irl-test-" + std::to_string(getpid()) + "-" +
+                                                    std::to_string(counter++) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

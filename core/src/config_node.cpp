@@ -37,10 +37,14 @@ ConfigNode ConfigNode::mapping(Origin origin) {
 
 std::string ConfigNode::type_name() const {
   switch (type_) {
-    case Type::null: return "nothing";
-    case Type::scalar: return "a scalar";
-    case Type::sequence: return "a list";
-    case Type::mapping: return "a mapping";
+    case Type::null:
+      return "nothing";
+    case Type::scalar:
+      return "a scalar";
+    case Type::sequence:
+      return "a list";
+    case Type::mapping:
+      return "a mapping";
   }
   return "?";
 }
@@ -118,8 +122,12 @@ void ConfigNode::merge(const ConfigNode& over) {
 
 static void emit(YAML::Emitter& out, const ConfigNode& n) {
   switch (n.type()) {
-    case ConfigNode::Type::null: out << YAML::Null; break;
-    case ConfigNode::Type::scalar: out << n.text(); break;
+    case ConfigNode::Type::null:
+      out << YAML::Null;
+      break;
+    case ConfigNode::Type::scalar:
+      out << n.text();
+      break;
     case ConfigNode::Type::sequence:
       out << YAML::Flow << YAML::BeginSeq;
       for (const auto& item : n.items()) emit(out, item);
@@ -150,8 +158,10 @@ static ConfigNode convert(const YAML::Node& node, const std::string& file) {
   const Origin origin = origin_of(node.Mark(), file);
   switch (node.Type()) {
     case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined: return ConfigNode::null(origin);
-    case YAML::NodeType::Scalar: return ConfigNode::scalar(node.Scalar(), origin);
+    case YAML::NodeType::Undefined:
+      return ConfigNode::null(origin);
+    case YAML::NodeType::Scalar:
+      return ConfigNode::scalar(node.Scalar(), origin);
     case YAML::NodeType::Sequence: {
       ConfigNode n = ConfigNode::sequence(origin);
       for (const auto& item : node) n.items().push_back(convert(item, file));
@@ -164,8 +174,7 @@ static ConfigNode convert(const YAML::Node& node, const std::string& file) {
         if (!kv.first.IsScalar())
           throw ConfigError(Diagnostic{key_origin, "", "a key must be a plain name"});
         const std::string key = kv.first.Scalar();
-        if (n.find(key) != nullptr)
-          throw ConfigError(Diagnostic{key_origin, key, "duplicate key"});
+        if (n.find(key) != nullptr) throw ConfigError(Diagnostic{key_origin, key, "duplicate key"});
         n.set(key, convert(kv.second, file), key_origin);
       }
       return n;
@@ -178,8 +187,7 @@ ConfigNode parse_yaml(const std::string& text, const std::string& display_name) 
   try {
     return convert(YAML::Load(text), display_name);
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(Diagnostic{origin_of(e.mark, display_name), "",
-                                 "malformed YAML: " + e.msg});
+    throw ConfigError(Diagnostic{origin_of(e.mark, display_name), "", "malformed YAML: " + e.msg});
   }
 }
 

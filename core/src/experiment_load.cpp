@@ -36,9 +36,9 @@ static fs::path find_include(const std::string& name, const fs::path& including,
     if (fs::is_regular_file(t)) return t;
   std::vector<std::string> names;
   for (const auto& t : tried) names.push_back(t.lexically_normal().string());
-  throw ConfigError(Diagnostic{origin, "include",
-                               fmt::format("include file '{}' not found; tried: {}", name,
-                                           fmt::join(names, ", "))});
+  throw ConfigError(Diagnostic{
+      origin, "include",
+      fmt::format("include file '{}' not found; tried: {}", name, fmt::join(names, ", "))});
 }
 
 static ConfigNode load_recursive(const fs::path& file, const std::string& display,
@@ -51,8 +51,10 @@ static ConfigNode load_recursive(const fs::path& file, const std::string& displa
   if (include == nullptr) return tree;
 
   std::vector<ConfigNode> names;
-  if (include->is_scalar()) names.push_back(*include);
-  else if (include->is_sequence()) names = include->items();
+  if (include->is_scalar())
+    names.push_back(*include);
+  else if (include->is_sequence())
+    names = include->items();
   else if (!include->is_null())
     throw ConfigError(Diagnostic{include->origin(), "include", "expected a file name or a list"});
 
@@ -134,8 +136,8 @@ std::vector<RawPoint> expand_points(const ConfigNode& tree) {
       throw ConfigError(Diagnostic{s->origin(), "sweep", "expected a mapping of keys to lists"});
     for (const auto& e : s->entries()) {
       if (!e.value.is_sequence() || e.value.items().empty())
-        throw ConfigError(Diagnostic{e.value.origin(), "sweep." + e.key,
-                                     "expected a non-empty list of values"});
+        throw ConfigError(
+            Diagnostic{e.value.origin(), "sweep." + e.key, "expected a non-empty list of values"});
       for (const auto& v : e.value.items())
         if (!v.is_scalar())
           throw ConfigError(Diagnostic{v.origin(), "sweep." + e.key, "expected a scalar value"});
@@ -200,8 +202,9 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   std::vector<std::string> ids;
   for (const auto& p : experiment.points) {
     if (std::find(ids.begin(), ids.end(), p.id) != ids.end())
-      throw ConfigError(Diagnostic{Origin{file.string()}, "sweep",
-                                   "two points share the id '" + p.id + "' (a value listed twice?)"});
+      throw ConfigError(
+          Diagnostic{Origin{file.string()}, "sweep",
+                     "two points share the id '" + p.id + "' (a value listed twice?)"});
     ids.push_back(p.id);
   }
   experiment.name = experiment.points.front().resolved.find("name")->text();

@@ -58,14 +58,12 @@ const char* const kStructuralKeys[] = {"conditions", "sweep", "include"};
 
 /// The host's own sections and their specifications, for `irl plugins` and docs.
 std::vector<std::pair<std::string, const std::vector<ParamSpec>*>> host_sections() {
-  return {{"(top level)", &top_level_specs()},
-          {"run", &run_specs()},
-          {"feedback", &feedback_specs()}};
+  return {
+      {"(top level)", &top_level_specs()}, {"run", &run_specs()}, {"feedback", &feedback_specs()}};
 }
 
-static PluginChoice resolve_role(const ConfigNode& tree, const Role& role,
-                                 const Registry& registry, std::vector<Diagnostic>& problems,
-                                 ConfigNode& resolved) {
+static PluginChoice resolve_role(const ConfigNode& tree, const Role& role, const Registry& registry,
+                                 std::vector<Diagnostic>& problems, ConfigNode& resolved) {
   PluginChoice choice;
   const ConfigNode* section = tree.find(role.key);
   ConfigNode empty = ConfigNode::mapping(tree.origin());
@@ -80,9 +78,9 @@ static PluginChoice resolve_role(const ConfigNode& tree, const Role& role,
     section = &empty;
   }
   if (!section->is_mapping()) {
-    problems.push_back({section->origin(), role.key,
-                        "expected a mapping with 'plugin' and its parameters, got " +
-                            section->type_name()});
+    problems.push_back(
+        {section->origin(), role.key,
+         "expected a mapping with 'plugin' and its parameters, got " + section->type_name()});
     return choice;
   }
   const ConfigNode* plugin = section->find("plugin");
@@ -97,27 +95,28 @@ static PluginChoice resolve_role(const ConfigNode& tree, const Role& role,
     name = plugin->text();
     origin = plugin->origin();
   } else if (name.empty()) {
-    problems.push_back({section->origin(), std::string(role.key) + ".plugin",
-                        fmt::format("missing; known: {}", fmt::join(registry.names(role.kind), ", "))});
+    problems.push_back(
+        {section->origin(), std::string(role.key) + ".plugin",
+         fmt::format("missing; known: {}", fmt::join(registry.names(role.kind), ", "))});
     return choice;
   }
   choice.entry = registry.find(role.kind, name);
   if (choice.entry == nullptr) {
-    problems.push_back({origin, std::string(role.key) + ".plugin",
-                        registry.unknown_message(role.kind, name)});
+    problems.push_back(
+        {origin, std::string(role.key) + ".plugin", registry.unknown_message(role.kind, name)});
     return choice;
   }
   ConfigNode out = ConfigNode::mapping({});
   out.set("plugin", ConfigNode::scalar(name, origin), {});
-  choice.params = check_params(*section, role.key, choice.descriptor().params, {"plugin"},
-                               problems, out);
+  choice.params =
+      check_params(*section, role.key, choice.descriptor().params, {"plugin"}, problems, out);
   resolved.set(role.key, std::move(out), {});
   return choice;
 }
 
 static Params check_section(const ConfigNode& tree, const std::string& key,
-                            const std::vector<ParamSpec>& specs,
-                            std::vector<Diagnostic>& problems, ConfigNode& resolved) {
+                            const std::vector<ParamSpec>& specs, std::vector<Diagnostic>& problems,
+                            ConfigNode& resolved) {
   const ConfigNode* section = tree.find(key);
   ConfigNode empty = ConfigNode::mapping(tree.origin());
   if (section == nullptr || section->is_null()) section = &empty;
@@ -150,19 +149,18 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
 
   const Params run = check_section(tree, "run", run_specs(), problems, resolved);
   if (run.has("agents") && run.has("episodes") && run.has("max_steps") && run.has("threads")) {
-    point.run = RunSize{static_cast<int>(run.get_int("agents")),
-                        static_cast<int>(run.get_int("episodes")),
-                        static_cast<int>(run.get_int("max_steps")),
-                        static_cast<int>(run.get_int("threads"))};
+    point.run = RunSize{
+        static_cast<int>(run.get_int("agents")), static_cast<int>(run.get_int("episodes")),
+        static_cast<int>(run.get_int("max_steps")), static_cast<int>(run.get_int("threads"))};
   }
   point.environment = resolve_role(tree, kRoles[0], registry, problems, resolved);
   point.learner = resolve_role(tree, kRoles[1], registry, problems, resolved);
   point.trainer = resolve_role(tree, kRoles[2], registry, problems, resolved);
   const Params feedback = check_section(tree, "feedback", feedback_specs(), problems, resolved);
   if (feedback.has("probability") && feedback.has("theta_min") && feedback.has("delivery")) {
-    point.feedback = FeedbackSettings{feedback.get_real("probability"),
-                                      feedback.get_real("theta_min"),
-                                      feedback.get_text("delivery")};
+    point.feedback =
+        FeedbackSettings{feedback.get_real("probability"), feedback.get_real("theta_min"),
+                         feedback.get_text("delivery")};
   }
   point.resolved = std::move(resolved);
   point.config_hash = fmt::format("{:016x}", fnv1a(point.resolved.to_yaml()));

@@ -25,9 +25,10 @@ std::unique_ptr<T> instantiate(const PluginChoice& choice, const Environment* en
   }
   auto* typed = dynamic_cast<T*>(plugin.get());
   if (typed == nullptr) {
-    throw PluginError(fmt::format("{}: plugin '{}' declares kind {} but its factory made "
-                                  "something else",
-                                  choice.entry->file.string(), d.name, kind_name(d.kind)));
+    throw PluginError(
+        fmt::format("{}: plugin '{}' declares kind {} but its factory made "
+                    "something else",
+                    choice.entry->file.string(), d.name, kind_name(d.kind)));
   }
   plugin.release();
   return std::unique_ptr<T>(typed);

@@ -20,13 +20,16 @@ std::string to_text(const Value& v) {
 
 std::string ParamSpec::expected() const {
   switch (type) {
-    case ParamType::boolean: return "true or false";
-    case ParamType::text: return "text";
+    case ParamType::boolean:
+      return "true or false";
+    case ParamType::text:
+      return "text";
     case ParamType::choice: {
       return fmt::format("one of: {}", fmt::join(choices, ", "));
     }
     case ParamType::integer:
-    case ParamType::real: break;
+    case ParamType::real:
+      break;
   }
   const std::string what = type == ParamType::integer ? "integer" : "real";
   if (min && max) {
@@ -58,14 +61,15 @@ ParamSpec real(std::string name, double def, std::string doc) {
 }
 
 ParamSpec text(std::string name, std::string def, std::string doc) {
-  return ParamSpec{std::move(name), ParamType::text, Value{std::move(def)}, {}, {}, false, false,
-                   {}, std::move(doc)};
+  return ParamSpec{
+      std::move(name), ParamType::text, Value{std::move(def)}, {}, {}, false, false, {},
+      std::move(doc)};
 }
 
 ParamSpec choice(std::string name, std::vector<std::string> choices, std::string def,
                  std::string doc) {
-  return ParamSpec{std::move(name), ParamType::choice, Value{std::move(def)}, {}, {}, false,
-                   false, std::move(choices), std::move(doc)};
+  return ParamSpec{std::move(name), ParamType::choice,  Value{std::move(def)}, {}, {}, false,
+                   false,           std::move(choices), std::move(doc)};
 }
 
 const Value& Params::at(const std::string& key) const {

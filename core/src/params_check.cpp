@@ -51,7 +51,8 @@ std::optional<Value> parse_value(const ConfigNode& node, const ParamSpec& spec,
       if (!parse_number(s, d) || !std::isfinite(d) || !in_range(d, spec)) return wrong();
       return Value{d};
     }
-    case ParamType::text: return Value{s};
+    case ParamType::text:
+      return Value{s};
     case ParamType::choice: {
       for (const auto& c : spec.choices)
         if (c == s) return Value{s};
@@ -77,9 +78,12 @@ Params check_params(const ConfigNode& section, const std::string& prefix,
     for (const auto& spec : specs) declared = declared || spec.name == e.key;
     if (!declared) {
       std::string message = "unknown key";
-      if (auto hint = did_you_mean(e.key, known); !hint.empty()) message += "; " + hint;
-      else if (!known.empty()) message += fmt::format("; known: {}", fmt::join(known, ", "));
-      else message += "; this section takes no parameters";
+      if (auto hint = did_you_mean(e.key, known); !hint.empty())
+        message += "; " + hint;
+      else if (!known.empty())
+        message += fmt::format("; known: {}", fmt::join(known, ", "));
+      else
+        message += "; this section takes no parameters";
       problems.push_back({e.key_origin, path(e.key), message});
     }
   }

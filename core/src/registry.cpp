@@ -5,9 +5,9 @@
 #include <fstream>
 #include <memory>
 
+#include <fmt/format.h>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
-#include <fmt/format.h>
 
 #include "errors.h"
 
@@ -19,12 +19,18 @@ Plugin::~Plugin() = default;
 
 std::string_view kind_name(Kind kind) {
   switch (kind) {
-    case Kind::environment: return "environment";
-    case Kind::learner: return "learner";
-    case Kind::trainer: return "trainer";
-    case Kind::recognizer: return "recognizer";
-    case Kind::integration: return "integration";
-    case Kind::affordance: return "affordance";
+    case Kind::environment:
+      return "environment";
+    case Kind::learner:
+      return "learner";
+    case Kind::trainer:
+      return "trainer";
+    case Kind::recognizer:
+      return "recognizer";
+    case Kind::integration:
+      return "integration";
+    case Kind::affordance:
+      return "affordance";
   }
   return "unknown";
 }
@@ -44,16 +50,17 @@ bool is_plugin_file_name(const fs::path& file) {
 static const Descriptor& load_descriptor(const fs::path& file) {
   boost::dll::shared_library library;
   try {
-    library.load(file.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+    library.load(file.string(),
+                 boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
-    throw PluginError(fmt::format("{}: cannot load as a plugin library: {}", file.string(),
-                                  e.what()));
+    throw PluginError(
+        fmt::format("{}: cannot load as a plugin library: {}", file.string(), e.what()));
   }
   if (!library.has("irl_plugin")) {
-    throw PluginError(fmt::format(
-        "{}: not an irl plugin: the library exports no symbol 'irl_plugin' (a plugin "
-        "declares its descriptor with IRL_PLUGIN(function))",
-        file.string()));
+    throw PluginError(
+        fmt::format("{}: not an irl plugin: the library exports no symbol 'irl_plugin' (a plugin "
+                    "declares its descriptor with IRL_PLUGIN(function))",
+                    file.string()));
   }
   auto& describe = library.get_alias<DescriptorFunction>("irl_plugin");
   loaded_libraries().push_back(library);

@@ -111,7 +111,8 @@ static std::string yaml_quote(const std::string& s) {
 }
 
 static std::string git_commit() {
-  const std::string command = fmt::format("git -C {} describe --always --dirty --abbrev=40 2>/dev/null", IRL_SOURCE_DIR);
+  const std::string command =
+      fmt::format("git -C {} describe --always --dirty --abbrev=40 2>/dev/null", IRL_SOURCE_DIR);
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) return "unknown";
   char buffer[64] = {};
@@ -134,7 +135,8 @@ static std::string metadata_yaml(const Experiment& experiment, const Point& poin
   line("point", yaml_quote(point.id));
   line("condition", yaml_quote(point.condition));
   y += point.assignment.empty() ? "sweep: {}\n" : "sweep:\n";
-  for (const auto& [k, v] : point.assignment) y += "  " + yaml_quote(k) + ": " + yaml_quote(v) + "\n";
+  for (const auto& [k, v] : point.assignment)
+    y += "  " + yaml_quote(k) + ": " + yaml_quote(v) + "\n";
   line("seed", std::to_string(point.seed));
   line("config_hash", yaml_quote(point.config_hash));
   line("api_version", std::to_string(kApiVersion));

@@ -50,10 +50,10 @@ PointSetup prepare_point(const Point& point) {
   setup.environment = instantiate<Environment>(point.environment, nullptr, point.seed);
   const Environment& env = *setup.environment;
   if (env.num_actions() < 1 || env.num_actions() > kMaxActions || env.num_states() < 1) {
-    throw PluginError(fmt::format("environment '{}' reports {} states and {} actions (1 to {} "
-                                  "actions are supported)",
-                                  point.environment.descriptor().name, env.num_states(),
-                                  env.num_actions(), kMaxActions));
+    throw PluginError(fmt::format(
+        "environment '{}' reports {} states and {} actions (1 to {} "
+        "actions are supported)",
+        point.environment.descriptor().name, env.num_states(), env.num_actions(), kMaxActions));
   }
   setup.channel = make_feedback_channel(point.feedback.delivery);
   // Creating agent 0's parts once surfaces plugin complaints before anything runs.

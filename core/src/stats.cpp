@@ -7,8 +7,7 @@ namespace irl {
 double t_quantile_975(int dof) {
   // Exact values for few degrees of freedom, then the Cornish-Fisher expansion,
   // which is within 1e-4 of the exact quantile from dof 8 on.
-  static constexpr double kSmall[] = {0,     12.7062, 4.3027, 3.1824,
-                                      2.7764, 2.5706,  2.4469, 2.3646};
+  static constexpr double kSmall[] = {0, 12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646};
   if (dof <= 0) return 0;
   if (dof < 8) return kSmall[dof];
   const double z = 1.959963984540054;
@@ -28,9 +27,9 @@ MeanCi mean_ci(std::span<const double> values) {
   double squares = 0;
   for (double v : values) squares += (v - r.mean) * (v - r.mean);
   r.std = n > 1 ? std::sqrt(squares / static_cast<double>(n - 1)) : 0;
-  const double half = n > 1 ? t_quantile_975(static_cast<int>(n - 1)) * r.std /
-                                  std::sqrt(static_cast<double>(n))
-                            : 0;
+  const double half =
+      n > 1 ? t_quantile_975(static_cast<int>(n - 1)) * r.std / std::sqrt(static_cast<double>(n))
+            : 0;
   r.low = r.mean - half;
   r.high = r.mean + half;
   return r;

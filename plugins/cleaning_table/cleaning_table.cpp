@@ -25,10 +25,9 @@ const Descriptor& describe_plugin() {
       },
       [](const CreateArgs& args) -> std::unique_ptr<Plugin> {
         const Params& p = args.params;
-        return std::make_unique<CleaningTable>(p.get_text("initial_goblet"),
-                                               p.get_real("reward_final"),
-                                               p.get_real("reward_failed"),
-                                               p.get_real("reward_step"));
+        return std::make_unique<CleaningTable>(
+            p.get_text("initial_goblet"), p.get_real("reward_final"), p.get_real("reward_failed"),
+            p.get_real("reward_step"));
       }};
   return d;
 }
@@ -70,7 +69,8 @@ bool apply(const TableState& s, int action, TableState& next) {
         next.goblet_position = s.hand_position;
         return next.hand_object = kFree, true;
       }
-      if (s.hand_object == kSponge && s.hand_position == kHome) return next.hand_object = kFree, true;
+      if (s.hand_object == kSponge && s.hand_position == kHome)
+        return next.hand_object = kFree, true;
       return false;
     case kWipe:
       if (s.hand_object != kSponge || s.hand_position == kHome ||
@@ -103,8 +103,10 @@ CleaningTable::CleaningTable(const std::string& initial_goblet, double reward_fi
     if (ids_[s.code()] != kFailedState) return;
     ids_[s.code()] = static_cast<int>(states_.size());
     states_.push_back(s);
-    if (is_final_state(s) && !past_finals) finals.push_back(s);
-    else queue.push_back(s);
+    if (is_final_state(s) && !past_finals)
+      finals.push_back(s);
+    else
+      queue.push_back(s);
   };
   auto expand = [&] {
     while (!queue.empty()) {

@@ -17,61 +17,101 @@ run: {agents: 2, episodes: 3}
 
 struct Case {
   const char* name;
-  std::string experiment;                ///< written to e.yaml; empty: no file
-  std::vector<std::string> extra_args;   ///< after the file
-  std::vector<std::string> expected;     ///< substrings of stderr
+  std::string experiment;               ///< written to e.yaml; empty: no file
+  std::vector<std::string> extra_args;  ///< after the file
+  std::vector<std::string> expected;    ///< substrings of stderr
 };
 
 std::vector<Case> cases() {
   const std::string good = kGood;
   const std::string faulty = IRL_FAULTY_PLUGIN_DIR;
   return {
-      {"unknown_key", good + "feedback: {probabilty: 0.3}\n", {},
+      {"unknown_key",
+       good + "feedback: {probabilty: 0.3}\n",
+       {},
        {"e.yaml:5:12: feedback.probabilty: unknown key; did you mean 'probability'?"}},
-      {"wrong_type", good + "seed: forty\n", {},
+      {"wrong_type",
+       good + "seed: forty\n",
+       {},
        {"e.yaml:5:7: seed: expected integer >= 0, got 'forty'"}},
-      {"wrong_type_mapping", good + "feedback: {theta_min: [0.1]}\n", {},
+      {"wrong_type_mapping",
+       good + "feedback: {theta_min: [0.1]}\n",
+       {},
        {"e.yaml:5:23: feedback.theta_min: expected real in [0, 1], got a list"}},
-      {"alpha_zero", "environment: {plugin: cleaning_table}\nlearner: {plugin: sarsa, alpha: 0}\n",
-       {}, {"e.yaml:2:33: learner.alpha: expected real in (0, 1], got '0'"}},
-      {"alpha_above_one", good, {"learner.alpha=1.01"},
+      {"alpha_zero",
+       "environment: {plugin: cleaning_table}\nlearner: {plugin: sarsa, alpha: 0}\n",
+       {},
+       {"e.yaml:2:33: learner.alpha: expected real in (0, 1], got '0'"}},
+      {"alpha_above_one",
+       good,
+       {"learner.alpha=1.01"},
        {"command line: learner.alpha: expected real in (0, 1], got '1.01'"}},
-      {"probability_above_one", good + "feedback: {probability: 1.5}\n", {},
+      {"probability_above_one",
+       good + "feedback: {probability: 1.5}\n",
+       {},
        {"e.yaml:5:25: feedback.probability: expected real in [0, 1], got '1.5'"}},
-      {"consistency_negative", good + "trainer: {plugin: oracle, consistency: -0.1}\n", {},
+      {"consistency_negative",
+       good + "trainer: {plugin: oracle, consistency: -0.1}\n",
+       {},
        {"e.yaml:5:40: trainer.consistency: expected real in [0, 1], got '-0.1'"}},
-      {"no_agents", "environment: {plugin: cleaning_table}\nlearner: {plugin: sarsa}\n"
-                    "run: {agents: 0}\n",
-       {}, {"e.yaml:3:15: run.agents: expected integer >= 1, got '0'"}},
-      {"unknown_plugin", "environment: {plugin: cleaning_table}\nlearner: {plugin: sarsaa}\n", {},
+      {"no_agents",
+       "environment: {plugin: cleaning_table}\nlearner: {plugin: sarsa}\n"
+       "run: {agents: 0}\n",
+       {},
+       {"e.yaml:3:15: run.agents: expected integer >= 1, got '0'"}},
+      {"unknown_plugin",
+       "environment: {plugin: cleaning_table}\nlearner: {plugin: sarsaa}\n",
+       {},
        {"e.yaml:2:19: learner.plugin: no learner named 'sarsaa'; known: q_learning, sarsa (did you "
         "mean 'sarsa'?); searched: "}},
-      {"unknown_environment", "environment: {plugin: cleaning}\nlearner: {plugin: sarsa}\n", {},
+      {"unknown_environment",
+       "environment: {plugin: cleaning}\nlearner: {plugin: sarsa}\n",
+       {},
        {"e.yaml:1:23: environment.plugin: no environment named 'cleaning'"}},
-      {"missing_environment", "learner: {plugin: sarsa}\n", {},
+      {"missing_environment",
+       "learner: {plugin: sarsa}\n",
+       {},
        {"environment: missing; name a environment plugin"}},
-      {"missing_include", good + "include: [configs/nothing_here.yaml]\n", {},
+      {"missing_include",
+       good + "include: [configs/nothing_here.yaml]\n",
+       {},
        {"e.yaml:5:11: include: include file 'configs/nothing_here.yaml' not found; tried:"}},
-      {"malformed_yaml", good + "sweep: {learner.alpha: [0.1, 0.2}\n", {},
+      {"malformed_yaml",
+       good + "sweep: {learner.alpha: [0.1, 0.2}\n",
+       {},
        {"e.yaml:", "malformed YAML"}},
       {"tab_indentation", "learner:\n\tplugin: sarsa\n", {}, {"e.yaml:", "malformed YAML"}},
-      {"sweep_missing_key", good + "sweep:\n  learner.alpah: [0.1, 0.2]\n", {},
+      {"sweep_missing_key",
+       good + "sweep:\n  learner.alpah: [0.1, 0.2]\n",
+       {},
        {"e.yaml:6:3: learner.alpah: unknown key; did you mean 'alpha'?"}},
-      {"sweep_not_a_list", good + "sweep:\n  learner.alpha: 0.1\n", {},
+      {"sweep_not_a_list",
+       good + "sweep:\n  learner.alpha: 0.1\n",
+       {},
        {"e.yaml:6:18: sweep.learner.alpha: expected a non-empty list of values"}},
-      {"bad_condition", good + "conditions: {rl: 3}\n", {},
+      {"bad_condition",
+       good + "conditions: {rl: 3}\n",
+       {},
        {"e.yaml:5:18: conditions.rl: expected a mapping of keys to values"}},
-      {"unknown_top_level", good + "learnr: {alpha: 0.1}\n", {},
+      {"unknown_top_level",
+       good + "learnr: {alpha: 0.1}\n",
+       {},
        {"e.yaml:5:1: learnr: unknown key; did you mean 'learner'?"}},
       {"override_without_value_key", good, {"=3"}, {"irl: error:"}},
       {"unknown_option", good, {"--treads", "2"}, {"unknown option --treads"}},
       {"bad_threads_flag", good, {"--threads", "0"}, {"--threads: expected a positive integer"}},
       {"missing_file", "", {}, {"nothing.yaml: no such experiment file"}},
-      {"no_plugin_file", good, {"--plugin-path", faulty + "/no_symbol"},
+      {"no_plugin_file",
+       good,
+       {"--plugin-path", faulty + "/no_symbol"},
        {"irl_fault_no_symbol.so: not an irl plugin"}},
-      {"wrong_api_plugin", good, {"--plugin-path", faulty + "/wrong_api"},
+      {"wrong_api_plugin",
+       good,
+       {"--plugin-path", faulty + "/wrong_api"},
        {"irl_fault_wrong_api.so: built for API 2, host speaks API 1"}},
-      {"duplicate_plugin", good, {"--plugin-path", faulty + "/duplicate"},
+      {"duplicate_plugin",
+       good,
+       {"--plugin-path", faulty + "/duplicate"},
        {"two learner plugins named 'sarsa'"}},
   };
 }
@@ -94,13 +134,16 @@ TEST_P(BadInput, ExitsWithStatus2AndAClearMessageAndWritesNothing) {
   args.insert(args.end(), {"--results", "out"});
   const auto run = test::run_irl(args, cwd);
   EXPECT_EQ(run.status, 2) << run.err;
-  for (const auto& e : c.expected) EXPECT_NE(run.err.find(e), std::string::npos) << e << "\n" << run.err;
+  for (const auto& e : c.expected)
+    EXPECT_NE(run.err.find(e), std::string::npos) << e << "\n" << run.err;
   EXPECT_FALSE(fs::exists(cwd / "out")) << "a results folder was created";
   EXPECT_FALSE(fs::exists(cwd / "results"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                           return std::string(param.param.name);
+                         });
 
 TEST(BadInput, ValidateReportsTheSameProblems) {
   const fs::path cwd = test::temp_dir("validate-bad");
@@ -113,7 +156,8 @@ TEST(BadInput, ValidateReportsTheSameProblems) {
 TEST(BadInput, UnknownCommandSuggests) {
   const auto run = test::run_irl({"rnu"});
   EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.err.find("unknown command 'rnu' (did you mean 'run'?)"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("unknown command 'rnu' (did you mean 'run'?)"), std::string::npos)
+      << run.err;
 }
 
 }  // namespace

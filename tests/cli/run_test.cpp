@@ -50,9 +50,8 @@ std::string stable_metadata(const fs::path& file) {
 
 TEST(Run, QuickStartExperimentShowsIrlAboveRl) {
   const fs::path results = test::temp_dir("quick") / "results";
-  const auto run = test::run_irl(
-      {"run", test::source_path("experiments/rl_vs_irl.yaml").string(), "--results",
-       results.string()});
+  const auto run = test::run_irl({"run", test::source_path("experiments/rl_vs_irl.yaml").string(),
+                                  "--results", results.string()});
   ASSERT_EQ(run.status, 0) << run.err;
   const fs::path dir = results / "rl_vs_irl";
   for (const char* point : {"rl", "irl"})
@@ -106,9 +105,11 @@ TEST(Run, ADifferentSeedGivesDifferentReturns) {
 
 TEST(Commands, ValidateChecksWithoutWriting) {
   const fs::path cwd = test::temp_dir("validate");
-  const auto run = test::run_irl({"validate", test::source_path("experiments/rl_vs_irl.yaml").string()}, cwd);
+  const auto run =
+      test::run_irl({"validate", test::source_path("experiments/rl_vs_irl.yaml").string()}, cwd);
   EXPECT_EQ(run.status, 0) << run.err;
-  EXPECT_NE(run.out.find("valid; experiment 'rl_vs_irl', 2 point(s)"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("valid; experiment 'rl_vs_irl', 2 point(s)"), std::string::npos)
+      << run.out;
   EXPECT_TRUE(fs::is_empty(cwd));
 }
 

@@ -55,15 +55,14 @@ sweep:
 )");
   std::vector<std::string> ids;
   for (const auto& p : e.points) ids.push_back(p.id);
-  EXPECT_EQ(ids, (std::vector<std::string>{
-                     "rl+feedback.theta_min=0+learner.alpha=0.1",
-                     "irl+feedback.theta_min=0+learner.alpha=0.1",
-                     "rl+feedback.theta_min=0+learner.alpha=0.2",
-                     "irl+feedback.theta_min=0+learner.alpha=0.2",
-                     "rl+feedback.theta_min=0.5+learner.alpha=0.1",
-                     "irl+feedback.theta_min=0.5+learner.alpha=0.1",
-                     "rl+feedback.theta_min=0.5+learner.alpha=0.2",
-                     "irl+feedback.theta_min=0.5+learner.alpha=0.2"}));
+  EXPECT_EQ(ids, (std::vector<std::string>{"rl+feedback.theta_min=0+learner.alpha=0.1",
+                                           "irl+feedback.theta_min=0+learner.alpha=0.1",
+                                           "rl+feedback.theta_min=0+learner.alpha=0.2",
+                                           "irl+feedback.theta_min=0+learner.alpha=0.2",
+                                           "rl+feedback.theta_min=0.5+learner.alpha=0.1",
+                                           "irl+feedback.theta_min=0.5+learner.alpha=0.1",
+                                           "rl+feedback.theta_min=0.5+learner.alpha=0.2",
+                                           "irl+feedback.theta_min=0.5+learner.alpha=0.2"}));
   EXPECT_DOUBLE_EQ(e.points[0].feedback.probability, 0.0);
   EXPECT_DOUBLE_EQ(e.points[1].feedback.probability, 0.3);
   EXPECT_DOUBLE_EQ(e.points[7].feedback.theta_min, 0.5);
@@ -85,17 +84,20 @@ TEST(Experiment, CommandLineOverridesWin) {
 
 TEST(Experiment, IncludesMergeUnderTheFile) {
   const fs::path dir = test::temp_dir("include");
-  test::write_file(dir / "configs" / "l.yaml", "learner: {plugin: sarsa, alpha: 0.2, epsilon: 0.05}\n");
-  const Experiment e = load("include: configs/l.yaml\nlearner: {alpha: 0.4}\n"
-                            "environment: {plugin: cleaning_table}\n",
-                            {}, dir);
+  test::write_file(dir / "configs" / "l.yaml",
+                   "learner: {plugin: sarsa, alpha: 0.2, epsilon: 0.05}\n");
+  const Experiment e = load(
+      "include: configs/l.yaml\nlearner: {alpha: 0.4}\n"
+      "environment: {plugin: cleaning_table}\n",
+      {}, dir);
   EXPECT_DOUBLE_EQ(e.points[0].learner.params.get_real("alpha"), 0.4);
   EXPECT_DOUBLE_EQ(e.points[0].learner.params.get_real("epsilon"), 0.05);
 }
 
 TEST(Experiment, ProjectConfigsAreFoundFromAnyDirectory) {
-  const Experiment e = load("environment: {plugin: cleaning_table}\n"
-                            "include: [configs/learners/sarsa.yaml]\n");
+  const Experiment e = load(
+      "environment: {plugin: cleaning_table}\n"
+      "include: [configs/learners/sarsa.yaml]\n");
   EXPECT_EQ(e.points[0].learner.descriptor().name, "sarsa");
 }
 
@@ -109,26 +111,32 @@ run: {agents: 0, episodes: many}
 )";
   const std::string errors = problems_of(text);
   EXPECT_NE(errors.find("e.yaml:4:10: learner.alpha: expected real in (0, 1], got '1.5'"),
-            std::string::npos) << errors;
+            std::string::npos)
+      << errors;
   EXPECT_NE(errors.find("e.yaml:5:3: learner.epsilom: unknown key; did you mean 'epsilon'?"),
-            std::string::npos) << errors;
+            std::string::npos)
+      << errors;
   EXPECT_NE(errors.find("run.agents: expected integer >= 1, got '0'"), std::string::npos) << errors;
   EXPECT_NE(errors.find("run.episodes: expected integer >= 1, got 'many'"), std::string::npos)
       << errors;
 }
 
 TEST(Experiment, UnknownPluginSuggestsTheClosestName) {
-  const std::string errors = problems_of("environment: {plugin: cleaning_table}\n"
-                                         "learner: {plugin: sarsaa}\n");
+  const std::string errors = problems_of(
+      "environment: {plugin: cleaning_table}\n"
+      "learner: {plugin: sarsaa}\n");
   EXPECT_NE(errors.find("e.yaml:2:19: learner.plugin: no learner named 'sarsaa'; known: "
                         "q_learning, sarsa (did you mean 'sarsa'?)"),
-            std::string::npos) << errors;
+            std::string::npos)
+      << errors;
 }
 
 TEST(Experiment, SweepOverAMissingKeyPointsAtTheSweep) {
-  const std::string errors = problems_of(std::string(kBase) + "sweep:\n  learner.alpah: [0.1, 0.2]\n");
+  const std::string errors =
+      problems_of(std::string(kBase) + "sweep:\n  learner.alpah: [0.1, 0.2]\n");
   EXPECT_NE(errors.find("e.yaml:6:3: learner.alpah: unknown key; did you mean 'alpha'?"),
-            std::string::npos) << errors;
+            std::string::npos)
+      << errors;
   // Reported once, not once per point.
   EXPECT_EQ(errors.find("alpah", errors.find("alpah") + 10), std::string::npos) << errors;
 }
@@ -142,7 +150,8 @@ TEST(Experiment, MissingIncludeListsThePathsTried) {
 TEST(Experiment, OverrideOfAnUnknownKeyNamesTheCommandLine) {
   const std::string errors = problems_of(kBase, {"learner.gama=0.5"});
   EXPECT_NE(errors.find("command line: learner.gama: unknown key; did you mean 'gamma'?"),
-            std::string::npos) << errors;
+            std::string::npos)
+      << errors;
 }
 
 }  // namespace

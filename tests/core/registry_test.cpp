@@ -32,14 +32,16 @@ TEST(Registry, UnknownNameSuggestsAndListsTheSearchPath) {
   const std::string m = test::built_plugins().unknown_message(Kind::learner, "qlearning");
   EXPECT_NE(m.find("no learner named 'qlearning'; known: q_learning, sarsa (did you mean "
                    "'q_learning'?); searched: "),
-            std::string::npos) << m;
+            std::string::npos)
+      << m;
 }
 
 TEST(Registry, ALibraryWithoutTheEntryPointIsNoPlugin) {
   const std::string m = load_error({fs::path(IRL_FAULTY_PLUGIN_DIR) / "no_symbol"});
   EXPECT_NE(m.find("irl_fault_no_symbol.so: not an irl plugin: the library exports no symbol "
                    "'irl_plugin'"),
-            std::string::npos) << m;
+            std::string::npos)
+      << m;
 }
 
 TEST(Registry, AFileThatIsNoLibraryIsRefused) {
@@ -53,7 +55,8 @@ TEST(Registry, APluginBuiltForAnotherApiIsRefused) {
   const std::string m = load_error({fs::path(IRL_FAULTY_PLUGIN_DIR) / "wrong_api"});
   EXPECT_NE(m.find(fmt::format("irl_fault_wrong_api.so: built for API {}, host speaks API {}",
                                kApiVersion + 1, kApiVersion)),
-            std::string::npos) << m;
+            std::string::npos)
+      << m;
 }
 
 TEST(Registry, TwoPluginsWithOneNameAreAClash) {

@@ -98,7 +98,8 @@ TEST(CleaningTable, ShortestSolutionHas15ActionsAndBestReturnIs086) {
       const Outcome o = env->step(s, a);
       if (o.failed() || depth[static_cast<std::size_t>(o.next)] >= 0) continue;
       depth[static_cast<std::size_t>(o.next)] = depth[static_cast<std::size_t>(s)] + 1;
-      best_return[static_cast<std::size_t>(o.next)] = best_return[static_cast<std::size_t>(s)] + o.reward;
+      best_return[static_cast<std::size_t>(o.next)] =
+          best_return[static_cast<std::size_t>(s)] + o.reward;
       if (env->is_final(o.next) && shortest < 0) {
         shortest = depth[static_cast<std::size_t>(o.next)];
         ret = best_return[static_cast<std::size_t>(o.next)];

@@ -48,7 +48,8 @@ TEST_F(Learners, GreedyChoiceBreaksTiesUniformly) {
   Rng rng(3);
   std::vector<int> counts(7, 0);
   const int n = 70000;
-  for (int i = 0; i < n; ++i) ++counts[static_cast<std::size_t>(sarsa->choose(0, ActionSet::first(7), rng))];
+  for (int i = 0; i < n; ++i)
+    ++counts[static_cast<std::size_t>(sarsa->choose(0, ActionSet::first(7), rng))];
   for (int c : counts) EXPECT_NEAR(c, n / 7, 600);
   sarsa->learn({0, 4, 1.0, 0, 0, true});
   for (int i = 0; i < 100; ++i) EXPECT_EQ(sarsa->choose(0, ActionSet::first(7), rng), 4);

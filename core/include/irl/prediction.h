@@ -5,8 +5,8 @@
 namespace irl {
 
 struct Prediction {
-  int label = 0;           ///< an advice class (an action of the environment)
-  double confidence = 0;   ///< in [0, 1]
+  int label = 0;          ///< an advice class (an action of the environment)
+  double confidence = 0;  ///< in [0, 1]
 };
 
 }  // namespace irl

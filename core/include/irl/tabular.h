@@ -58,9 +58,7 @@ class QTable final {
   }
 
  private:
-  std::size_t index(int s, int a) const {
-    return static_cast<std::size_t>(s) * num_actions_ + a;
-  }
+  std::size_t index(int s, int a) const { return static_cast<std::size_t>(s) * num_actions_ + a; }
   int num_actions_;
   std::vector<double> q_;
 };

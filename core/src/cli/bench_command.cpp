@@ -33,8 +33,8 @@ int bench_command(int argc, char** argv) {
 
   std::atomic<std::int64_t> episodes{0};
   fmt::print("{} ({} repetitions; nothing is written)\n", file.string(), repeat);
-  fmt::print("  {:<40} {:>12} {:>12} {:>14}\n", "point, 1 thread", "best ns/step",
-             "median", "steps");
+  fmt::print("  {:<40} {:>12} {:>12} {:>14}\n", "point, 1 thread", "best ns/step", "median",
+             "steps");
   for (std::size_t i = 0; i < experiment.points.size(); ++i) {
     std::vector<double> ns;
     std::int64_t steps = 0;
@@ -54,7 +54,8 @@ int bench_command(int argc, char** argv) {
       const Point& point = experiment.points[i];
       threads = run_point(point, setups[i], point.run.threads, episodes).threads;
     }
-    walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    walls.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   fmt::print("  whole experiment, {} threads: best {:.3f} s, median {:.3f} s\n", threads,
              *std::min_element(walls.begin(), walls.end()), median(walls));

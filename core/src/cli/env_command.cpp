@@ -24,15 +24,14 @@ int env_command(int argc, char** argv) {
   const std::string& name = args.positional[1];
   PluginChoice choice;
   choice.entry = registry.find(Kind::environment, name);
-  if (choice.entry == nullptr)
-    throw PluginError(registry.unknown_message(Kind::environment, name));
+  if (choice.entry == nullptr) throw PluginError(registry.unknown_message(Kind::environment, name));
 
   ConfigNode section = ConfigNode::mapping({});
   apply_overrides(section, args.overrides);
   std::vector<Diagnostic> problems;
   ConfigNode resolved = ConfigNode::mapping({});
-  choice.params = check_params(section, "environment", choice.descriptor().params, {}, problems,
-                               resolved);
+  choice.params =
+      check_params(section, "environment", choice.descriptor().params, {}, problems, resolved);
   if (!problems.empty()) throw ConfigError(problems);
   const auto env = instantiate<Environment>(choice, nullptr, 0);
 
@@ -42,10 +41,10 @@ int env_command(int argc, char** argv) {
     const std::string head = fmt::format("{},{},{}", s, encoding_text(*env, s), env->describe(s));
     for (int a = 0; a < env->num_actions(); ++a) {
       const Outcome o = env->step(s, a);
-      const char* outcome = o.failed()          ? "failed"
-                            : o.next == s       ? "unchanged"
+      const char* outcome = o.failed()              ? "failed"
+                            : o.next == s           ? "unchanged"
                             : env->is_final(o.next) ? "final"
-                                                : "moved";
+                                                    : "moved";
       fmt::format_to(std::back_inserter(csv), "{},{},{},{},{}\n", head, env->action_name(a),
                      outcome, o.failed() ? "" : std::to_string(o.next), o.reward);
     }

@@ -33,10 +33,10 @@ std::string Progress::line() const {
   const auto done = episodes_.load();
   const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
   const double left = rate > 0 ? static_cast<double>(episodes_total_ - done) / rate : 0;
-  return fmt::format("[irl] points {}/{}  episodes {}/{}  {:.0f} episodes/s  {:.1f} s elapsed, "
-                     "{:.1f} s left   ",
-                     points_done_.load(), points_total_, done, episodes_total_, rate, elapsed,
-                     left);
+  return fmt::format(
+      "[irl] points {}/{}  episodes {}/{}  {:.0f} episodes/s  {:.1f} s elapsed, "
+      "{:.1f} s left   ",
+      points_done_.load(), points_total_, done, episodes_total_, rate, elapsed, left);
 }
 
 void Progress::point_done(const std::string& id) {
@@ -52,7 +52,8 @@ void Progress::point_done(const std::string& id) {
 
 void Progress::refresh_loop() {
   std::unique_lock lock(mutex_);
-  while (!stop_signal_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stopping_; })) {
+  while (
+      !stop_signal_.wait_for(lock, std::chrono::milliseconds(250), [this] { return stopping_; })) {
     fmt::print(stderr, "\r{}", line());
     std::fflush(stderr);
   }

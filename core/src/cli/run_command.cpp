@@ -36,8 +36,8 @@ int validate_command(int argc, char** argv) {
   fmt::print("{}: valid; experiment '{}', {} point(s):\n", file.string(), experiment.name,
              experiment.points.size());
   for (const auto& p : experiment.points)
-    fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents,
-               p.run.episodes, p.config_hash);
+    fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents, p.run.episodes,
+               p.config_hash);
   return kExitOk;
 }
 
@@ -74,8 +74,9 @@ int run_command(int argc, char** argv) {
   write_summary(dir, summaries);
   fmt::print("results: {}\n", dir.string());
   for (const auto& s : summaries)
-    fmt::print("  {:<40} return over the last {} episodes {:.4f} [{:.4f}, {:.4f}], success {:.3f}\n",
-               s.id, s.window, s.return_mean, s.return_low, s.return_high, s.success);
+    fmt::print(
+        "  {:<40} return over the last {} episodes {:.4f} [{:.4f}, {:.4f}], success {:.3f}\n", s.id,
+        s.window, s.return_mean, s.return_low, s.return_high, s.success);
   return kExitOk;
 }
 

@@ -9,8 +9,12 @@ struct NextGreedy {
   }
 };
 const irl::Descriptor& describe_plugin() {
-  static const irl::Descriptor d{irl::kApiVersion, irl::Kind::learner, "sarsa", DUPLICATE_VERSION,
-                                 "a second learner named sarsa", irl::tabular_params(),
+  static const irl::Descriptor d{irl::kApiVersion,
+                                 irl::Kind::learner,
+                                 "sarsa",
+                                 DUPLICATE_VERSION,
+                                 "a second learner named sarsa",
+                                 irl::tabular_params(),
                                  &irl::TabularLearner<NextGreedy>::create};
   return d;
 }

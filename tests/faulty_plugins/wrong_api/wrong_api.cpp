@@ -3,11 +3,14 @@
 
 namespace {
 const irl::Descriptor& describe_plugin() {
-  static const irl::Descriptor d{irl::kApiVersion + 1, irl::Kind::learner, "from_the_future",
-                                 "9.9.9", "built for a newer host", {},
-                                 [](const irl::CreateArgs&) -> std::unique_ptr<irl::Plugin> {
-                                   return nullptr;
-                                 }};
+  static const irl::Descriptor d{
+      irl::kApiVersion + 1,
+      irl::Kind::learner,
+      "from_the_future",
+      "9.9.9",
+      "built for a newer host",
+      {},
+      [](const irl::CreateArgs&) -> std::unique_ptr<irl::Plugin> { return nullptr; }};
   return d;
 }
 }  // namespace
