@@ -45,6 +45,8 @@ struct Point {
   RunSize run;
   FeedbackSettings feedback;
   PluginChoice environment, learner, trainer;
+  PluginChoice affordance;  ///< entry nullptr: no contextual affordances
+  double eta = 1;           ///< availability of the affordance model per decision
   ConfigNode resolved;      ///< every key with its value or default: written as config.yaml
   std::string config_hash;  ///< hash of the resolved config
 

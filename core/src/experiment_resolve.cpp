@@ -40,16 +40,29 @@ const std::vector<ParamSpec>& feedback_specs() {
   return specs;
 }
 
+const std::vector<ParamSpec>& affordance_specs() {
+  static const std::vector<ParamSpec> specs = {
+      real("eta", 1.0, "chance per decision that the contextual-affordance model is available")
+          .probability(),
+  };
+  return specs;
+}
+
+// The name of no plugin, for an optional role that is switched off.
+constexpr const char* kNone = "none";
+
 struct Role {
   const char* key;
   Kind kind;
   const char* default_plugin;  // nullptr: the section is required
+  const std::vector<ParamSpec>* host_specs = nullptr;  // the host's keys in the section
 };
 
-constexpr Role kRoles[] = {
+const Role kRoles[] = {
     {"environment", Kind::environment, nullptr},
     {"learner", Kind::learner, nullptr},
     {"trainer", Kind::trainer, "oracle"},
+    {"affordance", Kind::affordance, kNone, &affordance_specs()},
 };
 
 const char* const kStructuralKeys[] = {"conditions", "sweep", "include"};
@@ -70,8 +83,8 @@ static PluginChoice resolve_role(const ConfigNode& tree, const Role& role, const
   if (section == nullptr || section->is_null()) {
     if (role.default_plugin == nullptr) {
       problems.push_back({tree.origin(), role.key,
-                          fmt::format("missing; name a {} plugin: {}: {{plugin: NAME}}",
-                                      kind_name(role.kind), role.key)});
+                          fmt::format("missing; add '{}: {{plugin: NAME}}' (known: {})", role.key,
+                                      fmt::join(registry.names(role.kind), ", "))});
       return choice;
     }
     empty.set("plugin", ConfigNode::scalar(role.default_plugin, {}), {});
@@ -100,18 +113,27 @@ static PluginChoice resolve_role(const ConfigNode& tree, const Role& role, const
          fmt::format("missing; known: {}", fmt::join(registry.names(role.kind), ", "))});
     return choice;
   }
-  choice.entry = registry.find(role.kind, name);
-  if (choice.entry == nullptr) {
-    problems.push_back(
-        {origin, std::string(role.key) + ".plugin", registry.unknown_message(role.kind, name)});
-    return choice;
+  std::vector<ParamSpec> specs;
+  const bool optional =
+      role.default_plugin != nullptr && std::string_view(role.default_plugin) == kNone;
+  if (!optional || name != kNone) {  // an optional role switched off keeps the host's keys only
+    choice.entry = registry.find(role.kind, name);
+    if (choice.entry == nullptr) {
+      std::string message = registry.unknown_message(role.kind, name);
+      if (optional) message += "; 'none' switches it off";
+      problems.push_back({origin, std::string(role.key) + ".plugin", message});
+      return choice;
+    }
+    specs = choice.descriptor().params;
   }
+  if (role.host_specs != nullptr)
+    specs.insert(specs.end(), role.host_specs->begin(), role.host_specs->end());
   ConfigNode out = ConfigNode::mapping({});
   out.set("plugin", ConfigNode::scalar(name, origin), {});
-  choice.params =
-      check_params(*section, role.key, choice.descriptor().params, {"plugin"}, problems, out);
+  choice.params = check_params(*section, role.key, specs, {"plugin"}, problems, out);
   resolved.set(role.key, std::move(out), {});
   return choice;
+
 }
 
 static Params check_section(const ConfigNode& tree, const std::string& key,
@@ -156,6 +178,8 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
   point.environment = resolve_role(tree, kRoles[0], registry, problems, resolved);
   point.learner = resolve_role(tree, kRoles[1], registry, problems, resolved);
   point.trainer = resolve_role(tree, kRoles[2], registry, problems, resolved);
+  point.affordance = resolve_role(tree, kRoles[3], registry, problems, resolved);
+  if (point.affordance.params.has("eta")) point.eta = point.affordance.params.get_real("eta");
   const Params feedback = check_section(tree, "feedback", feedback_specs(), problems, resolved);
   if (feedback.has("probability") && feedback.has("theta_min") && feedback.has("delivery")) {
     point.feedback =

@@ -2,10 +2,26 @@
 
 namespace irl {
 
-InteractiveLoop::InteractiveLoop(const LoopParts& parts, std::uint64_t seed)
-    : parts_(parts), all_actions_(ActionSet::first(parts.environment.num_actions())), rng_(seed) {}
+InteractiveLoop::InteractiveLoop(const LoopParts& parts, std::uint64_t seed,
+                                 std::uint64_t availability_seed)
+    : parts_(parts),
+      all_actions_(ActionSet::first(parts.environment.num_actions())),
+      rng_(seed),
+      availability_(availability_seed) {}
+
+int InteractiveLoop::bypass(int state, int candidate, EpisodeRecord& record) {
+  ActionSet remaining = all_actions_;
+  while (parts_.affordance->predicts_failure(state, candidate)) {
+    remaining.remove(candidate);
+    if (remaining.empty()) break;
+    ++record.bypasses;
+    candidate = parts_.learner.choose(state, remaining, rng_);
+  }
+  return candidate;
+}
 
 int InteractiveLoop::decide(int state, EpisodeRecord& record) {
+  int candidate = -1;
   if (parts_.feedback_probability > 0 && rng_.bernoulli(parts_.feedback_probability)) {
     ++record.advice_offered;
     const int advised = parts_.trainer.advise(state, rng_);
@@ -13,11 +29,13 @@ int InteractiveLoop::decide(int state, EpisodeRecord& record) {
     if (p.confidence > parts_.theta_min) {
       ++record.advice_accepted;
       record.advice_correct += p.label == advised ? 1 : 0;
-      return p.label;
+      candidate = p.label;
     }
   }
-  // The affordance step (SPEC section 2, step 2) plugs in here.
-  return parts_.learner.choose(state, all_actions_, rng_);
+  if (candidate < 0) candidate = parts_.learner.choose(state, all_actions_, rng_);
+  if (parts_.affordance != nullptr && parts_.eta > 0 && availability_.bernoulli(parts_.eta))
+    candidate = bypass(state, candidate, record);
+  return candidate;
 }
 
 EpisodeRecord InteractiveLoop::run_episode() {

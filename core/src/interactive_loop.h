@@ -1,13 +1,16 @@
 // The interactive reinforcement learning loop of Cruz, Parisi and Wermter (2018),
 // SPEC section 2: per decision the trainer may advise (with feedback probability),
 // the advice is accepted when its confidence exceeds theta_min, otherwise the
-// learner chooses; the action is executed and the learner updates on-policy.
+// learner chooses; with probability eta the contextual-affordance model is
+// available and a candidate predicted to fail is bypassed; the action is executed
+// and the learner updates on-policy.
 // This is the hot path: no allocation, no I/O, no lookups by name.
 #pragma once
 
 #include <cstdint>
 
 #include "feedback_channel.h"
+#include "irl/affordance.h"
 #include "irl/environment.h"
 #include "irl/learner.h"
 #include "irl/trainer.h"
@@ -35,22 +38,31 @@ struct LoopParts {
   double feedback_probability = 0;
   double theta_min = 0;
   int max_steps = 100;
+  const Affordance* affordance = nullptr;  ///< none: no affordance step
+  double eta = 0;                          ///< chance per decision that it is available
 };
 
 class InteractiveLoop final {
  public:
-  InteractiveLoop(const LoopParts& parts, std::uint64_t seed);
+  /// `seed` drives the decisions; `availability_seed` only the draws with eta, so
+  /// that eta = 0 reproduces the run without affordances exactly.
+  InteractiveLoop(const LoopParts& parts, std::uint64_t seed, std::uint64_t availability_seed);
 
   /// Runs one episode from an initial state and returns its record.
   EpisodeRecord run_episode();
 
  private:
-  /// The action for `state`: accepted advice, else the learner's choice.
+  /// The action for `state`: accepted advice, else the learner's choice; then the
+  /// affordance step.
   int decide(int state, EpisodeRecord& record);
+  /// SPEC section 2, step 2: while the candidate is predicted to fail, choose again
+  /// among the actions not yet bypassed; if all are, the last candidate is taken.
+  int bypass(int state, int candidate, EpisodeRecord& record);
 
   LoopParts parts_;
   ActionSet all_actions_;
   Rng rng_;
+  Rng availability_;
 };
 
 }  // namespace irl

@@ -142,7 +142,8 @@ static std::string metadata_yaml(const Experiment& experiment, const Point& poin
   line("api_version", std::to_string(kApiVersion));
   line("git_commit", yaml_quote(git_commit()));
   y += "plugins:\n";
-  for (const auto* choice : {&point.environment, &point.learner, &point.trainer}) {
+  for (const auto* choice : {&point.environment, &point.learner, &point.trainer, &point.affordance}) {
+    if (choice->entry == nullptr) continue;
     const Descriptor& d = choice->descriptor();
     y += fmt::format("  {}: {{name: {}, version: {}, file: {}, hash: {}}}\n", kind_name(d.kind),
                      yaml_quote(d.name), yaml_quote(d.version),

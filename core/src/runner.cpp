@@ -14,6 +14,7 @@ namespace {
 constexpr std::uint64_t kLearnerStream = 1;
 constexpr std::uint64_t kTrainerStream = 2;
 constexpr std::uint64_t kLoopStream = 3;
+constexpr std::uint64_t kAvailabilityStream = 4;
 
 void run_agent(const Point& point, const PointSetup& setup, int agent,
                std::vector<EpisodeRecord>& out, std::atomic<std::int64_t>& episodes_done) {
@@ -29,8 +30,11 @@ void run_agent(const Point& point, const PointSetup& setup, int agent,
                         *setup.channel,
                         point.feedback.probability,
                         point.feedback.theta_min,
-                        point.run.max_steps};
-  InteractiveLoop loop(parts, derive_seed(point.seed, key, agent, kLoopStream));
+                        point.run.max_steps,
+                        setup.affordance.get(),
+                        point.eta};
+  InteractiveLoop loop(parts, derive_seed(point.seed, key, agent, kLoopStream),
+                       derive_seed(point.seed, key, agent, kAvailabilityStream));
   out.resize(static_cast<std::size_t>(point.run.episodes));
   for (auto& record : out) {
     record = loop.run_episode();
@@ -45,7 +49,7 @@ int resolve_threads(int threads) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-PointSetup prepare_point(const Point& point) {
+PointSetup prepare_point(const Point& point, bool models) {
   PointSetup setup;
   setup.environment = instantiate<Environment>(point.environment, nullptr, point.seed);
   const Environment& env = *setup.environment;
@@ -59,6 +63,8 @@ PointSetup prepare_point(const Point& point) {
   // Creating agent 0's parts once surfaces plugin complaints before anything runs.
   instantiate<Learner>(point.learner, &env, 0);
   instantiate<Trainer>(point.trainer, &env, 0);
+  if (models && point.affordance.entry != nullptr)
+    setup.affordance = instantiate<Affordance>(point.affordance, &env, point.seed);
   return setup;
 }
 

@@ -24,11 +24,14 @@ struct PointResult {
 struct PointSetup {
   std::unique_ptr<Environment> environment;
   std::unique_ptr<FeedbackChannel> channel;
+  std::unique_ptr<Affordance> affordance;  ///< null without contextual affordances
 };
 
 /// Creates the environment and channel and checks that the per-agent plugins can
-/// be created; plugin complaints about their parameters are InputErrors.
-PointSetup prepare_point(const Point& point);
+/// be created; plugin complaints about their parameters are InputErrors. With
+/// `models`, also creates the models a point trains or loads (the affordance model);
+/// validation leaves them out, as they may take time and write caches.
+PointSetup prepare_point(const Point& point, bool models = true);
 
 /// Runs every agent of `point`; `episodes_done` is advanced as episodes finish.
 PointResult run_point(const Point& point, const PointSetup& setup, int threads,

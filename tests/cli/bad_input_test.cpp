@@ -71,7 +71,7 @@ std::vector<Case> cases() {
       {"missing_environment",
        "learner: {plugin: sarsa}\n",
        {},
-       {"environment: missing; name a environment plugin"}},
+       {"environment: missing; add 'environment: {plugin: NAME}' (known: cleaning_table)"}},
       {"missing_include",
        good + "include: [configs/nothing_here.yaml]\n",
        {},

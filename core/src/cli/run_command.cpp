@@ -32,7 +32,7 @@ int validate_command(int argc, char** argv) {
   const fs::path file = experiment_file(args, "validate");
   const Registry registry = load_registry(args);
   const Experiment experiment = load_experiment(file, args.overrides, registry);
-  for (const auto& point : experiment.points) prepare_point(point);
+  for (const auto& point : experiment.points) prepare_point(point, false);
   fmt::print("{}: valid; experiment '{}', {} point(s):\n", file.string(), experiment.name,
              experiment.points.size());
   for (const auto& p : experiment.points)
