@@ -30,6 +30,7 @@ set_target_properties(irl_core PROPERTIES INSTALL_RPATH "$ORIGIN")
 irl_set_warnings(irl_core)
 
 add_executable(irl
+  src/cli/affordance_command.cpp
   src/cli/args.cpp
   src/cli/bench_command.cpp
   src/cli/env_command.cpp

@@ -35,10 +35,18 @@ irl_add_test(core_tests SOURCES
   core/registry_test.cpp
   core/rng_stats_test.cpp)
 irl_add_test(plugin_tests SOURCES
+  plugins/affordance_test.cpp
+
   plugins/cleaning_table_test.cpp
   plugins/learners_test.cpp
   plugins/oracle_test.cpp)
+irl_add_test(mlp_tests SOURCES plugins/levenberg_marquardt_test.cpp)
+target_link_libraries(mlp_tests PRIVATE irl_mlp)
+
 irl_add_test(cli_tests SOURCES
+  cli/affordance_run_test.cpp
+
+
   cli/bad_input_test.cpp
   cli/run_test.cpp)
 

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "config_node.h"
+#include "irl/hash.h"
+
 #include "registry.h"
 
 namespace irl {
@@ -88,7 +90,5 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
 /// The host's own sections of an experiment file and their specifications.
 std::vector<std::pair<std::string, const std::vector<ParamSpec>*>> host_sections();
 
-/// FNV-1a 64 of a string.
-std::uint64_t fnv1a(const std::string& text);
 
 }  // namespace irl

@@ -10,14 +10,6 @@ namespace irl {
 
 namespace fs = std::filesystem;
 
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 // An include is looked up beside the including file, then in the current directory,
 // then in the project's source tree (so experiments/x.yaml can include configs/y.yaml).

@@ -128,9 +128,17 @@ static PluginChoice resolve_role(const ConfigNode& tree, const Role& role, const
   }
   if (role.host_specs != nullptr)
     specs.insert(specs.end(), role.host_specs->begin(), role.host_specs->end());
+  // Switched off, the plugin's own keys (from an include, say) configure nothing and
+  // are left unchecked, so a condition can say `affordance: {plugin: none}` alone.
+  std::set<std::string> unchecked{"plugin"};
+  if (choice.entry == nullptr)
+    for (const auto& e : section->entries()) unchecked.insert(e.key);
+  for (const auto& spec : specs) unchecked.erase(spec.name);
+  unchecked.insert("plugin");
   ConfigNode out = ConfigNode::mapping({});
   out.set("plugin", ConfigNode::scalar(name, origin), {});
-  choice.params = check_params(*section, role.key, specs, {"plugin"}, problems, out);
+  choice.params = check_params(*section, role.key, specs, unchecked, problems, out);
+
   resolved.set(role.key, std::move(out), {});
   return choice;
 

@@ -10,6 +10,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include "errors.h"
+#include "irl/hash.h"
 
 namespace irl {
 
@@ -157,15 +158,12 @@ std::vector<fs::path> plugin_search_path(const std::string& cli_paths) {
 
 std::string file_hash(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+  Fnv1a h;
   char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buffer[i]);
-      h *= 0x100000001b3ULL;
-    }
-  }
-  return fmt::format("{:016x}", h);
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
+    h.update(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
+  return fmt::format("{:016x}", h.value());
+
 }
 
 }  // namespace irl

@@ -12,6 +12,8 @@ int validate_command(int argc, char** argv);  ///< irl validate FILE [key=value 
 int plugins_command(int argc, char** argv);   ///< irl plugins
 int env_command(int argc, char** argv);       ///< irl env table NAME [key=value ...]
 int bench_command(int argc, char** argv);     ///< irl bench [FILE]
+int affordance_command(int argc, char** argv);  ///< irl affordance train|eval FILE
+
 
 /// The registry from --plugin-path, IRL_PLUGIN_PATH and the default directories.
 Registry load_registry(const Args& args);

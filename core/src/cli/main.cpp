@@ -20,6 +20,9 @@ commands:
   plugins                          list the plugins found, with their parameters
   env table NAME [key=value ...]   the transition table of the states episodes visit, as CSV
   bench [FILE] [--repeat N]        nanoseconds per agent-step, single thread
+  affordance train|eval FILE       train (or load) an experiment's affordance model and
+        --holdout F                score it on the (state, action) pairs; F: share kept
+        --every N                  out of training; N: print every N-th epoch's error
   help                             this text
 
 every command takes --plugin-path DIR[:DIR...] (searched before IRL_PLUGIN_PATH
@@ -43,8 +46,10 @@ int main(int argc, char** argv) {
     if (command == "plugins") return cli::plugins_command(argc, argv);
     if (command == "env") return cli::env_command(argc, argv);
     if (command == "bench") return cli::bench_command(argc, argv);
+    if (command == "affordance") return cli::affordance_command(argc, argv);
     const std::string hint =
-        did_you_mean(command, {"run", "validate", "plugins", "env", "bench", "help"});
+        did_you_mean(command, {"run", "validate", "plugins", "env", "bench", "affordance", "help"});
+
     fmt::print(stderr, "irl: unknown command '{}'{}\n{}", command,
                hint.empty() ? "" : " (" + hint + ")", kUsage);
     return kExitBadInput;

@@ -1,0 +1,31 @@
+# Affordance availability (SPEC section 5): for eta in {0.3, 0.5, 0.8, 1.0}, RL and
+# IRL without and with contextual affordances (the network of configs/
+# affordance_mlp.yaml). Advice arrives perfectly until the recognisers land;
+# theta_min 0.25 as in the paper. 100 agents x 500 episodes per point.
+name: affordances
+description: SARSA on the cleaning table; RL and IRL, with and without contextual affordances
+seed: 2018
+include:
+  - configs/cleaning_table.yaml
+  - configs/learners/sarsa.yaml
+  - configs/affordance_mlp.yaml
+run:
+  agents: 100
+  episodes: 500
+trainer:
+  plugin: oracle
+feedback:
+  probability: 0.3
+  theta_min: 0.25
+  delivery: perfect
+conditions:
+  rl:
+    feedback.probability: 0.0
+    affordance: {plugin: none}
+  irl:
+    affordance: {plugin: none}
+  rl_affordances:
+    feedback.probability: 0.0
+  irl_affordances: {}
+sweep:
+  affordance.eta: [0.3, 0.5, 0.8, 1.0]

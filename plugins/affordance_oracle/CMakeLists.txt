@@ -1,0 +1,1 @@
+irl_add_plugin(affordance_oracle SOURCES affordance_oracle.cpp)
