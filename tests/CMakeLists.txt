@@ -38,6 +38,8 @@ irl_add_test(plugin_tests SOURCES
   plugins/affordance_test.cpp
 
   plugins/cleaning_table_test.cpp
+  plugins/grid_worlds_test.cpp
+
   plugins/learners_test.cpp
   plugins/oracle_test.cpp)
 irl_add_test(mlp_tests SOURCES plugins/levenberg_marquardt_test.cpp)

@@ -1,0 +1,1 @@
+irl_add_plugin(cliff_walking SOURCES cliff_walking.cpp LIBRARIES irl_grid_world)

@@ -1,0 +1,1 @@
+irl_add_plugin(windy_gridworld SOURCES windy_gridworld.cpp LIBRARIES irl_grid_world)
