@@ -50,7 +50,9 @@ irl_add_test(cli_tests SOURCES
 
 
   cli/bad_input_test.cpp
-  cli/run_test.cpp)
+  cli/run_test.cpp
+  cli/textbook_test.cpp)
+
 
 add_test(NAME PlotTool.DrawsCurvesAndRefusesBadInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@ then averaged over agents with a 95% confidence band over agents (Student's t).
   tools/plot.py results/rl_vs_irl                       # every point, one figure
   tools/plot.py results/x --points rl,irl --window 20   # some points
   tools/plot.py results/x --panels affordance.eta       # one panel per value of a sweep key
+  tools/plot.py results/x --x steps                     # episodes completed against time steps
 
 Runs with Debian's /usr/bin/python3 (python3-matplotlib, python3-numpy).
 """
@@ -52,6 +53,17 @@ def read_returns(path):
         fail(f"{path}: {e}")
 
 
+def read_column(path, name):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows or name not in rows[0]:
+        fail(f"{path}: no column '{name}'")
+    try:
+        return np.array([float(r[name]) for r in rows])
+    except ValueError as e:
+        fail(f"{path}: {e}")
+
+
 def smooth(returns, window):
     """Trailing moving average along episodes, per agent."""
     c = np.cumsum(returns, axis=1)
@@ -91,10 +103,21 @@ def main():
     ap.add_argument("--panels", help="one panel per value of this sweep key")
     ap.add_argument("--out", help="PNG file (default: inside the results folder, <name>.png)")
     ap.add_argument("--title", help="figure title (default: the experiment name)")
+    ap.add_argument("--x", choices=["episodes", "steps"], default="episodes",
+                    help="episodes: smoothed return per episode (default); steps: episodes "
+                         "completed against time steps (mean steps per episode, summed)")
+    ap.add_argument("--ylim", help="y range as LOW,HIGH")
     args = ap.parse_args()
 
     if args.window < 1:
         fail("--window must be at least 1")
+    ylim = None
+    if args.ylim:
+        try:
+            ylim = [float(v) for v in args.ylim.split(",")]
+            assert len(ylim) == 2 and ylim[0] < ylim[1]
+        except (ValueError, AssertionError):
+            fail(f"--ylim expects LOW,HIGH with LOW < HIGH, got '{args.ylim}'")
     root = args.results.rstrip("/")
     if not os.path.isdir(root):
         fail(f"{root}: no such results folder")
@@ -127,18 +150,30 @@ def main():
     keys = sorted(groups, key=lambda k: (float(k) if k.replace(".", "", 1).lstrip("-").isdigit() else math.inf, k))
     cols = 1 if len(keys) == 1 else 2
     rows = math.ceil(len(keys) / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(7 * cols, 4.5 * rows), squeeze=False, sharey=True)
+    fig, axes = plt.subplots(rows, cols, figsize=(7 * cols, 4.5 * rows), squeeze=False,
+                             sharey=args.x == "episodes")
     for ax in axes.flat[len(keys):]:
         ax.set_visible(False)
     for ax, key in zip(axes.flat, keys):
         for label, p in groups[key]:
+            if args.x == "steps":
+                steps = read_column(os.path.join(root, p, "curve.csv"), "steps")
+                x = np.concatenate([[0], np.cumsum(steps)])
+                ax.plot(x, np.arange(len(x)), label=label, linewidth=1.4)
+                continue
             returns = read_returns(os.path.join(root, p, "returns.csv"))
             mean, lo, hi = curve(returns, args.window)
             x = np.arange(1, len(mean) + 1)
             line, = ax.plot(x, mean, label=f"{label} (n={returns.shape[0]})", linewidth=1.4)
             ax.fill_between(x, lo, hi, color=line.get_color(), alpha=0.2, linewidth=0)
-        ax.set_xlabel("episode")
-        ax.set_ylabel(f"return (moving average, window {args.window})")
+        if args.x == "steps":
+            ax.set_xlabel("time steps (mean over agents)")
+            ax.set_ylabel("episodes completed")
+        else:
+            ax.set_xlabel("episode")
+            ax.set_ylabel(f"return (moving average, window {args.window})")
+        if ylim:
+            ax.set_ylim(*ylim)
         if args.panels:
             ax.set_title(f"{args.panels} = {key}")
         ax.grid(alpha=0.3)
