@@ -71,7 +71,8 @@ std::vector<Case> cases() {
       {"missing_environment",
        "learner: {plugin: sarsa}\n",
        {},
-       {"environment: missing; add 'environment: {plugin: NAME}' (known: cleaning_table)"}},
+       {"environment: missing; add 'environment: {plugin: NAME}' (known: cleaning_table, cliff_walking, windy_gridworld)"}},
+
       {"missing_include",
        good + "include: [configs/nothing_here.yaml]\n",
        {},

@@ -22,7 +22,11 @@ std::string load_error(const std::vector<fs::path>& dirs) {
 
 TEST(Registry, FindsTheBuiltPlugins) {
   const Registry& r = test::built_plugins();
-  EXPECT_EQ(r.names(Kind::environment), std::vector<std::string>{"cleaning_table"});
+  EXPECT_EQ(r.names(Kind::environment),
+            (std::vector<std::string>{"cleaning_table", "cliff_walking", "windy_gridworld"}));
+  EXPECT_EQ(r.names(Kind::affordance),
+            (std::vector<std::string>{"affordance_mlp", "affordance_oracle"}));
+
   EXPECT_EQ(r.names(Kind::learner), (std::vector<std::string>{"q_learning", "sarsa"}));
   EXPECT_EQ(r.names(Kind::trainer), std::vector<std::string>{"oracle"});
   EXPECT_EQ(r.find(Kind::learner, "sarsa")->descriptor->api_version, kApiVersion);
