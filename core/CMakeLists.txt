@@ -13,6 +13,7 @@ add_library(irl_core SHARED
   src/interactive_loop.cpp
   src/params.cpp
   src/params_check.cpp
+  src/plan.cpp
   src/registry.cpp
   src/results.cpp
   src/runner.cpp
@@ -35,9 +36,12 @@ add_executable(irl
   src/cli/bench_command.cpp
   src/cli/env_command.cpp
   src/cli/main.cpp
+  src/cli/merge_command.cpp
+  src/cli/plan_command.cpp
   src/cli/plugins_command.cpp
   src/cli/progress.cpp
-  src/cli/run_command.cpp)
+  src/cli/run_command.cpp
+  src/cli/slurm_command.cpp)
 target_link_libraries(irl PRIVATE irl_core)
 set_target_properties(irl PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 irl_set_warnings(irl)

@@ -51,6 +51,8 @@ irl_add_test(cli_tests SOURCES
 
   cli/bad_input_test.cpp
   cli/run_test.cpp
+  cli/sweep_test.cpp
+
   cli/textbook_test.cpp)
 
 

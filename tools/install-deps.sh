@@ -14,6 +14,9 @@ packages=(
   espeak-ng libespeak-ng-dev sox
   # plots and reports
   python3 python3-matplotlib python3-numpy
+  # the cluster path: a real single-node Slurm for the tests (tools/slurm-local.sh)
+  slurm-wlm munge
+
 )
 
 missing=()

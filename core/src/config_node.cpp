@@ -1,5 +1,6 @@
 #include "config_node.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -129,12 +130,19 @@ static void emit(YAML::Emitter& out, const ConfigNode& n) {
       out << n.text();
       break;
     case ConfigNode::Type::sequence:
-      out << YAML::Flow << YAML::BeginSeq;
+      // Lists of scalars on one line; lists of mappings one item a line.
+      if (std::all_of(n.items().begin(), n.items().end(),
+                      [](const ConfigNode& i) { return i.is_scalar(); }))
+        out << YAML::Flow;
+      out << YAML::BeginSeq;
+
       for (const auto& item : n.items()) emit(out, item);
       out << YAML::EndSeq;
       break;
     case ConfigNode::Type::mapping:
+      if (n.entries().empty()) out << YAML::Flow;
       out << YAML::BeginMap;
+
       for (const auto& e : n.entries()) {
         out << YAML::Key << e.key << YAML::Value;
         emit(out, e.value);

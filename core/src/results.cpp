@@ -2,10 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -65,40 +68,155 @@ std::string returns_csv(const PointResult& result) {
   return csv;
 }
 
-PointSummary summarize(const Point& point, const PointResult& result) {
+namespace {
+
+/// A CSV file as a header and rows of numbers.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const fs::path& file, const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw InputError(file.string() + ": no column '" + name + "'");
+    return static_cast<std::size_t>(it - header.begin());
+  }
+};
+
+Table read_table(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": missing");
+  Table t;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::vector<std::string> fields;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = line.find(',', start);
+      fields.push_back(line.substr(start, comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (number == 1) {
+      t.header = fields;
+      continue;
+    }
+    if (fields.size() != t.header.size())
+      throw InputError(fmt::format("{}:{}: {} fields, the header has {}", file.string(), number,
+                                   fields.size(), t.header.size()));
+    std::vector<double> row;
+    for (const auto& f : fields) {
+      double v = 0;
+      auto [p, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+      if (ec != std::errc() || p != f.data() + f.size())
+        throw InputError(fmt::format("{}:{}: '{}' is not a number", file.string(), number, f));
+      row.push_back(v);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+}  // namespace
+
+PointSummary summarize_point_dir(const fs::path& point_dir, const PlanEntry& entry) {
+  const fs::path curve_file = point_dir / "curve.csv", returns_file = point_dir / "returns.csv";
+  const Table curve = read_table(curve_file);
+  const Table returns = read_table(returns_file);
   PointSummary s;
-  s.id = point.id;
-  s.condition = point.condition;
-  s.assignment = point.assignment;
-  s.agents = static_cast<int>(result.agents.size());
-  s.episodes = s.agents == 0 ? 0 : static_cast<int>(result.agents[0].size());
+  s.id = entry.id;
+  s.condition = entry.condition;
+  s.assignment = entry.assignment;
+  s.agents = static_cast<int>(returns.rows.size());
+  s.episodes = static_cast<int>(curve.rows.size());
   s.window = std::min(100, s.episodes);
   std::vector<double> per_agent;
-  double n = 0;
-  for (const auto& agent : result.agents) {
+  for (const auto& row : returns.rows) {
+    if (row.size() != static_cast<std::size_t>(s.episodes) + 1)
+      throw InputError(returns_file.string() + ": the agents' rows do not match curve.csv");
     double sum = 0;
-    for (int e = s.episodes - s.window; e < s.episodes; ++e) {
-      const EpisodeRecord& r = agent[static_cast<std::size_t>(e)];
-      sum += r.ret;
-      s.success += r.success;
-      s.failure += r.failure;
-      s.steps += r.steps;
-      s.advice_offered += r.advice_offered;
-      s.advice_accepted += r.advice_accepted;
-      s.advice_correct += r.advice_correct;
-      s.bypasses += r.bypasses;
-      n += 1;
-    }
+    for (int e = s.episodes - s.window; e < s.episodes; ++e) sum += row[static_cast<std::size_t>(e) + 1];
     per_agent.push_back(sum / s.window);
   }
   const MeanCi m = mean_ci(per_agent);
   s.return_mean = m.mean;
   s.return_low = m.low;
   s.return_high = m.high;
-  for (double* v : {&s.success, &s.failure, &s.steps, &s.advice_offered, &s.advice_accepted,
-                    &s.advice_correct, &s.bypasses})
-    *v /= n;
+  const std::pair<const char*, double*> columns[] = {
+      {"success", &s.success},           {"failure", &s.failure},
+      {"steps", &s.steps},               {"advice_offered", &s.advice_offered},
+      {"advice_accepted", &s.advice_accepted}, {"advice_correct", &s.advice_correct},
+      {"bypasses", &s.bypasses}};
+  for (const auto& [name, value] : columns) {
+    const std::size_t c = curve.column(curve_file, name);
+    double sum = 0;
+    for (int e = s.episodes - s.window; e < s.episodes; ++e) sum += curve.rows[static_cast<std::size_t>(e)][c];
+    *value = s.window == 0 ? 0 : sum / s.window;
+  }
   return s;
+}
+
+bool point_complete(const fs::path& point_dir) {
+  for (const char* f : {"curve.csv", "returns.csv", "config.yaml", "metadata.yaml"})
+    if (!fs::is_regular_file(point_dir / f)) return false;
+  return true;
+}
+
+std::string stored_config_hash(const fs::path& point_dir) {
+  std::ifstream in(point_dir / "metadata.yaml");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("config_hash: ", 0) != 0) continue;
+    std::string v = line.substr(13);
+    std::erase(v, '"');
+    return v;
+  }
+  return "";
+}
+
+static void flatten(const ConfigNode& n, const std::string& prefix,
+                    std::vector<std::pair<std::string, std::string>>& out) {
+  if (n.is_mapping()) {
+    for (const auto& e : n.entries()) flatten(e.value, prefix.empty() ? e.key : prefix + "." + e.key, out);
+  } else {
+    std::string text = n.is_scalar() ? n.text() : n.to_yaml();
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    out.emplace_back(prefix, text);
+  }
+}
+
+std::vector<std::string> config_differences(const ConfigNode& before, const ConfigNode& after) {
+  std::vector<std::pair<std::string, std::string>> a, b;
+  flatten(before, "", a);
+  flatten(after, "", b);
+  std::vector<std::string> lines;
+  auto value_in = [](const auto& list, const std::string& key) -> std::optional<std::string> {
+    for (const auto& [k, v] : list)
+      if (k == key) return v;
+    return std::nullopt;
+  };
+  for (const auto& [k, v] : b) {
+    const auto old = value_in(a, k);
+    if (!old) lines.push_back(fmt::format("{}: (absent) -> {}", k, v));
+    else if (*old != v) lines.push_back(fmt::format("{}: {} -> {}", k, *old, v));
+  }
+  for (const auto& [k, v] : a)
+    if (!value_in(b, k)) lines.push_back(fmt::format("{}: {} -> (absent)", k, v));
+  return lines;
+}
+
+void remove_leftovers(const fs::path& experiment_dir, const std::string& id) {
+  std::error_code ec;
+  if (!fs::is_directory(experiment_dir, ec)) return;
+  for (const auto& item : fs::directory_iterator(experiment_dir, ec)) {
+    const std::string name = item.path().filename().string();
+    for (const char* kind : {".tmp.", ".old."}) {
+      const std::string prefix = kind + id + ".";
+      if (name.rfind(prefix, 0) != 0) continue;
+      const std::string pid = name.substr(prefix.size());
+      if (!pid.empty() && std::all_of(pid.begin(), pid.end(), ::isdigit)) fs::remove_all(item.path(), ec);
+    }
+  }
 }
 
 static std::string yaml_quote(const std::string& s) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "experiment.h"
+#include "plan.h"
 #include "runner.h"
 
 namespace irl {
@@ -22,14 +23,29 @@ struct PointSummary {
   double advice_offered = 0, advice_accepted = 0, advice_correct = 0, bypasses = 0;
 };
 
-/// Figures over the last min(100, episodes) episodes, 95% intervals over agents.
-PointSummary summarize(const Point& point, const PointResult& result);
+/// Figures over the last min(100, episodes) episodes, 95% intervals over agents, read
+/// from a point folder's curve.csv and returns.csv, so that a local run and a merge of
+/// shards compute them alike. A damaged file is an InputError.
+PointSummary summarize_point_dir(const std::filesystem::path& point_dir, const PlanEntry& entry);
+
+/// True when a point folder holds every result file (folders appear only complete).
+bool point_complete(const std::filesystem::path& point_dir);
+
+/// The config hash recorded in a point folder's metadata ("" if none).
+std::string stored_config_hash(const std::filesystem::path& point_dir);
+
+/// "learner.alpha: 0.3 -> 0.5" lines: what differs between two resolved configs.
+std::vector<std::string> config_differences(const ConfigNode& before, const ConfigNode& after);
+
+/// Removes the temporary folders a killed run left behind for point `id` (and only
+/// for it: other shards may be writing theirs at the same time).
+void remove_leftovers(const std::filesystem::path& experiment_dir, const std::string& id);
 
 /// Writes results/<experiment>/<point>/ atomically (replacing an older one).
 void write_point(const std::filesystem::path& experiment_dir, const Experiment& experiment,
                  const Point& point, const PointResult& result);
 
-/// Writes summary.csv for `rows` (atomically).
+/// Writes summary.csv for `rows` (atomically), in plan order.
 void write_summary(const std::filesystem::path& experiment_dir,
                    const std::vector<PointSummary>& rows);
 

@@ -107,7 +107,15 @@ std::vector<Case> cases() {
         "'none' switches it off"}},
       {"mlp_bad_hidden", good + "affordance: {plugin: affordance_mlp, hidden: 0}\n", {},
        {"affordance.hidden: expected integer in [1, 1024], got '0'"}},
+      {"shard_out_of_range", good, {"--shard", "2/2"},
+       {"--shard 2/2: the shard index must be below 2 (shards are numbered from 0)"}},
+      {"shard_malformed", good, {"--shard", "half"}, {"--shard: expected I/N with 0 <= I < N"}},
+      {"unknown_point", good, {"--points", "defualt"},
+       {"--points: no point 'defualt' in experiment 'bad' (did you mean 'default'?)"}},
+      {"point_index_out_of_range", good, {"--points", "0-3"},
+       {"--points: '0-3' is out of range: the experiment has 1 points, indices 0 to 0"}},
       {"override_without_value_key", good, {"=3"}, {"irl: error:"}},
+
 
       {"unknown_option", good, {"--treads", "2"}, {"unknown option --treads"}},
       {"bad_threads_flag", good, {"--threads", "0"}, {"--threads: expected a positive integer"}},

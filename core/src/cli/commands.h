@@ -2,6 +2,8 @@
 // input to the exceptions that main turns into messages and status 2.
 #pragma once
 
+#include <filesystem>
+
 #include "../registry.h"
 #include "args.h"
 
@@ -13,6 +15,13 @@ int plugins_command(int argc, char** argv);   ///< irl plugins
 int env_command(int argc, char** argv);       ///< irl env table NAME [key=value ...]
 int bench_command(int argc, char** argv);     ///< irl bench [FILE]
 int affordance_command(int argc, char** argv);  ///< irl affordance train|eval FILE
+int plan_command(int argc, char** argv);        ///< irl plan FILE
+int merge_command(int argc, char** argv);       ///< irl merge RESULTS/EXPERIMENT
+int slurm_command(int argc, char** argv);       ///< irl slurm FILE [--submit]
+
+/// The experiment file named by the one positional argument; InputError otherwise.
+std::filesystem::path experiment_file(const Args& args, const char* command);
+
 
 
 /// The registry from --plugin-path, IRL_PLUGIN_PATH and the default directories.

@@ -16,6 +16,18 @@ commands:
         --results DIR              results root (default: results)
         --threads N                worker threads (overrides run.threads)
         --quiet                    no progress line
+        --shard I/N                only the points whose index % N == I
+        --points LIST              only these points: ids, indices, ranges A-B
+        --resume                   skip finished points (refuse ones whose config changed)
+  plan FILE [key.path=value]       list the points (index, config hash, id); write plan.yaml
+  merge RESULTS/EXPERIMENT         check every planned point, write summary.csv; list the
+                                   missing ones as a resubmit command (status 1)
+  slurm FILE [key.path=value]      write an sbatch job array over the points and a merge job
+        --partition P --time T     passed to sbatch
+        --cpus C                   CPUs (threads) per task (default 1)
+        --chunk M --parallel K     M points per task (default 1); at most K tasks at once
+        --submit                   submit the arrays and the merge job (afterok)
+
   validate FILE [key.path=value]   check an experiment without running it
   plugins                          list the plugins found, with their parameters
   env table NAME [key=value ...]   the transition table of the states episodes visit, as CSV
@@ -47,8 +59,12 @@ int main(int argc, char** argv) {
     if (command == "env") return cli::env_command(argc, argv);
     if (command == "bench") return cli::bench_command(argc, argv);
     if (command == "affordance") return cli::affordance_command(argc, argv);
+    if (command == "plan") return cli::plan_command(argc, argv);
+    if (command == "merge") return cli::merge_command(argc, argv);
+    if (command == "slurm") return cli::slurm_command(argc, argv);
     const std::string hint =
-        did_you_mean(command, {"run", "validate", "plugins", "env", "bench", "affordance", "help"});
+        did_you_mean(command, {"run", "validate", "plugins", "env", "bench", "affordance", "plan",
+                               "merge", "slurm", "help"});
 
     fmt::print(stderr, "irl: unknown command '{}'{}\n{}", command,
                hint.empty() ? "" : " (" + hint + ")", kUsage);

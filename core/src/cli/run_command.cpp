@@ -1,10 +1,11 @@
-// irl run and irl validate: load and validate an experiment, then run its points and
-// write their results.
+// irl run and irl validate: load and validate an experiment, then run its points
+// (all, a shard, or a list) and write their results; --resume skips finished points.
 #include <filesystem>
 
 #include <fmt/format.h>
 
 #include "../experiment.h"
+#include "../plan.h"
 #include "../results.h"
 #include "../runner.h"
 #include "commands.h"
@@ -18,7 +19,7 @@ Registry load_registry(const Args& args) {
   return Registry::load(plugin_search_path(args.flag("plugin-path").value_or("")));
 }
 
-static fs::path experiment_file(const Args& args, const char* command) {
+fs::path experiment_file(const Args& args, const char* command) {
   if (args.positional.size() != 1)
     throw InputError(fmt::format("usage: irl {} FILE [key.path=value ...]", command));
   const fs::path file = args.positional[0];
@@ -36,47 +37,100 @@ int validate_command(int argc, char** argv) {
   fmt::print("{}: valid; experiment '{}', {} point(s):\n", file.string(), experiment.name,
              experiment.points.size());
   for (const auto& p : experiment.points)
-    fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents, p.run.episodes,
-               p.config_hash);
+    fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents,
+               p.run.episodes, p.config_hash);
   return kExitOk;
 }
 
+/// With --resume: which selected points are finished (skipped); a finished point
+/// whose config changed is refused, saying what changed.
+static std::vector<bool> finished_points(const fs::path& dir, const Experiment& experiment,
+                                         const std::vector<std::size_t>& selected) {
+  std::vector<bool> finished(experiment.points.size(), false);
+  for (std::size_t i : selected) {
+    const Point& point = experiment.points[i];
+    const fs::path point_dir = dir / point.id;
+    if (!point_complete(point_dir)) continue;
+    const std::string stored = stored_config_hash(point_dir);
+    if (stored != point.config_hash) {
+      std::string what;
+      try {
+        const ConfigNode before =
+            load_yaml_file(point_dir / "config.yaml", (point_dir / "config.yaml").string());
+        for (const auto& line : config_differences(before, point.resolved)) what += "\n  " + line;
+      } catch (const ConfigError&) {
+        what = "\n  (its config.yaml cannot be read)";
+      }
+      throw InputError(fmt::format(
+          "--resume: point '{}' in {} was run with another config (hash {}, now {}); "
+          "changed:{}\nrun without --resume to replace it, or use another --results folder",
+          point.id, dir.string(), stored, point.config_hash, what));
+    }
+    finished[i] = true;
+  }
+  return finished;
+}
+
 int run_command(int argc, char** argv) {
-  const Args args = parse_args(argc, argv, 2, {"plugin-path", "results", "threads"}, {"quiet"});
+  const Args args = parse_args(argc, argv, 2,
+                               {"plugin-path", "results", "threads", "shard", "points"},
+                               {"quiet", "resume"});
   const fs::path file = experiment_file(args, "run");
   const auto threads_flag = args.positive("threads");
   const Registry registry = load_registry(args);
   const Experiment experiment = load_experiment(file, args.overrides, registry);
+  const std::vector<std::size_t> selected =
+      select_points(experiment, args.flag("shard").value_or(""), args.flag("points").value_or(""));
+  const bool everything = selected.size() == experiment.points.size();
+
+  const fs::path root = args.flag("results").value_or("results");
+  const fs::path dir = root / experiment.name;
+  if (fs::is_regular_file(dir / "plan.yaml") && read_plan(dir).experiment != experiment.name)
+    throw InputError(dir.string() + " holds another experiment's results");
+  const std::vector<bool> finished = args.has("resume")
+                                         ? finished_points(dir, experiment, selected)
+                                         : std::vector<bool>(experiment.points.size(), false);
 
   // Everything that can be checked is checked before the first folder is created.
+  std::vector<std::size_t> todo;
+  for (std::size_t i : selected)
+    if (!finished[i]) todo.push_back(i);
   std::vector<PointSetup> setups;
   std::int64_t total_episodes = 0;
-  for (const auto& point : experiment.points) {
+  for (std::size_t i : todo) {
+    const Point& point = experiment.points[i];
     setups.push_back(prepare_point(point));
     total_episodes += static_cast<std::int64_t>(point.run.agents) * point.run.episodes;
   }
 
-  const fs::path root = args.flag("results").value_or("results");
-  const fs::path dir = root / experiment.name;
-  std::vector<PointSummary> summaries;
+  write_plan(dir, make_plan(experiment, args.overrides));
+  if (todo.size() < selected.size())
+    fmt::print(stderr, "[irl] --resume: {} of {} points already finished\n",
+               selected.size() - todo.size(), selected.size());
   {
-    Progress progress(static_cast<int>(experiment.points.size()), total_episodes,
-                      args.has("quiet"));
-    for (std::size_t i = 0; i < experiment.points.size(); ++i) {
-      const Point& point = experiment.points[i];
+    Progress progress(static_cast<int>(todo.size()), total_episodes, args.has("quiet"));
+    for (std::size_t k = 0; k < todo.size(); ++k) {
+      const Point& point = experiment.points[todo[k]];
+      remove_leftovers(dir, point.id);
       const int threads = threads_flag ? static_cast<int>(*threads_flag) : point.run.threads;
-      const PointResult result = run_point(point, setups[i], threads, progress.episodes());
+      const PointResult result = run_point(point, setups[k], threads, progress.episodes());
       write_point(dir, experiment, point, result);
-      summaries.push_back(summarize(point, result));
       progress.point_done(point.id);
     }
   }
-  write_summary(dir, summaries);
   fmt::print("results: {}\n", dir.string());
+  if (!everything) {
+    fmt::print("  ran {} of {} points; `irl merge {}` writes the summary once all are done\n",
+               todo.size(), experiment.points.size(), dir.string());
+    return kExitOk;
+  }
+  const Plan plan = make_plan(experiment, args.overrides);
+  std::vector<PointSummary> summaries;
+  for (const auto& entry : plan.points) summaries.push_back(summarize_point_dir(dir / entry.id, entry));
+  write_summary(dir, summaries);
   for (const auto& s : summaries)
-    fmt::print(
-        "  {:<40} return over the last {} episodes {:.4f} [{:.4f}, {:.4f}], success {:.3f}\n", s.id,
-        s.window, s.return_mean, s.return_low, s.return_high, s.success);
+    fmt::print("  {:<40} return over the last {} episodes {:.4f} [{:.4f}, {:.4f}], success {:.3f}\n",
+               s.id, s.window, s.return_mean, s.return_low, s.return_high, s.success);
   return kExitOk;
 }
 

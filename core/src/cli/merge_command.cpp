@@ -1,0 +1,87 @@
+// irl merge RESULTS: checks every point of results/<experiment>/plan.yaml (present,
+// complete, of this experiment, run with the planned config), writes summary.csv,
+// and lists missing or stale points as a ready resubmit command.
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "../plan.h"
+#include "../results.h"
+#include "commands.h"
+
+namespace irl::cli {
+
+namespace fs = std::filesystem;
+
+static std::string quote(const std::string& s) {
+  if (s.find_first_of(" '\"$`\\!*?&;|<>()[]{}") == std::string::npos) return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+static std::string experiment_of(const fs::path& point_dir) {
+  std::ifstream in(point_dir / "metadata.yaml");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("experiment: ", 0) == 0) {
+      std::string v = line.substr(12);
+      std::erase(v, '"');
+      return v;
+    }
+  return "";
+}
+
+int merge_command(int argc, char** argv) {
+  const Args args = parse_args(argc, argv, 2, {}, {});
+  if (args.positional.size() != 1) throw InputError("usage: irl merge RESULTS/EXPERIMENT");
+  const fs::path dir = args.positional[0];
+  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": no such results folder");
+  const Plan plan = read_plan(dir);
+
+  std::vector<std::string> missing, stale;
+  for (const auto& entry : plan.points) {
+    const fs::path point_dir = dir / entry.id;
+    if (!point_complete(point_dir)) {
+      missing.push_back(entry.id);
+      continue;
+    }
+    const std::string experiment = experiment_of(point_dir);
+    if (experiment != plan.experiment)
+      throw InputError(fmt::format("{}: point '{}' belongs to experiment '{}', not '{}'",
+                                   dir.string(), entry.id, experiment, plan.experiment));
+    if (stored_config_hash(point_dir) != entry.config_hash) stale.push_back(entry.id);
+  }
+  for (const auto& item : fs::directory_iterator(dir)) {
+    const std::string name = item.path().filename().string();
+    if (item.is_directory() && name[0] != '.' && name != "slurm" && plan.find(name) == nullptr) {
+      const std::string experiment = experiment_of(item.path());
+      if (!experiment.empty() && experiment != plan.experiment)
+        throw InputError(fmt::format("{}: folder '{}' belongs to experiment '{}', not '{}'",
+                                     dir.string(), name, experiment, plan.experiment));
+      fmt::print(stderr, "irl merge: {} is not a point of the plan; ignored\n", name);
+    }
+  }
+
+  if (!missing.empty() || !stale.empty()) {
+    std::vector<std::string> redo = missing;
+    redo.insert(redo.end(), stale.begin(), stale.end());
+    if (!missing.empty()) fmt::print("missing ({}): {}\n", missing.size(), fmt::join(missing, " "));
+    if (!stale.empty())
+      fmt::print("run with another config ({}): {}\n", stale.size(), fmt::join(stale, " "));
+    std::string command = "irl run " + quote(plan.file);
+    for (const auto& o : plan.overrides) command += " " + quote(o);
+    command += fmt::format(" --results {} --points {}", quote(dir.parent_path().string()),
+                           quote(fmt::format("{}", fmt::join(redo, ","))));
+    fmt::print("resubmit: {}{}\n", command, stale.empty() ? " --resume" : "");
+    return kExitFailure;
+  }
+  std::vector<PointSummary> summaries;
+  for (const auto& entry : plan.points) summaries.push_back(summarize_point_dir(dir / entry.id, entry));
+  write_summary(dir, summaries);
+  fmt::print("merged {} points of '{}': {}\n", plan.points.size(), plan.experiment,
+             (dir / "summary.csv").string());
+  return kExitOk;
+}
+
+}  // namespace irl::cli

@@ -1,0 +1,133 @@
+// Sweeps in pieces: shards and point lists merged equal a local run file for file,
+// --resume skips finished points and refuses changed ones, and merge checks what it
+// is given.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "test_support.h"
+
+namespace irl {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kSweep{
+    test::source_path("experiments/rl_vs_irl.yaml").string(), "run.agents=6", "run.episodes=40",
+    "sweep={learner.alpha: [0.1, 0.3, 0.5]}", "--quiet"};
+
+test::Run irl_run(const fs::path& cwd, std::vector<std::string> extra) {
+  std::vector<std::string> args{"run"};
+  args.insert(args.end(), kSweep.begin(), kSweep.end());
+  args.insert(args.end(), extra.begin(), extra.end());
+  return test::run_irl(args, cwd);
+}
+
+/// Every file under `dir` with its content; metadata without what may differ
+/// between machines and runs (host, threads, timings).
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& f : fs::recursive_directory_iterator(dir)) {
+    if (!f.is_regular_file()) continue;
+    const std::string rel = fs::relative(f.path(), dir).string();
+    if (rel.rfind("slurm", 0) == 0) continue;
+    std::string text = test::read_file(f.path());
+    if (f.path().filename() == "metadata.yaml") {
+      std::istringstream in(text);
+      std::string line, kept;
+      while (std::getline(in, line)) {
+        bool skip = false;
+        for (const char* k : {"host:", "threads:", "seconds:", "steps_per_second:"})
+          skip = skip || line.rfind(k, 0) == 0;
+        if (!skip) kept += line + "\n";
+      }
+      text = kept;
+    }
+    files[rel] = text;
+  }
+  return files;
+}
+
+TEST(Sweep, ShardsMergedEqualALocalRun) {
+  const fs::path local = test::temp_dir("local"), pieces = test::temp_dir("pieces");
+  ASSERT_EQ(irl_run(local, {}).status, 0);
+  ASSERT_EQ(irl_run(pieces, {"--shard", "0/2"}).status, 0);
+  EXPECT_FALSE(fs::exists(pieces / "results" / "rl_vs_irl" / "summary.csv"));
+  const auto merge_early = test::run_irl({"merge", "results/rl_vs_irl"}, pieces);
+  EXPECT_EQ(merge_early.status, 1);
+  EXPECT_NE(merge_early.out.find("missing (3): irl+learner.alpha=0.1 irl+learner.alpha=0.3 "
+                                 "irl+learner.alpha=0.5"),
+            std::string::npos) << merge_early.out;
+  EXPECT_NE(merge_early.out.find("resubmit: irl run "), std::string::npos);
+  EXPECT_NE(merge_early.out.find("--points irl+learner.alpha=0.1,irl+learner.alpha=0.3,"
+                                 "irl+learner.alpha=0.5 --resume"),
+
+            std::string::npos) << merge_early.out;
+  ASSERT_EQ(irl_run(pieces, {"--points", "1,3-3", "--threads", "1"}).status, 0);
+  ASSERT_EQ(irl_run(pieces, {"--shard", "1/2", "--resume"}).status, 0);  // 5 is left
+  const auto merged = test::run_irl({"merge", "results/rl_vs_irl"}, pieces);
+  ASSERT_EQ(merged.status, 0) << merged.out << merged.err;
+  const auto a = snapshot(local / "results"), b = snapshot(pieces / "results");
+  EXPECT_EQ(a.size(), b.size());
+  for (const auto& [file, text] : a) EXPECT_EQ(text, b.count(file) ? b.at(file) : "") << file;
+}
+
+TEST(Sweep, ResumeSkipsFinishedPointsAndRefusesChangedOnes) {
+  const fs::path cwd = test::temp_dir("resume");
+  ASSERT_EQ(irl_run(cwd, {"--points", "0"}).status, 0);
+  const auto before = test::read_file(cwd / "results/rl_vs_irl/rl+learner.alpha=0.1/metadata.yaml");
+  const auto resumed = irl_run(cwd, {"--resume"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("1 of 6 points already finished"), std::string::npos) << resumed.err;
+  EXPECT_EQ(before, test::read_file(cwd / "results/rl_vs_irl/rl+learner.alpha=0.1/metadata.yaml"));
+  const auto changed = irl_run(cwd, {"--resume", "learner.epsilon=0.2"});
+  EXPECT_EQ(changed.status, 2);
+  EXPECT_NE(changed.err.find("--resume: point 'rl+learner.alpha=0.1' in results/rl_vs_irl was run "
+                             "with another config"),
+            std::string::npos) << changed.err;
+  EXPECT_NE(changed.err.find("learner.epsilon: 0.1 -> 0.2"), std::string::npos) << changed.err;
+}
+
+TEST(Sweep, MergeRefusesWhatIsNotThisExperiment) {
+  const fs::path cwd = test::temp_dir("merge-bad");
+  const auto none = test::run_irl({"merge", "nowhere"}, cwd);
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("nowhere: no such results folder"), std::string::npos) << none.err;
+  fs::create_directories(cwd / "plain");
+  const auto plain = test::run_irl({"merge", "plain"}, cwd);
+  EXPECT_EQ(plain.status, 2);
+  EXPECT_NE(plain.err.find("not an irl results folder (no plan.yaml)"), std::string::npos);
+
+  // A point folder of another experiment copied into this one's results.
+  ASSERT_EQ(irl_run(cwd, {}).status, 0);
+  ASSERT_EQ(test::run_irl({"run", test::source_path("experiments/rl_vs_irl.yaml").string(),
+                           "name=other", "run.agents=2", "run.episodes=5", "--quiet"}, cwd).status, 0);
+  fs::remove_all(cwd / "results/rl_vs_irl/rl+learner.alpha=0.1");
+  fs::copy(cwd / "results/other/rl", cwd / "results/rl_vs_irl/rl+learner.alpha=0.1");
+  const auto mixed = test::run_irl({"merge", "results/rl_vs_irl"}, cwd);
+  EXPECT_EQ(mixed.status, 2);
+  EXPECT_NE(mixed.err.find("point 'rl+learner.alpha=0.1' belongs to experiment 'other', not "
+                           "'rl_vs_irl'"),
+            std::string::npos) << mixed.err;
+  // Running another experiment into a folder that holds this one is refused too.
+  fs::remove_all(cwd / "results/other");
+  fs::copy(cwd / "results/rl_vs_irl", cwd / "results/other", fs::copy_options::recursive);
+  const auto into = test::run_irl({"run", test::source_path("experiments/rl_vs_irl.yaml").string(),
+                                   "name=other", "--quiet"}, cwd);
+  EXPECT_EQ(into.status, 2);
+  EXPECT_NE(into.err.find("holds another experiment's results"), std::string::npos) << into.err;
+}
+
+TEST(Sweep, PlanListsThePoints) {
+  const fs::path cwd = test::temp_dir("plan");
+  std::vector<std::string> args{"plan"};
+  args.insert(args.end(), kSweep.begin(), kSweep.end() - 1);
+  const auto r = test::run_irl(args, cwd);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("     5  "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("irl+learner.alpha=0.5"), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(cwd / "results/rl_vs_irl/plan.yaml"));
+}
+
+}  // namespace
+}  // namespace irl
