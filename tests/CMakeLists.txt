@@ -59,3 +59,13 @@ irl_add_test(cli_tests SOURCES
 add_test(NAME PlotTool.DrawsCurvesAndRefusesBadInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(PlotTool.DrawsCurvesAndRefusesBadInput PROPERTIES TIMEOUT 120)
+
+add_test(NAME Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/resume_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun PROPERTIES TIMEOUT 180)
+
+# Starts a real single-node Slurm (root, slurm-wlm and munge from tools/install-deps.sh).
+add_test(NAME Slurm.JobArrayMergedEqualsALocalRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.JobArrayMergedEqualsALocalRun PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+

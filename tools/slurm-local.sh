@@ -33,6 +33,9 @@ start() {
   chmod 755 "$dir" "$dir"/munge
   chmod 700 "$dir"/munge-key
   chown munge:munge "$dir"/munge "$dir"/munge-key
+  runuser -u munge -- test -x "$dir/munge" ||
+    fail "user munge cannot reach $dir/munge: its parent folders must be world-executable"
+
 
   # munge: a key of our own, and a daemon with its own socket.
   local key=$dir/munge-key/munge.key socket=$dir/munge/munge.socket
