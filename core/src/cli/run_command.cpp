@@ -1,6 +1,8 @@
 // irl run and irl validate: load and validate an experiment, then run its points
 // (all, a shard, or a list) and write their results; --resume skips finished points.
 #include <filesystem>
+#include <future>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -109,15 +111,30 @@ int run_command(int argc, char** argv) {
                selected.size() - todo.size(), selected.size());
   {
     Progress progress(static_cast<int>(todo.size()), total_episodes, args.has("quiet"));
+    // With several threads, a point's files are written while the next point runs,
+    // so that formatting the results does not leave cores idle; with one thread
+    // everything stays on one core.
+    std::future<void> writing;
     for (std::size_t k = 0; k < todo.size(); ++k) {
       const Point& point = experiment.points[todo[k]];
       remove_leftovers(dir, point.id);
-      const int threads = threads_flag ? static_cast<int>(*threads_flag) : point.run.threads;
-      const PointResult result = run_point(point, setups[k], threads, progress.episodes());
-      write_point(dir, experiment, point, result);
-      progress.point_done(point.id);
+      const int threads = resolve_threads(threads_flag ? static_cast<int>(*threads_flag)
+                                                       : point.run.threads);
+      PointResult result = run_point(point, setups[k], threads, progress.episodes());
+      if (writing.valid()) writing.get();
+      auto write = [&, &point = point](PointResult r) {
+        write_point(dir, experiment, point, r);
+        progress.point_done(point.id);
+      };
+      if (threads > 1) {
+        writing = std::async(std::launch::async, write, std::move(result));
+      } else {
+        write(std::move(result));
+      }
     }
+    if (writing.valid()) writing.get();
   }
+
   fmt::print("results: {}\n", dir.string());
   if (!everything) {
     fmt::print("  ran {} of {} points; `irl merge {}` writes the summary once all are done\n",
