@@ -8,7 +8,9 @@
 #   tools/slurm-local.sh stop     # stops exactly the processes it started
 #
 # Needs root (slurmd and munged do) and Debian's slurm-wlm and munge
-# (tools/install-deps.sh installs them). State: ${IRL_SLURM_DIR:-/tmp/irl-slurm}.
+# (tools/install-deps.sh installs them). State: ${IRL_SLURM_DIR:-/tmp/irl-slurm};
+# IRL_SLURM_MAX_ARRAY_SIZE sets the cluster's MaxArraySize (default 1001).
+
 set -euo pipefail
 
 dir=${IRL_SLURM_DIR:-/tmp/irl-slurm}
@@ -70,7 +72,8 @@ JobCompType=jobcomp/none
 JobAcctGatherType=jobacct_gather/none
 MpiDefault=none
 ReturnToService=2
-MaxArraySize=1001
+MaxArraySize=${IRL_SLURM_MAX_ARRAY_SIZE:-1001}
+
 SlurmctldPidFile=$dir/slurmctld.pid
 SlurmdPidFile=$dir/slurmd.pid
 StateSaveLocation=$dir/spool/ctld

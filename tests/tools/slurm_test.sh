@@ -16,7 +16,9 @@ cleanup() {
 }
 trap cleanup EXIT
 
-"$src/tools/slurm-local.sh" start > "$work/start.log" 2>&1 || { cat "$work/start.log"; exit 1; }
+# A MaxArraySize of 4, so that the 6 tasks need two arrays, both awaited by the merge job.
+IRL_SLURM_MAX_ARRAY_SIZE=4 "$src/tools/slurm-local.sh" start > "$work/start.log" 2>&1 ||
+  { cat "$work/start.log"; exit 1; }
 export SLURM_CONF=$IRL_SLURM_DIR/slurm.conf
 
 args=("$src/experiments/rl_vs_irl.yaml" run.agents=8 run.episodes=60
@@ -27,7 +29,8 @@ t0=$(date +%s.%N)
 t1=$(date +%s.%N)
 
 cd "$work/cluster"
-"$irl" slurm "${args[@]}" --chunk 2 --parallel 2 --submit > submit.log
+"$irl" slurm "${args[@]}" --chunk 1 --parallel 2 --submit > submit.log
+grep -q "6 points in 6 tasks of 1 (2 arrays)" submit.log || { echo "slurm_test: expected 2 arrays"; exit 1; }
 cat submit.log
 merge=$(sed -n 's/.*merge job \([0-9][0-9]*\).*/\1/p' submit.log)
 [[ -n $merge ]] || { echo "slurm_test: no merge job id"; exit 1; }
@@ -44,7 +47,8 @@ t2=$(date +%s.%N)
 grep -q "merged 6 points" results/rl_vs_irl/slurm/logs/merge_*.out || {
   echo "slurm_test: the merge job did not merge"; cat results/rl_vs_irl/slurm/logs/* || true; exit 1; }
 tasks=$(ls results/rl_vs_irl/slurm/logs/ | grep -c -v '^merge' || true)
-[[ $tasks -eq 3 ]] || { echo "slurm_test: expected 3 task logs, found $tasks"; exit 1; }
+[[ $tasks -eq 6 ]] || { echo "slurm_test: expected 6 task logs, found $tasks"; exit 1; }
+
 
 strip() { grep -v -E '^(host|threads|seconds|steps_per_second):' "$1"; }
 cd "$work"
