@@ -1,5 +1,8 @@
 // Validating one point: the host's own sections against the host's specifications,
 // and each plugin section against its plugin's.
+#include <algorithm>
+#include <cctype>
+
 #include <fmt/format.h>
 
 #include "experiment.h"
@@ -21,9 +24,9 @@ const std::vector<ParamSpec>& top_level_specs() {
 
 const std::vector<ParamSpec>& run_specs() {
   static const std::vector<ParamSpec> specs = {
-      integer("agents", 100, "independent agents per point").at_least(1),
-      integer("episodes", 500, "episodes per agent").at_least(1),
-      integer("max_steps", 100, "steps before an episode is truncated").at_least(1),
+      integer("agents", 100, "independent agents per point").at_least(1).at_most(1000000),
+      integer("episodes", 500, "episodes per agent").at_least(1).at_most(100000000),
+      integer("max_steps", 100, "steps before an episode is truncated").at_least(1).at_most(1e9),
       integer("threads", 0, "worker threads; 0 uses every core").at_least(0).at_most(1024),
   };
   return specs;
@@ -175,6 +178,20 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
   Params top = check_params(tree, "", top_level_specs(), sections, problems, resolved);
   if (top.has("name") && top.get_text("name").empty())
     resolved.set("name", ConfigNode::scalar(default_name, {}), {});
+  // The name becomes a folder under the results root: one plain path component.
+  const std::string name = resolved.find("name")->text();
+  const bool plain = !name.empty() && name != "." && name != ".." &&
+                     std::all_of(name.begin(), name.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '_' ||
+                              c == '-' || c == '.';
+                     });
+  if (!plain) {
+    const ConfigNode* node = tree.find("name");
+    problems.push_back({node != nullptr ? node->origin() : tree.origin(), "name",
+                        "'" + name + "' cannot name a results folder: use letters, digits, '_', "
+                        "'-' and '.'"});
+  }
+
   if (top.has("seed")) point.seed = static_cast<std::uint64_t>(top.get_int("seed"));
 
   const Params run = check_section(tree, "run", run_specs(), problems, resolved);

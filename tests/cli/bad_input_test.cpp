@@ -114,7 +114,13 @@ std::vector<Case> cases() {
        {"--points: no point 'defualt' in experiment 'bad' (did you mean 'default'?)"}},
       {"point_index_out_of_range", good, {"--points", "0-3"},
        {"--points: '0-3' is out of range: the experiment has 1 points, indices 0 to 0"}},
+      {"name_escapes_results", "name: ../../elsewhere\nenvironment: {plugin: cleaning_table}\n"
+                               "learner: {plugin: sarsa}\n", {},
+       {"e.yaml:1:7: name: '../../elsewhere' cannot name a results folder"}},
+      {"huge_run", good, {"run.agents=99999999999"},
+       {"run.agents: expected integer in [1, 1000000], got '99999999999'"}},
       {"override_without_value_key", good, {"=3"}, {"irl: error:"}},
+
 
 
       {"unknown_option", good, {"--treads", "2"}, {"unknown option --treads"}},
