@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
@@ -61,5 +62,61 @@ std::string read_file(const fs::path& path) {
 }
 
 fs::path source_path(const std::string& relative) { return fs::path(IRL_SOURCE_DIR) / relative; }
+
+}  // namespace irl::test
+
+namespace irl::test {
+
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(read_file(file));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::istringstream l(line);
+    std::string f;
+    while (std::getline(l, f, ',')) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+static std::size_t column_index(const std::vector<std::vector<std::string>>& rows,
+                                const std::string& name) {
+  if (rows.empty()) throw std::runtime_error("empty CSV");
+  const auto& header = rows[0];
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw std::runtime_error("no column " + name);
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+std::vector<double> csv_column(const std::filesystem::path& file, const std::string& name) {
+  const auto rows = read_csv(file);
+  const std::size_t c = column_index(rows, name);
+  std::vector<double> values;
+  for (std::size_t r = 1; r < rows.size(); ++r) values.push_back(std::stod(rows[r].at(c)));
+  return values;
+}
+
+double csv_value(const std::filesystem::path& file, const std::string& row,
+                 const std::string& name) {
+  const auto rows = read_csv(file);
+  const std::size_t c = column_index(rows, name);
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    if (rows[r].at(0) == row) return std::stod(rows[r].at(c));
+  throw std::runtime_error("no row " + row + " in " + file.string());
+}
+
+std::string stable_metadata(const std::filesystem::path& file) {
+  std::istringstream in(read_file(file));
+  std::string line, kept;
+  while (std::getline(in, line)) {
+    bool skip = false;
+    for (const char* k : {"host:", "threads:", "seconds:", "steps_per_second:"})
+      skip = skip || line.rfind(k, 0) == 0;
+    if (!skip) kept += line + "\n";
+  }
+  return kept;
+}
 
 }  // namespace irl::test

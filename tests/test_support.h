@@ -33,6 +33,20 @@ std::string read_file(const std::filesystem::path& path);
 /// The source tree's path of `relative`.
 std::filesystem::path source_path(const std::string& relative);
 
+/// A CSV file as rows of fields, the header first.
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file);
+
+/// The values of the column `name` of a CSV file.
+std::vector<double> csv_column(const std::filesystem::path& file, const std::string& name);
+
+/// The value in column `name` of the row whose first field is `row` (summary.csv).
+double csv_value(const std::filesystem::path& file, const std::string& row,
+                 const std::string& name);
+
+/// metadata.yaml without what may differ between runs of one experiment (host,
+/// threads, timings).
+std::string stable_metadata(const std::filesystem::path& file);
+
 }  // namespace irl::test
 
 #include "experiment.h"

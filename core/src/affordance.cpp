@@ -61,8 +61,10 @@ AffordanceAccuracy evaluate_affordance(const Affordance& model, const Environmen
     }
     ++acc.pairs;
     acc.exact += exact;
-    if (fails) (predicted_fails ? acc.fails_predicted_fails : acc.fails_predicted_ok)++;
-    else (predicted_fails ? acc.ok_predicted_fails : acc.ok_predicted_ok)++;
+    if (fails)
+      (predicted_fails ? acc.fails_predicted_fails : acc.fails_predicted_ok)++;
+    else
+      (predicted_fails ? acc.ok_predicted_fails : acc.ok_predicted_ok)++;
   }
   acc.mean_squared_error = acc.pairs == 0 ? 0 : squares / (static_cast<double>(acc.pairs) * n);
   return acc;

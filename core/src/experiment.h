@@ -90,5 +90,4 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
 /// The host's own sections of an experiment file and their specifications.
 std::vector<std::pair<std::string, const std::vector<ParamSpec>*>> host_sections();
 
-
 }  // namespace irl

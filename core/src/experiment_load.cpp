@@ -10,7 +10,6 @@ namespace irl {
 
 namespace fs = std::filesystem;
 
-
 // An include is looked up beside the including file, then in the current directory,
 // then in the project's source tree (so experiments/x.yaml can include configs/y.yaml).
 static fs::path find_include(const std::string& name, const fs::path& including,

@@ -57,7 +57,7 @@ constexpr const char* kNone = "none";
 struct Role {
   const char* key;
   Kind kind;
-  const char* default_plugin;  // nullptr: the section is required
+  const char* default_plugin;                          // nullptr: the section is required
   const std::vector<ParamSpec>* host_specs = nullptr;  // the host's keys in the section
 };
 
@@ -144,7 +144,6 @@ static PluginChoice resolve_role(const ConfigNode& tree, const Role& role, const
 
   resolved.set(role.key, std::move(out), {});
   return choice;
-
 }
 
 static Params check_section(const ConfigNode& tree, const std::string& key,
@@ -180,16 +179,17 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
     resolved.set("name", ConfigNode::scalar(default_name, {}), {});
   // The name becomes a folder under the results root: one plain path component.
   const std::string name = resolved.find("name")->text();
-  const bool plain = !name.empty() && name != "." && name != ".." &&
-                     std::all_of(name.begin(), name.end(), [](char c) {
-                       return std::isalnum(static_cast<unsigned char>(c)) || c == '_' ||
-                              c == '-' || c == '.';
-                     });
+  const bool plain =
+      !name.empty() && name != "." && name != ".." &&
+      std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
   if (!plain) {
     const ConfigNode* node = tree.find("name");
     problems.push_back({node != nullptr ? node->origin() : tree.origin(), "name",
-                        "'" + name + "' cannot name a results folder: use letters, digits, '_', "
-                        "'-' and '.'"});
+                        "'" + name +
+                            "' cannot name a results folder: use letters, digits, '_', "
+                            "'-' and '.'"});
   }
 
   if (top.has("seed")) point.seed = static_cast<std::uint64_t>(top.get_int("seed"));

@@ -59,9 +59,10 @@ void write_plan(const fs::path& experiment_dir, const Plan& plan) {
 Plan read_plan(const fs::path& experiment_dir) {
   const fs::path file = experiment_dir / "plan.yaml";
   if (!fs::is_regular_file(file))
-    throw InputError(fmt::format("{}: not an irl results folder (no plan.yaml); give "
-                                 "results/<experiment>",
-                                 experiment_dir.string()));
+    throw InputError(
+        fmt::format("{}: not an irl results folder (no plan.yaml); give "
+                    "results/<experiment>",
+                    experiment_dir.string()));
   const ConfigNode root = load_yaml_file(file, file.string());
   auto text = [&](const ConfigNode* n, const char* what) {
     if (n == nullptr || !n->is_scalar())
@@ -85,7 +86,8 @@ Plan read_plan(const fs::path& experiment_dir) {
                       : "";
     e.config_hash = text(p.find("config_hash"), "config_hash");
     if (const ConfigNode* s = p.find("sweep"); s != nullptr && s->is_mapping())
-      for (const auto& kv : s->entries()) e.assignment.emplace_back(kv.key, text(&kv.value, "sweep"));
+      for (const auto& kv : s->entries())
+        e.assignment.emplace_back(kv.key, text(&kv.value, "sweep"));
     plan.points.push_back(std::move(e));
   }
   return plan;
@@ -122,18 +124,20 @@ std::vector<std::size_t> select_points(const Experiment& experiment, const std::
       if (range || parse_index(item, a)) {
         if (!range) b = a;
         if (a > b || b >= n)
-          throw InputError(fmt::format("--points: '{}' is out of range: the experiment has {} "
-                                       "points, indices 0 to {}",
-                                       item, n, n - 1));
+          throw InputError(
+              fmt::format("--points: '{}' is out of range: the experiment has {} "
+                          "points, indices 0 to {}",
+                          item, n, n - 1));
         for (std::size_t i = a; i <= b; ++i) chosen.insert(i);
         continue;
       }
       std::vector<std::string> ids;
       for (const auto& p : experiment.points) ids.push_back(p.id);
       std::string hint = did_you_mean(item, ids);
-      throw InputError(fmt::format("--points: no point '{}' in experiment '{}'{}; `irl plan` "
-                                   "lists them",
-                                   item, experiment.name, hint.empty() ? "" : " (" + hint + ")"));
+      throw InputError(
+          fmt::format("--points: no point '{}' in experiment '{}'{}; `irl plan` "
+                      "lists them",
+                      item, experiment.name, hint.empty() ? "" : " (" + hint + ")"));
     }
   }
   if (!shard.empty()) {
@@ -143,9 +147,10 @@ std::vector<std::size_t> select_points(const Experiment& experiment, const std::
         !parse_index(shard.substr(slash + 1), count) || count == 0)
       throw InputError(fmt::format("--shard: expected I/N with 0 <= I < N, got '{}'", shard));
     if (i >= count)
-      throw InputError(fmt::format("--shard {}: the shard index must be below {} (shards are "
-                                   "numbered from 0)",
-                                   shard, count));
+      throw InputError(
+          fmt::format("--shard {}: the shard index must be below {} (shards are "
+                      "numbered from 0)",
+                      shard, count));
     std::erase_if(chosen, [&](std::size_t p) { return p % count != i; });
   }
   return {chosen.begin(), chosen.end()};

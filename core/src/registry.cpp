@@ -163,7 +163,6 @@ std::string file_hash(const fs::path& file) {
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
     h.update(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
   return fmt::format("{:016x}", h.value());
-
 }
 
 }  // namespace irl

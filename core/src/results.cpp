@@ -135,22 +135,26 @@ PointSummary summarize_point_dir(const fs::path& point_dir, const PlanEntry& ent
     if (row.size() != static_cast<std::size_t>(s.episodes) + 1)
       throw InputError(returns_file.string() + ": the agents' rows do not match curve.csv");
     double sum = 0;
-    for (int e = s.episodes - s.window; e < s.episodes; ++e) sum += row[static_cast<std::size_t>(e) + 1];
+    for (int e = s.episodes - s.window; e < s.episodes; ++e)
+      sum += row[static_cast<std::size_t>(e) + 1];
     per_agent.push_back(sum / s.window);
   }
   const MeanCi m = mean_ci(per_agent);
   s.return_mean = m.mean;
   s.return_low = m.low;
   s.return_high = m.high;
-  const std::pair<const char*, double*> columns[] = {
-      {"success", &s.success},           {"failure", &s.failure},
-      {"steps", &s.steps},               {"advice_offered", &s.advice_offered},
-      {"advice_accepted", &s.advice_accepted}, {"advice_correct", &s.advice_correct},
-      {"bypasses", &s.bypasses}};
+  const std::pair<const char*, double*> columns[] = {{"success", &s.success},
+                                                     {"failure", &s.failure},
+                                                     {"steps", &s.steps},
+                                                     {"advice_offered", &s.advice_offered},
+                                                     {"advice_accepted", &s.advice_accepted},
+                                                     {"advice_correct", &s.advice_correct},
+                                                     {"bypasses", &s.bypasses}};
   for (const auto& [name, value] : columns) {
     const std::size_t c = curve.column(curve_file, name);
     double sum = 0;
-    for (int e = s.episodes - s.window; e < s.episodes; ++e) sum += curve.rows[static_cast<std::size_t>(e)][c];
+    for (int e = s.episodes - s.window; e < s.episodes; ++e)
+      sum += curve.rows[static_cast<std::size_t>(e)][c];
     *value = s.window == 0 ? 0 : sum / s.window;
   }
   return s;
@@ -177,7 +181,8 @@ std::string stored_config_hash(const fs::path& point_dir) {
 static void flatten(const ConfigNode& n, const std::string& prefix,
                     std::vector<std::pair<std::string, std::string>>& out) {
   if (n.is_mapping()) {
-    for (const auto& e : n.entries()) flatten(e.value, prefix.empty() ? e.key : prefix + "." + e.key, out);
+    for (const auto& e : n.entries())
+      flatten(e.value, prefix.empty() ? e.key : prefix + "." + e.key, out);
   } else {
     std::string text = n.is_scalar() ? n.text() : n.to_yaml();
     while (!text.empty() && text.back() == '\n') text.pop_back();
@@ -197,8 +202,10 @@ std::vector<std::string> config_differences(const ConfigNode& before, const Conf
   };
   for (const auto& [k, v] : b) {
     const auto old = value_in(a, k);
-    if (!old) lines.push_back(fmt::format("{}: (absent) -> {}", k, v));
-    else if (*old != v) lines.push_back(fmt::format("{}: {} -> {}", k, *old, v));
+    if (!old)
+      lines.push_back(fmt::format("{}: (absent) -> {}", k, v));
+    else if (*old != v)
+      lines.push_back(fmt::format("{}: {} -> {}", k, *old, v));
   }
   for (const auto& [k, v] : a)
     if (!value_in(b, k)) lines.push_back(fmt::format("{}: {} -> (absent)", k, v));
@@ -214,7 +221,8 @@ void remove_leftovers(const fs::path& experiment_dir, const std::string& id) {
       const std::string prefix = kind + id + ".";
       if (name.rfind(prefix, 0) != 0) continue;
       const std::string pid = name.substr(prefix.size());
-      if (!pid.empty() && std::all_of(pid.begin(), pid.end(), ::isdigit)) fs::remove_all(item.path(), ec);
+      if (!pid.empty() && std::all_of(pid.begin(), pid.end(), ::isdigit))
+        fs::remove_all(item.path(), ec);
     }
   }
 }
@@ -260,7 +268,8 @@ static std::string metadata_yaml(const Experiment& experiment, const Point& poin
   line("api_version", std::to_string(kApiVersion));
   line("git_commit", yaml_quote(git_commit()));
   y += "plugins:\n";
-  for (const auto* choice : {&point.environment, &point.learner, &point.trainer, &point.affordance}) {
+  for (const auto* choice :
+       {&point.environment, &point.learner, &point.trainer, &point.affordance}) {
     if (choice->entry == nullptr) continue;
     const Descriptor& d = choice->descriptor();
     y += fmt::format("  {}: {{name: {}, version: {}, file: {}, hash: {}}}\n", kind_name(d.kind),

@@ -93,7 +93,8 @@ class AffordanceMlp final : public Affordance {
   void train_or_reuse(const Settings& settings) {
     const auto pairs = affordance_pairs(env_, settings.holdout, settings.seed);
     Eigen::MatrixXd x, t;
-    std::vector<float> in(static_cast<std::size_t>(inputs_)), out(static_cast<std::size_t>(outputs_));
+    std::vector<float> in(static_cast<std::size_t>(inputs_)),
+        out(static_cast<std::size_t>(outputs_));
     std::vector<const AffordancePair*> train;
     for (const auto& p : pairs)
       if (!p.held_out) train.push_back(&p);
@@ -106,8 +107,10 @@ class AffordanceMlp final : public Affordance {
       affordance_target(env_, train[n]->state, train[n]->action, out);
       hash.update_values(std::span<const float>(in));
       hash.update_values(std::span<const float>(out));
-      for (int i = 0; i < inputs_; ++i) x(static_cast<Eigen::Index>(n), i) = in[static_cast<std::size_t>(i)];
-      for (int k = 0; k < outputs_; ++k) t(static_cast<Eigen::Index>(n), k) = out[static_cast<std::size_t>(k)];
+      for (int i = 0; i < inputs_; ++i)
+        x(static_cast<Eigen::Index>(n), i) = in[static_cast<std::size_t>(i)];
+      for (int k = 0; k < outputs_; ++k)
+        t(static_cast<Eigen::Index>(n), k) = out[static_cast<std::size_t>(k)];
     }
     hash.update(fmt::format("|{} {} {} {} {} {} {}", settings.hidden, settings.sigmoid_output,
                             settings.lm.epochs, settings.lm.mu, settings.lm.mu_factor,

@@ -77,16 +77,13 @@ void normal_equations(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::Mat
       jte.segment(row0, hb) += (e(k) * dk) * a.h;
       // W2 row k x W1 column i: d_k x_i h u_k^T.
       for (std::size_t r = 0; r < nnz; ++r)
-        jtj.block(row0, nz[r] * hidden, hb, hidden).noalias() +=
-            (dk * xv[r]) * a.h * u.row(k);
+        jtj.block(row0, nz[r] * hidden, hb, hidden).noalias() += (dk * xv[r]) * a.h * u.row(k);
     }
-    for (std::size_t r = 0; r < nnz; ++r)
-      jte.segment(nz[r] * hidden, hidden) += xv[r] * ue;
+    for (std::size_t r = 0; r < nnz; ++r) jte.segment(nz[r] * hidden, hidden) += xv[r] * ue;
   }
   // Only the lower triangle was assembled (blocks r >= c, and W2 x W1); mirror it.
   jtj.triangularView<Eigen::StrictlyUpper>() = jtj.transpose();
 }
-
 
 LmResult train_levenberg_marquardt(Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
                                    const LmSettings& settings) {
@@ -106,7 +103,6 @@ LmResult train_levenberg_marquardt(Mlp& net, const Eigen::MatrixXd& x, const Eig
       // In place: the damped matrix is factored where it stands, without a copy.
       Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(damped);
       if (llt.info() == Eigen::Success) {
-
         net.set_weights(w + llt.solve(jte));
         const double trial = mean_squared_error(net, x, t);
         if (trial < mse) {

@@ -21,9 +21,9 @@ namespace irl::mlp {
 
 struct LmSettings {
   int epochs = 100;
-  double mu = 1e-3;        ///< initial damping
-  double mu_factor = 10;   ///< mu is divided or multiplied by this
-  double mu_max = 1e10;    ///< training stops when mu would exceed this
+  double mu = 1e-3;       ///< initial damping
+  double mu_factor = 10;  ///< mu is divided or multiplied by this
+  double mu_max = 1e10;   ///< training stops when mu would exceed this
 };
 
 struct LmResult {

@@ -7,7 +7,11 @@
 namespace irl::mlp {
 
 Mlp Mlp::random(int inputs, int hidden, int outputs, bool sigmoid_output, std::uint64_t seed) {
-  Mlp net{inputs, hidden, outputs, sigmoid_output, Eigen::MatrixXd(hidden, inputs + 1),
+  Mlp net{inputs,
+          hidden,
+          outputs,
+          sigmoid_output,
+          Eigen::MatrixXd(hidden, inputs + 1),
           Eigen::MatrixXd(outputs, hidden + 1)};
   Rng rng(seed);
   auto fill = [&](Eigen::MatrixXd& w) {
@@ -34,7 +38,6 @@ void Mlp::set_weights(const Eigen::VectorXd& w) {
   w2.transpose().reshaped() = w.tail(w2.size());
 }
 
-
 void Mlp::forward(std::span<const float> x, std::span<float> y) const {
   // Column by column: the weight matrices are column-major, so every inner loop
   // runs over contiguous memory.
@@ -56,9 +59,6 @@ void Mlp::forward(std::span<const float> x, std::span<float> y) const {
   a = 1.0f / (1.0f + a.exp());
   for (int j = 0; j < hidden; ++j) h[j] = logits[j];
 
-
-
-
   double z[kMaxHidden];
   const double* bias2 = w2.col(hidden).data();
   for (int k = 0; k < outputs; ++k) z[k] = bias2[k];
@@ -69,6 +69,5 @@ void Mlp::forward(std::span<const float> x, std::span<float> y) const {
   for (int k = 0; k < outputs; ++k)
     y[static_cast<std::size_t>(k)] = static_cast<float>(sigmoid_output ? sigmoid(z[k]) : z[k]);
 }
-
 
 }  // namespace irl::mlp

@@ -13,7 +13,6 @@ namespace irl::mlp {
 /// The widest layer (inputs, hidden units, outputs) forward() handles.
 inline constexpr int kMaxHidden = 1024;
 
-
 struct Mlp {
   int inputs = 0, hidden = 0, outputs = 0;
   bool sigmoid_output = false;

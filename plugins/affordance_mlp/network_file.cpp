@@ -16,7 +16,6 @@ namespace irl::mlp {
 
 namespace {
 
-
 constexpr const char* kMagic = "irl-affordance-mlp 1";
 
 class Reader {
@@ -73,9 +72,9 @@ class Reader {
 
 void save_network(const std::filesystem::path& path, const NetworkFile& file) {
   const Mlp& net = file.net;
-  std::string text = fmt::format("{}\ninputs {}\nhidden {}\noutputs {}\noutput {}\n", kMagic,
-                                 net.inputs, net.hidden, net.outputs,
-                                 net.sigmoid_output ? "sigmoid" : "linear");
+  std::string text =
+      fmt::format("{}\ninputs {}\nhidden {}\noutputs {}\noutput {}\n", kMagic, net.inputs,
+                  net.hidden, net.outputs, net.sigmoid_output ? "sigmoid" : "linear");
   text += fmt::format("training_hash {}\nfinal_mse {}\n", file.training_hash, file.final_mse);
   for (const auto& [key, m] : {std::pair{"w1", &net.w1}, std::pair{"w2", &net.w2}}) {
     text += key;

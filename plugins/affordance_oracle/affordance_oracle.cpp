@@ -13,7 +13,8 @@ class AffordanceOracle final : public Affordance {
     const int n = env.num_states(), m = env.num_actions();
     fails_.resize(static_cast<std::size_t>(n) * m);
     for (int s = 0; s < n; ++s)
-      for (int a = 0; a < m; ++a) fails_[static_cast<std::size_t>(s) * m + a] = env.step(s, a).failed();
+      for (int a = 0; a < m; ++a)
+        fails_[static_cast<std::size_t>(s) * m + a] = env.step(s, a).failed();
   }
 
   void predict(int state, int action, std::span<float> effect) const override {

@@ -26,7 +26,8 @@ static const Descriptor& describe_plugin() {
       "1.0.0",
       "cliff walking, Sutton and Barto (2018) example 6.6",
       {
-          boolean("cliff_fails", false, "the cliff is a failed state instead of a way back to the start"),
+          boolean("cliff_fails", false,
+                  "the cliff is a failed state instead of a way back to the start"),
           real("reward_step", -1.0, "reward of every step"),
           real("reward_cliff", -100.0, "reward of stepping into the cliff"),
       },

@@ -38,8 +38,8 @@ GridWorld::GridWorld(int rows, int cols, Cell start, Cell goal, const Rule& rule
   for (std::size_t s = 0; s < cells_.size(); ++s)
     for (int m = 0; m < kNumMoves; ++m) {
       const CellOutcome o = rule(cells_[s], m);
-      outcomes_[s * kNumMoves + m] =
-          o.failed ? Outcome{kFailedState, o.reward, true} : Outcome{id(o.next), o.reward, o.terminal};
+      outcomes_[s * kNumMoves + m] = o.failed ? Outcome{kFailedState, o.reward, true}
+                                              : Outcome{id(o.next), o.reward, o.terminal};
     }
 }
 

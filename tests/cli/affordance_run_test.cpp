@@ -18,31 +18,13 @@ namespace fs = std::filesystem;
 const std::string kExperiment = test::source_path("experiments/rl_vs_irl.yaml").string();
 
 test::Run run(const fs::path& root, std::vector<std::string> overrides) {
-  std::vector<std::string> args{"run", kExperiment, "run.agents=10", "run.episodes=100",
+  std::vector<std::string> args{"run",       kExperiment,   "run.agents=10", "run.episodes=100",
                                 "--results", root.string(), "--quiet"};
   args.insert(args.end(), overrides.begin(), overrides.end());
   return test::run_irl(args);
 }
 
-/// The values of one column of a CSV file.
-std::vector<double> column(const fs::path& file, const std::string& name) {
-  std::istringstream in(test::read_file(file));
-  std::string line, field;
-  std::getline(in, line);
-  std::istringstream header(line);
-  int index = 0, wanted = -1;
-  while (std::getline(header, field, ',')) {
-    if (field == name) wanted = index;
-    ++index;
-  }
-  std::vector<double> values;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    for (int i = 0; std::getline(row, field, ','); ++i)
-      if (i == wanted) values.push_back(std::stod(field));
-  }
-  return values;
-}
+using test::csv_column;
 
 TEST(AffordanceRun, ExactModelAlwaysAvailableNeverExecutesAFailingAction) {
   const fs::path root = test::temp_dir("no-failures");
@@ -50,11 +32,11 @@ TEST(AffordanceRun, ExactModelAlwaysAvailableNeverExecutesAFailingAction) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* point : {"rl", "irl"}) {
     const fs::path curve = root / "rl_vs_irl" / point / "curve.csv";
-    const auto failures = column(curve, "failure");
+    const auto failures = csv_column(curve, "failure");
     ASSERT_EQ(failures.size(), 100u);
     for (double f : failures) EXPECT_EQ(f, 0.0) << point;
     double bypasses = 0;
-    for (double b : column(curve, "bypasses")) bypasses += b;
+    for (double b : csv_column(curve, "bypasses")) bypasses += b;
     EXPECT_GT(bypasses, 0) << point;
   }
 }
@@ -62,8 +44,10 @@ TEST(AffordanceRun, ExactModelAlwaysAvailableNeverExecutesAFailingAction) {
 TEST(AffordanceRun, EtaZeroEqualsTheRunWithoutAffordances) {
   const fs::path root = test::temp_dir("eta-zero");
   ASSERT_EQ(run(root / "none", {}).status, 0);
-  ASSERT_EQ(run(root / "zero", {"affordance.plugin=affordance_oracle", "affordance.eta=0"}).status, 0);
-  ASSERT_EQ(run(root / "half", {"affordance.plugin=affordance_oracle", "affordance.eta=0.5"}).status, 0);
+  ASSERT_EQ(run(root / "zero", {"affordance.plugin=affordance_oracle", "affordance.eta=0"}).status,
+            0);
+  ASSERT_EQ(
+      run(root / "half", {"affordance.plugin=affordance_oracle", "affordance.eta=0.5"}).status, 0);
   for (const char* point : {"rl", "irl"})
     for (const char* file : {"curve.csv", "returns.csv"}) {
       const auto none = test::read_file(root / "none" / "rl_vs_irl" / point / file);
@@ -102,7 +86,8 @@ TEST(AffordanceRun, SavedNetworksAreCheckedAgainstTheEnvironment) {
   EXPECT_EQ(wrong.status, 2);
   EXPECT_NE(wrong.err.find("wrong_shape.net: the network has 19 inputs and 13 outputs; this "
                            "environment needs 20 inputs (13 state components + 7 actions)"),
-            std::string::npos) << wrong.err;
+            std::string::npos)
+      << wrong.err;
   EXPECT_FALSE(fs::exists(dir / "r2"));
 
   const auto bad = run(dir / "r3", {"affordance.plugin=affordance_mlp",
@@ -118,20 +103,23 @@ TEST(AffordanceRun, SavedNetworksAreCheckedAgainstTheEnvironment) {
 }
 
 TEST(AffordanceCommand, EvaluatesTheOracleAsExact) {
-  const auto r = test::run_irl({"affordance", "eval", kExperiment, "affordance.plugin=affordance_oracle"});
+  const auto r =
+      test::run_irl({"affordance", "eval", kExperiment, "affordance.plugin=affordance_oracle"});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("all pairs: 371 pairs, 371 exactly right (100.00%)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("all pairs: 371 pairs, 371 exactly right (100.00%)"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("prediction: "), std::string::npos);
 }
 
 TEST(AffordanceCommand, TrainsWithAHoldout) {
   const fs::path cwd = test::temp_dir("holdout");
-  const auto r = test::run_irl({"affordance", "train", kExperiment, "affordance.plugin=affordance_mlp",
-                                "affordance.hidden=6", "affordance.epochs=5", "--holdout", "0.25",
-                                "--every", "1"}, cwd);
+  const auto r = test::run_irl(
+      {"affordance", "train", kExperiment, "affordance.plugin=affordance_mlp",
+       "affordance.hidden=6", "affordance.epochs=5", "--holdout", "0.25", "--every", "1"},
+      cwd);
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* expected : {"     5  ", "trained pairs: 278 pairs", "held-out pairs: 93 pairs",
-                               "predicted fails"})
+  for (const char* expected :
+       {"     5  ", "trained pairs: 278 pairs", "held-out pairs: 93 pairs", "predicted fails"})
     EXPECT_NE(r.out.find(expected), std::string::npos) << expected << "\n" << r.out;
   EXPECT_TRUE(fs::exists(cwd / "cache" / "affordance_mlp"));
 }

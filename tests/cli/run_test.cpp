@@ -11,41 +11,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// summary.csv as rows of fields (header first).
-std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(test::read_file(file));
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> fields;
-    std::istringstream l(line);
-    std::string f;
-    while (std::getline(l, f, ',')) fields.push_back(f);
-    rows.push_back(fields);
-  }
-  return rows;
-}
+using test::read_csv;
+using test::stable_metadata;
 
-double column(const std::vector<std::vector<std::string>>& rows, const std::string& point,
-              const std::string& name) {
-  const auto& header = rows.at(0);
-  const auto col = std::find(header.begin(), header.end(), name) - header.begin();
-  for (const auto& r : rows)
-    if (r.at(0) == point) return std::stod(r.at(static_cast<std::size_t>(col)));
-  throw std::runtime_error("no point " + point);
-}
-
-/// metadata.yaml without the lines that may differ between runs of one experiment.
-std::string stable_metadata(const fs::path& file) {
-  std::istringstream in(test::read_file(file));
-  std::string line, kept;
-  while (std::getline(in, line)) {
-    bool skip = false;
-    for (const char* k : {"host:", "threads:", "seconds:", "steps_per_second:"})
-      skip = skip || line.rfind(k, 0) == 0;
-    if (!skip) kept += line + "\n";
-  }
-  return kept;
+double column(const fs::path& file, const std::string& point, const std::string& name) {
+  return test::csv_value(file, point, name);
 }
 
 TEST(Run, QuickStartExperimentShowsIrlAboveRl) {
@@ -57,7 +27,7 @@ TEST(Run, QuickStartExperimentShowsIrlAboveRl) {
   for (const char* point : {"rl", "irl"})
     for (const char* file : {"curve.csv", "returns.csv", "config.yaml", "metadata.yaml"})
       EXPECT_TRUE(fs::is_regular_file(dir / point / file)) << point << "/" << file;
-  const auto summary = read_csv(dir / "summary.csv");
+  const fs::path summary = dir / "summary.csv";
   const double rl = column(summary, "rl", "return_mean");
   const double irl = column(summary, "irl", "return_mean");
   EXPECT_GT(irl - rl, 0.5) << "rl " << rl << " irl " << irl;

@@ -12,9 +12,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kSweep{
-    test::source_path("experiments/rl_vs_irl.yaml").string(), "run.agents=6", "run.episodes=40",
-    "sweep={learner.alpha: [0.1, 0.3, 0.5]}", "--quiet"};
+const std::vector<std::string> kSweep{test::source_path("experiments/rl_vs_irl.yaml").string(),
+                                      "run.agents=6", "run.episodes=40",
+                                      "sweep={learner.alpha: [0.1, 0.3, 0.5]}", "--quiet"};
 
 test::Run irl_run(const fs::path& cwd, std::vector<std::string> extra) {
   std::vector<std::string> args{"run"};
@@ -31,19 +31,8 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
     if (!f.is_regular_file()) continue;
     const std::string rel = fs::relative(f.path(), dir).string();
     if (rel.rfind("slurm", 0) == 0) continue;
-    std::string text = test::read_file(f.path());
-    if (f.path().filename() == "metadata.yaml") {
-      std::istringstream in(text);
-      std::string line, kept;
-      while (std::getline(in, line)) {
-        bool skip = false;
-        for (const char* k : {"host:", "threads:", "seconds:", "steps_per_second:"})
-          skip = skip || line.rfind(k, 0) == 0;
-        if (!skip) kept += line + "\n";
-      }
-      text = kept;
-    }
-    files[rel] = text;
+    files[rel] = f.path().filename() == "metadata.yaml" ? test::stable_metadata(f.path())
+                                                        : test::read_file(f.path());
   }
   return files;
 }
@@ -57,12 +46,14 @@ TEST(Sweep, ShardsMergedEqualALocalRun) {
   EXPECT_EQ(merge_early.status, 1);
   EXPECT_NE(merge_early.out.find("missing (3): irl+learner.alpha=0.1 irl+learner.alpha=0.3 "
                                  "irl+learner.alpha=0.5"),
-            std::string::npos) << merge_early.out;
+            std::string::npos)
+      << merge_early.out;
   EXPECT_NE(merge_early.out.find("resubmit: irl run "), std::string::npos);
   EXPECT_NE(merge_early.out.find("--points irl+learner.alpha=0.1,irl+learner.alpha=0.3,"
                                  "irl+learner.alpha=0.5 --resume"),
 
-            std::string::npos) << merge_early.out;
+            std::string::npos)
+      << merge_early.out;
   ASSERT_EQ(irl_run(pieces, {"--points", "1,3-3", "--threads", "1"}).status, 0);
   ASSERT_EQ(irl_run(pieces, {"--shard", "1/2", "--resume"}).status, 0);  // 5 is left
   const auto merged = test::run_irl({"merge", "results/rl_vs_irl"}, pieces);
@@ -84,7 +75,8 @@ TEST(Sweep, ResumeSkipsFinishedPointsAndRefusesChangedOnes) {
   EXPECT_EQ(changed.status, 2);
   EXPECT_NE(changed.err.find("--resume: point 'rl+learner.alpha=0.1' in results/rl_vs_irl was run "
                              "with another config"),
-            std::string::npos) << changed.err;
+            std::string::npos)
+      << changed.err;
   EXPECT_NE(changed.err.find("learner.epsilon: 0.1 -> 0.2"), std::string::npos) << changed.err;
 }
 
@@ -101,19 +93,24 @@ TEST(Sweep, MergeRefusesWhatIsNotThisExperiment) {
   // A point folder of another experiment copied into this one's results.
   ASSERT_EQ(irl_run(cwd, {}).status, 0);
   ASSERT_EQ(test::run_irl({"run", test::source_path("experiments/rl_vs_irl.yaml").string(),
-                           "name=other", "run.agents=2", "run.episodes=5", "--quiet"}, cwd).status, 0);
+                           "name=other", "run.agents=2", "run.episodes=5", "--quiet"},
+                          cwd)
+                .status,
+            0);
   fs::remove_all(cwd / "results/rl_vs_irl/rl+learner.alpha=0.1");
   fs::copy(cwd / "results/other/rl", cwd / "results/rl_vs_irl/rl+learner.alpha=0.1");
   const auto mixed = test::run_irl({"merge", "results/rl_vs_irl"}, cwd);
   EXPECT_EQ(mixed.status, 2);
   EXPECT_NE(mixed.err.find("point 'rl+learner.alpha=0.1' belongs to experiment 'other', not "
                            "'rl_vs_irl'"),
-            std::string::npos) << mixed.err;
+            std::string::npos)
+      << mixed.err;
   // Running another experiment into a folder that holds this one is refused too.
   fs::remove_all(cwd / "results/other");
   fs::copy(cwd / "results/rl_vs_irl", cwd / "results/other", fs::copy_options::recursive);
-  const auto into = test::run_irl({"run", test::source_path("experiments/rl_vs_irl.yaml").string(),
-                                   "name=other", "--quiet"}, cwd);
+  const auto into = test::run_irl(
+      {"run", test::source_path("experiments/rl_vs_irl.yaml").string(), "name=other", "--quiet"},
+      cwd);
   EXPECT_EQ(into.status, 2);
   EXPECT_NE(into.err.find("holds another experiment's results"), std::string::npos) << into.err;
 }

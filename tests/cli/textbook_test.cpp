@@ -25,44 +25,25 @@ conditions:
   windy_sarsa: {environment: {plugin: windy_gridworld}, run.episodes: 170}
 )";
 
-double summary_value(const fs::path& summary, const std::string& point, int column) {
-  std::istringstream in(test::read_file(summary));
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind(point + ",", 0) != 0) continue;
-    std::istringstream row(line);
-    std::string field;
-    for (int i = 0; std::getline(row, field, ','); ++i)
-      if (i == column) return std::stod(field);
-  }
-  throw std::runtime_error("no point " + point);
-}
-
 TEST(Textbook, SarsaAboveQLearningOnTheCliffAndWindyEpisodesShorten) {
   const fs::path dir = test::temp_dir("textbook");
   test::write_file(dir / "book.yaml", kExperiment);
   const auto r = test::run_irl({"run", "book.yaml", "--quiet"}, dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const fs::path summary = dir / "results" / "book" / "summary.csv";
-  const int kReturn = 5, kSteps = 10;  // columns of summary.csv
-  const double sarsa = summary_value(summary, "cliff_sarsa", kReturn);
-  const double q = summary_value(summary, "cliff_q_learning", kReturn);
+  const double sarsa = test::csv_value(summary, "cliff_sarsa", "return_mean");
+  const double q = test::csv_value(summary, "cliff_q_learning", "return_mean");
   EXPECT_GT(sarsa - q, 10) << "sarsa " << sarsa << " q-learning " << q;
   EXPECT_GT(sarsa, -40);
   EXPECT_LT(q, -40);
   // Windy gridworld: the last 100 of 170 episodes average well under 30 steps, at
   // least the optimal 15, while the first episode takes hundreds.
-  const double steps = summary_value(summary, "windy_sarsa", kSteps);
+  const double steps = test::csv_value(summary, "windy_sarsa", "steps");
   EXPECT_GT(steps, 15);
   EXPECT_LT(steps, 30);
-  std::istringstream curve(test::read_file(dir / "results" / "book" / "windy_sarsa" / "curve.csv"));
-  std::string header, first;
-  std::getline(curve, header);
-  std::getline(curve, first);
-  std::istringstream row(first);
-  std::string field;
-  for (int i = 0; i <= 7; ++i) std::getline(row, field, ',');
-  EXPECT_GT(std::stod(field), 200) << "steps of the first episode";
+  const auto episode_steps =
+      test::csv_column(dir / "results" / "book" / "windy_sarsa" / "curve.csv", "steps");
+  EXPECT_GT(episode_steps.at(0), 200) << "steps of the first episode";
 }
 
 }  // namespace

@@ -116,8 +116,10 @@ run: {agents: 0, episodes: many}
   EXPECT_NE(errors.find("e.yaml:5:3: learner.epsilom: unknown key; did you mean 'epsilon'?"),
             std::string::npos)
       << errors;
-  EXPECT_NE(errors.find("run.agents: expected integer >= 1, got '0'"), std::string::npos) << errors;
-  EXPECT_NE(errors.find("run.episodes: expected integer >= 1, got 'many'"), std::string::npos)
+  EXPECT_NE(errors.find("run.agents: expected integer in [1, 1000000], got '0'"), std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find("run.episodes: expected integer in [1, 100000000], got 'many'"),
+            std::string::npos)
       << errors;
 }
 

@@ -56,16 +56,16 @@ TEST(WindyGridworld, MovesWindAndEdges) {
   Rng rng(1);
   const int start = env->initial_state(rng);
   EXPECT_EQ(env->describe(start), "row 3 col 0");
-  EXPECT_EQ(after(*env, start, kRight), "row 3 col 1");                // no wind in column 0
-  EXPECT_EQ(after(*env, cell(*env, 3, 3), kRight), "row 2 col 4");     // wind 1 in column 3
-  EXPECT_EQ(after(*env, cell(*env, 3, 6), kLeft), "row 1 col 5");      // wind 2 in column 6
-  EXPECT_EQ(after(*env, cell(*env, 0, 6), kUp), "row 0 col 6");        // clipped at the top
-  EXPECT_EQ(after(*env, cell(*env, 1, 7), kRight), "row 0 col 8");     // wind 2, clipped
-  EXPECT_EQ(after(*env, cell(*env, 6, 0), kDown), "row 6 col 0");      // bottom edge
-  EXPECT_EQ(after(*env, cell(*env, 2, 9), kRight), "row 2 col 9");     // right edge, no wind
-  const Outcome goal = env->step(cell(*env, 4, 7), kUp);               // wind 2 then up: row 1
+  EXPECT_EQ(after(*env, start, kRight), "row 3 col 1");             // no wind in column 0
+  EXPECT_EQ(after(*env, cell(*env, 3, 3), kRight), "row 2 col 4");  // wind 1 in column 3
+  EXPECT_EQ(after(*env, cell(*env, 3, 6), kLeft), "row 1 col 5");   // wind 2 in column 6
+  EXPECT_EQ(after(*env, cell(*env, 0, 6), kUp), "row 0 col 6");     // clipped at the top
+  EXPECT_EQ(after(*env, cell(*env, 1, 7), kRight), "row 0 col 8");  // wind 2, clipped
+  EXPECT_EQ(after(*env, cell(*env, 6, 0), kDown), "row 6 col 0");   // bottom edge
+  EXPECT_EQ(after(*env, cell(*env, 2, 9), kRight), "row 2 col 9");  // right edge, no wind
+  const Outcome goal = env->step(cell(*env, 4, 7), kUp);            // wind 2 then up: row 1
   EXPECT_FALSE(goal.terminal);
-  const Outcome reach = env->step(cell(*env, 3, 8), kLeft);            // wind 1 in column 8
+  const Outcome reach = env->step(cell(*env, 3, 8), kLeft);  // wind 1 in column 8
   EXPECT_EQ(env->describe(reach.next), "row 2 col 7");
   const Outcome into = env->step(cell(*env, 4, 8), kLeft);  // wind 1 lifts (4, 7) to the goal
   EXPECT_TRUE(into.terminal);

@@ -16,9 +16,11 @@ namespace {
 
 Eigen::MatrixXd outputs(const Mlp& net, const Eigen::MatrixXd& x) {
   Eigen::MatrixXd y(x.rows(), net.outputs);
-  std::vector<float> in(static_cast<std::size_t>(net.inputs)), out(static_cast<std::size_t>(net.outputs));
+  std::vector<float> in(static_cast<std::size_t>(net.inputs)),
+      out(static_cast<std::size_t>(net.outputs));
   for (Eigen::Index n = 0; n < x.rows(); ++n) {
-    for (int i = 0; i < net.inputs; ++i) in[static_cast<std::size_t>(i)] = static_cast<float>(x(n, i));
+    for (int i = 0; i < net.inputs; ++i)
+      in[static_cast<std::size_t>(i)] = static_cast<float>(x(n, i));
     net.forward(in, out);
     for (int k = 0; k < net.outputs; ++k) y(n, k) = out[static_cast<std::size_t>(k)];
   }
@@ -148,7 +150,8 @@ TEST(NetworkFile, RefusesDamagedFiles) {
   EXPECT_NE(load_error(dir / "truncated.net").find("truncated"), std::string::npos);
 
   test::write_file(dir / "other.net", "hello\n");
-  EXPECT_NE(load_error(dir / "other.net").find("not a saved affordance network"), std::string::npos);
+  EXPECT_NE(load_error(dir / "other.net").find("not a saved affordance network"),
+            std::string::npos);
 
   EXPECT_NE(load_error(dir / "missing.net").find("cannot open"), std::string::npos);
   test::write_file(dir / "empty.net", "");

@@ -17,8 +17,8 @@ namespace irl::cli {
 namespace fs = std::filesystem;
 
 static void print_accuracy(const char* what, const AffordanceAccuracy& a) {
-  fmt::print("{}: {} pairs, {} exactly right ({:.2f}%), mean squared error {:.4g}\n", what,
-             a.pairs, a.exact, 100.0 * a.share(), a.mean_squared_error);
+  fmt::print("{}: {} pairs, {} exactly right ({:.2f}%), mean squared error {:.4g}\n", what, a.pairs,
+             a.exact, 100.0 * a.share(), a.mean_squared_error);
   fmt::print("  {:<16} {:>16} {:>16}\n", "", "predicted fails", "predicted ok");
   fmt::print("  {:<16} {:>16} {:>16}\n", "fails", a.fails_predicted_fails, a.fails_predicted_ok);
   fmt::print("  {:<16} {:>16} {:>16}\n", "does not fail", a.ok_predicted_fails, a.ok_predicted_ok);
@@ -26,8 +26,10 @@ static void print_accuracy(const char* what, const AffordanceAccuracy& a) {
 
 int affordance_command(int argc, char** argv) {
   const Args args = parse_args(argc, argv, 2, {"plugin-path", "holdout", "every"}, {});
-  if (args.positional.size() != 2 || (args.positional[0] != "train" && args.positional[0] != "eval"))
-    throw InputError("usage: irl affordance train|eval FILE [key=value ...] [--holdout F] [--every N]");
+  if (args.positional.size() != 2 ||
+      (args.positional[0] != "train" && args.positional[0] != "eval"))
+    throw InputError(
+        "usage: irl affordance train|eval FILE [key=value ...] [--holdout F] [--every N]");
   const bool train = args.positional[0] == "train";
   std::vector<std::string> overrides = args.overrides;
   if (auto h = args.flag("holdout")) overrides.push_back("affordance.holdout=" + *h);
@@ -89,8 +91,9 @@ int affordance_command(int argc, char** argv) {
       model->predict(p.state, p.action, effect);
       sink += effect[0];
     }
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
-                    (static_cast<double>(repeats) * static_cast<double>(pairs.size()));
+  const double ns =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+      (static_cast<double>(repeats) * static_cast<double>(pairs.size()));
   fmt::print("prediction: {:.1f} ns per call ({} calls){}\n", ns, repeats * pairs.size(),
              sink == -1.0f ? " " : "");
   return kExitOk;

@@ -9,11 +9,11 @@
 
 namespace irl::cli {
 
-int run_command(int argc, char** argv);       ///< irl run FILE [key=value ...]
-int validate_command(int argc, char** argv);  ///< irl validate FILE [key=value ...]
-int plugins_command(int argc, char** argv);   ///< irl plugins
-int env_command(int argc, char** argv);       ///< irl env table NAME [key=value ...]
-int bench_command(int argc, char** argv);     ///< irl bench [FILE]
+int run_command(int argc, char** argv);         ///< irl run FILE [key=value ...]
+int validate_command(int argc, char** argv);    ///< irl validate FILE [key=value ...]
+int plugins_command(int argc, char** argv);     ///< irl plugins
+int env_command(int argc, char** argv);         ///< irl env table NAME [key=value ...]
+int bench_command(int argc, char** argv);       ///< irl bench [FILE]
 int affordance_command(int argc, char** argv);  ///< irl affordance train|eval FILE
 int plan_command(int argc, char** argv);        ///< irl plan FILE
 int merge_command(int argc, char** argv);       ///< irl merge RESULTS/EXPERIMENT
@@ -21,8 +21,6 @@ int slurm_command(int argc, char** argv);       ///< irl slurm FILE [--submit]
 
 /// The experiment file named by the one positional argument; InputError otherwise.
 std::filesystem::path experiment_file(const Args& args, const char* command);
-
-
 
 /// The registry from --plugin-path, IRL_PLUGIN_PATH and the default directories.
 Registry load_registry(const Args& args);

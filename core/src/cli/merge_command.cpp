@@ -77,7 +77,8 @@ int merge_command(int argc, char** argv) {
     return kExitFailure;
   }
   std::vector<PointSummary> summaries;
-  for (const auto& entry : plan.points) summaries.push_back(summarize_point_dir(dir / entry.id, entry));
+  for (const auto& entry : plan.points)
+    summaries.push_back(summarize_point_dir(dir / entry.id, entry));
   write_summary(dir, summaries);
   fmt::print("merged {} points of '{}': {}\n", plan.points.size(), plan.experiment,
              (dir / "summary.csv").string());

@@ -39,8 +39,8 @@ int validate_command(int argc, char** argv) {
   fmt::print("{}: valid; experiment '{}', {} point(s):\n", file.string(), experiment.name,
              experiment.points.size());
   for (const auto& p : experiment.points)
-    fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents,
-               p.run.episodes, p.config_hash);
+    fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents, p.run.episodes,
+               p.config_hash);
   return kExitOk;
 }
 
@@ -74,9 +74,8 @@ static std::vector<bool> finished_points(const fs::path& dir, const Experiment& 
 }
 
 int run_command(int argc, char** argv) {
-  const Args args = parse_args(argc, argv, 2,
-                               {"plugin-path", "results", "threads", "shard", "points"},
-                               {"quiet", "resume"});
+  const Args args = parse_args(
+      argc, argv, 2, {"plugin-path", "results", "threads", "shard", "points"}, {"quiet", "resume"});
   const fs::path file = experiment_file(args, "run");
   const auto threads_flag = args.positive("threads");
   const Registry registry = load_registry(args);
@@ -118,8 +117,8 @@ int run_command(int argc, char** argv) {
     for (std::size_t k = 0; k < todo.size(); ++k) {
       const Point& point = experiment.points[todo[k]];
       remove_leftovers(dir, point.id);
-      const int threads = resolve_threads(threads_flag ? static_cast<int>(*threads_flag)
-                                                       : point.run.threads);
+      const int threads =
+          resolve_threads(threads_flag ? static_cast<int>(*threads_flag) : point.run.threads);
       PointResult result = run_point(point, setups[k], threads, progress.episodes());
       if (writing.valid()) writing.get();
       auto write = [&, &point = point](PointResult r) {
@@ -143,11 +142,13 @@ int run_command(int argc, char** argv) {
   }
   const Plan plan = make_plan(experiment, args.overrides);
   std::vector<PointSummary> summaries;
-  for (const auto& entry : plan.points) summaries.push_back(summarize_point_dir(dir / entry.id, entry));
+  for (const auto& entry : plan.points)
+    summaries.push_back(summarize_point_dir(dir / entry.id, entry));
   write_summary(dir, summaries);
   for (const auto& s : summaries)
-    fmt::print("  {:<40} return over the last {} episodes {:.4f} [{:.4f}, {:.4f}], success {:.3f}\n",
-               s.id, s.window, s.return_mean, s.return_low, s.return_high, s.success);
+    fmt::print(
+        "  {:<40} return over the last {} episodes {:.4f} [{:.4f}, {:.4f}], success {:.3f}\n", s.id,
+        s.window, s.return_mean, s.return_low, s.return_high, s.success);
   return kExitOk;
 }
 

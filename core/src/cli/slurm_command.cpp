@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <memory>
 
-#include <boost/dll/runtime_symbol_info.hpp>
 #include <fmt/format.h>
+#include <boost/dll/runtime_symbol_info.hpp>
 
 #include "../plan.h"
 #include "../results.h"
@@ -81,12 +81,14 @@ int slurm_command(int argc, char** argv) {
   const std::string irl = boost::dll::program_location().string();
   std::string run = shell_quote(irl) + " run " + shell_quote(file.string());
   for (const auto& o : args.overrides) run += " " + shell_quote(o);
-  run += fmt::format(" --results {} --resume --quiet --threads {}", shell_quote(root.string()), cpus);
+  run +=
+      fmt::format(" --results {} --resume --quiet --threads {}", shell_quote(root.string()), cpus);
   if (auto p = args.flag("plugin-path")) run += " --plugin-path " + shell_quote(*p);
   const std::string cwd = fs::current_path().string();
 
-  std::string header = fmt::format("#!/bin/bash\n#SBATCH --job-name=irl-{}\n#SBATCH --cpus-per-task={}\n",
-                                   experiment.name, cpus);
+  std::string header =
+      fmt::format("#!/bin/bash\n#SBATCH --job-name=irl-{}\n#SBATCH --cpus-per-task={}\n",
+                  experiment.name, cpus);
   if (auto p = args.flag("partition")) header += fmt::format("#SBATCH --partition={}\n", *p);
   if (auto t = args.flag("time")) header += fmt::format("#SBATCH --time={}\n", *t);
 
@@ -94,7 +96,8 @@ int slurm_command(int argc, char** argv) {
   for (long offset = 0, k = 0; offset < tasks; offset += per_array, ++k) {
     const long count = std::min(per_array, tasks - offset);
     std::string s = header;
-    s += fmt::format("#SBATCH --array=0-{}{}\n", count - 1, parallel ? fmt::format("%{}", *parallel) : "");
+    s += fmt::format("#SBATCH --array=0-{}{}\n", count - 1,
+                     parallel ? fmt::format("%{}", *parallel) : "");
     s += fmt::format("#SBATCH --output={}/logs/%A_%a.out\n", slurm_dir.string());
     s += "set -euo pipefail\n";
     s += fmt::format("cd {}\n", shell_quote(cwd));
@@ -107,10 +110,11 @@ int slurm_command(int argc, char** argv) {
     scripts.push_back(script);
   }
   const fs::path merge = slurm_dir / "merge.sbatch";
-  write_text(merge, header + fmt::format("#SBATCH --output={}/logs/merge_%j.out\nset -euo pipefail\n"
-                                         "cd {}\nexec {} merge {}\n",
-                                         slurm_dir.string(), shell_quote(cwd), shell_quote(irl),
-                                         shell_quote(dir.string())));
+  write_text(merge,
+             header + fmt::format("#SBATCH --output={}/logs/merge_%j.out\nset -euo pipefail\n"
+                                  "cd {}\nexec {} merge {}\n",
+                                  slurm_dir.string(), shell_quote(cwd), shell_quote(irl),
+                                  shell_quote(dir.string())));
 
   fmt::print("{} points in {} tasks of {} ({} array{}); scripts in {}\n", points, tasks, chunk,
              scripts.size(), scripts.size() == 1 ? "" : "s", slurm_dir.string());
@@ -120,9 +124,11 @@ int slurm_command(int argc, char** argv) {
     return kExitOk;
   }
   std::vector<std::string> ids;
-  for (const auto& s : scripts) ids.push_back(trimmed(capture("sbatch --parsable " + shell_quote(s.string()))));
-  const std::string merge_id = trimmed(capture(fmt::format(
-      "sbatch --parsable --dependency=afterok:{} {}", fmt::join(ids, ":"), shell_quote(merge.string()))));
+  for (const auto& s : scripts)
+    ids.push_back(trimmed(capture("sbatch --parsable " + shell_quote(s.string()))));
+  const std::string merge_id =
+      trimmed(capture(fmt::format("sbatch --parsable --dependency=afterok:{} {}",
+                                  fmt::join(ids, ":"), shell_quote(merge.string()))));
   fmt::print("submitted array job{} {}; merge job {}\n", ids.size() == 1 ? "" : "s",
              fmt::join(ids, " "), merge_id);
   write_text(slurm_dir / "jobs.txt", fmt::format("{}\nmerge {}\n", fmt::join(ids, "\n"), merge_id));
