@@ -13,6 +13,8 @@ add_library(irl_core SHARED
   src/interactive_loop.cpp
   src/params.cpp
   src/params_check.cpp
+  src/prediction_cache.cpp
+  src/recording_bank.cpp
   src/plan.cpp
   src/registry.cpp
   src/results.cpp
@@ -39,6 +41,7 @@ add_executable(irl
   src/cli/merge_command.cpp
   src/cli/plan_command.cpp
   src/cli/plugins_command.cpp
+  src/cli/recognizer_command.cpp
   src/cli/progress.cpp
   src/cli/run_command.cpp
   src/cli/slurm_command.cpp)

@@ -87,7 +87,14 @@ std::vector<RawPoint> expand_points(const ConfigNode& tree);
 Point resolve_point(const RawPoint& raw, const std::string& default_name, const Registry& registry,
                     std::vector<Diagnostic>& problems);
 
+/// Validates the plugin section `key` of `tree` (a mapping: `plugin` and the plugin's
+/// parameters) for a plugin of `kind`; `default_plugin` (or nullptr: required).
+PluginChoice resolve_plugin_section(const ConfigNode& tree, const std::string& key, Kind kind,
+                                    const char* default_plugin, const Registry& registry,
+                                    std::vector<Diagnostic>& problems, ConfigNode& resolved);
+
 /// The host's own sections of an experiment file and their specifications.
+
 std::vector<std::pair<std::string, const std::vector<ParamSpec>*>> host_sections();
 
 }  // namespace irl

@@ -219,3 +219,14 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
 std::uint64_t Point::seed_key() const { return fnv1a(id); }
 
 }  // namespace irl
+
+namespace irl {
+
+PluginChoice resolve_plugin_section(const ConfigNode& tree, const std::string& key, Kind kind,
+                                    const char* default_plugin, const Registry& registry,
+                                    std::vector<Diagnostic>& problems, ConfigNode& resolved) {
+  const Role role{key.c_str(), kind, default_plugin};
+  return resolve_role(tree, role, registry, problems, resolved);
+}
+
+}  // namespace irl

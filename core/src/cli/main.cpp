@@ -19,7 +19,11 @@ commands:
         --shard I/N                only the points whose index % N == I
         --points LIST              only these points: ids, indices, ranges A-B
         --resume                   skip finished points (refuse ones whose config changed)
+  recognizer eval CONFIG           a recogniser on a bank: accuracy, confusion, confidences,
+        --split test|train|all     reliability plot; --by COLUMN groups by a manifest column
+        --by COLUMN --threads N    (e.g. snr_db); predictions are cached (--cache DIR)
   plan FILE [key.path=value]       list the points (index, config hash, id); write plan.yaml
+
   merge RESULTS/EXPERIMENT         check every planned point, write summary.csv; list the
                                    missing ones as a resubmit command (status 1)
   slurm FILE [key.path=value]      write an sbatch job array over the points and a merge job
@@ -62,9 +66,10 @@ int main(int argc, char** argv) {
     if (command == "plan") return cli::plan_command(argc, argv);
     if (command == "merge") return cli::merge_command(argc, argv);
     if (command == "slurm") return cli::slurm_command(argc, argv);
+    if (command == "recognizer") return cli::recognizer_command(argc, argv);
     const std::string hint =
         did_you_mean(command, {"run", "validate", "plugins", "env", "bench", "affordance", "plan",
-                               "merge", "slurm", "help"});
+                               "merge", "slurm", "recognizer", "help"});
 
     fmt::print(stderr, "irl: unknown command '{}'{}\n{}", command,
                hint.empty() ? "" : " (" + hint + ")", kUsage);

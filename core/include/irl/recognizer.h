@@ -1,0 +1,41 @@
+// The recognizer kind: one modality's recogniser (speech, gestures) gives a label
+// and a confidence for one recording (SPEC section 3). Recognisers run before the
+// loop: the host computes their predictions for a bank of recordings once, caches
+// them, and the loop only samples from them.
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "irl/plugin.h"
+#include "irl/prediction.h"
+
+namespace irl {
+
+/// One labelled recording of a bank (see recording_bank.h).
+struct Recording {
+  std::filesystem::path file;
+  int label = 0;        ///< the advice class: an action of the environment
+  std::string speaker;  ///< the speaker or subject
+  int take = 0;
+  bool test = false;    ///< in the test split (recordings never trained on)
+};
+
+/// A recogniser's answer, with what it based it on.
+struct Recognition {
+  Prediction prediction;
+  std::string detail;  ///< e.g. the hypothesis and the sentence matched, or why confidence is 0
+};
+
+/// Not thread-safe: the host gives every worker thread an instance of its own.
+class IRL_API Recognizer : public Plugin {
+ public:
+  /// Learns from the training recordings; recognisers that need none ignore them.
+  virtual void train(std::span<const Recording> recordings) { (void)recordings; }
+  /// Recognises one recording. A file that cannot be read as this modality's input
+  /// throws std::invalid_argument naming the file and what was found.
+  virtual Recognition recognize(const std::filesystem::path& file) = 0;
+};
+
+}  // namespace irl

@@ -1,0 +1,176 @@
+// irl recognizer eval CONFIG: a recogniser plugin on a bank: accuracy, per-class
+// accuracy, confusion matrix, mean confidence of right and of wrong predictions,
+// optionally per value of a manifest column (--by snr_db), and a reliability table
+// and plot (accuracy per confidence bin). Predictions come from the cache.
+#include <chrono>
+#include <cstdlib>
+#include <map>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "../experiment.h"
+#include "../instantiate.h"
+#include "../params_check.h"
+#include "../prediction_cache.h"
+#include "../recording_bank.h"
+#include "../results.h"
+#include "commands.h"
+#include "irl/environment.h"
+
+namespace irl::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Scores {
+  int n = 0, right = 0;
+  double confidence_right = 0, confidence_wrong = 0;
+  std::vector<std::vector<int>> confusion;  // [true][predicted]
+};
+
+Scores score(const Bank& bank, const std::vector<std::size_t>& which,
+             const std::vector<Recognition>& predictions, const std::vector<std::size_t>& subset) {
+  Scores s;
+  const std::size_t k = bank.classes.size();
+  s.confusion.assign(k, std::vector<int>(k, 0));
+  for (std::size_t i : subset) {
+    const int truth = bank.recordings[which[i]].label;
+    const Prediction& p = predictions[i].prediction;
+    const bool right = p.label == truth;
+    ++s.n;
+    s.right += right;
+    (right ? s.confidence_right : s.confidence_wrong) += p.confidence;
+    if (p.label >= 0 && static_cast<std::size_t>(p.label) < k)
+      ++s.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(p.label)];
+  }
+  if (s.right > 0) s.confidence_right /= s.right;
+  if (s.n - s.right > 0) s.confidence_wrong /= (s.n - s.right);
+  return s;
+}
+
+void print_scores(const std::string& title, const Scores& s, const std::vector<std::string>& classes) {
+  fmt::print("{}: {} recordings, accuracy {:.1f}% ({} right); mean confidence right {:.3f}, wrong {:.3f}\n",
+             title, s.n, s.n ? 100.0 * s.right / s.n : 0.0, s.right, s.confidence_right,
+             s.confidence_wrong);
+  fmt::print("  {:<10}", "true \\ heard");
+  for (const auto& c : classes) fmt::print(" {:>8}", c.substr(0, 8));
+  fmt::print("  {:>8}\n", "accuracy");
+  for (std::size_t t = 0; t < classes.size(); ++t) {
+    int total = 0;
+    for (int v : s.confusion[t]) total += v;
+    if (total == 0) continue;
+    fmt::print("  {:<12}", classes[t]);
+    for (int v : s.confusion[t]) fmt::print(" {:>8}", v);
+    fmt::print("  {:>7.1f}%\n", 100.0 * s.confusion[t][t] / total);
+  }
+}
+
+}  // namespace
+
+int recognizer_command(int argc, char** argv) {
+  const Args args = parse_args(argc, argv, 2, {"plugin-path", "split", "by", "threads", "out", "cache"}, {"quiet"});
+  if (args.positional.size() != 2 || args.positional[0] != "eval")
+    throw InputError("usage: irl recognizer eval CONFIG [key=value ...] [--split test|train|all] [--by COLUMN]");
+  const fs::path file = args.positional[1];
+  if (!fs::is_regular_file(file))
+    throw ConfigError(Diagnostic{Origin{file.string()}, "", "no such config file"});
+  const std::string split = args.flag("split").value_or("test");
+  if (split != "test" && split != "train" && split != "all")
+    throw InputError("--split: expected test, train or all, got '" + split + "'");
+  const Registry registry = load_registry(args);
+  ConfigNode tree = load_with_includes(file);
+  apply_overrides(tree, args.overrides);
+  std::vector<Diagnostic> problems;
+  ConfigNode resolved = ConfigNode::mapping({});
+  for (const auto& e : tree.entries())
+    if (e.key != "environment" && e.key != "recognizer" && e.key != "bank")
+      problems.push_back({e.key_origin, e.key, "unknown key; known: environment, recognizer, bank"});
+  PluginChoice env_choice = resolve_plugin_section(tree, "environment", Kind::environment,
+                                                   "cleaning_table", registry, problems, resolved);
+  PluginChoice choice = resolve_plugin_section(tree, "recognizer", Kind::recognizer, nullptr,
+                                               registry, problems, resolved);
+  const ConfigNode* bank_node = tree.find("bank");
+  if (bank_node == nullptr || !bank_node->is_scalar())
+    problems.push_back({bank_node ? bank_node->origin() : tree.origin(), "bank",
+                        "expected the path of a bank manifest (manifest.csv)"});
+  if (!problems.empty()) throw ConfigError(problems);
+
+  const auto env = instantiate<Environment>(env_choice, nullptr, 0);
+  std::vector<std::string> classes;
+  for (int a = 0; a < env->num_actions(); ++a) classes.emplace_back(env->action_name(a));
+  fs::path manifest = bank_node->text();
+  if (manifest.is_relative() && !fs::exists(manifest)) manifest = file.parent_path() / manifest;
+  const Bank bank = read_bank(manifest, classes);
+  std::vector<std::size_t> which;
+  for (std::size_t i = 0; i < bank.recordings.size(); ++i)
+    if (split == "all" || bank.recordings[i].test == (split == "test")) which.push_back(i);
+  if (which.empty()) throw InputError(manifest.string() + ": no recordings in the " + split + " split");
+  std::size_t by = bank.annotation_names.size();
+  if (auto b = args.flag("by")) {
+    by = static_cast<std::size_t>(std::find(bank.annotation_names.begin(), bank.annotation_names.end(), *b) -
+                                  bank.annotation_names.begin());
+    if (by == bank.annotation_names.size())
+      throw InputError(fmt::format("--by: the manifest has no column '{}' (extra columns: {})", *b,
+                                   fmt::join(bank.annotation_names, ", ")));
+  }
+
+  CacheStats stats;
+  const auto predictions = bank_predictions(
+      choice, *env, bank, which, static_cast<int>(args.positive("threads").value_or(0)),
+      args.flag("cache").value_or("cache/predictions"), !args.has("quiet"), &stats);
+  fmt::print("{} on {} ({} split): {} recognised now, {} from the cache", choice.descriptor().name,
+             manifest.string(), split, stats.computed, stats.cached);
+  if (stats.computed > 0)
+    fmt::print("; {:.1f} s, {:.2f} recordings/s, model load {:.2f} s", stats.seconds,
+               stats.computed / stats.seconds, stats.create_seconds);
+  fmt::print("\n");
+  std::vector<std::size_t> all(which.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  print_scores("all", score(bank, which, predictions, all), classes);
+  if (by < bank.annotation_names.size()) {
+    std::map<std::string, std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < which.size(); ++i) groups[bank.annotations[which[i]][by]].push_back(i);
+    for (const auto& [value, subset] : groups)
+      print_scores(fmt::format("{} = {}", bank.annotation_names[by], value), score(bank, which, predictions, subset), classes);
+  }
+
+  // Reliability: accuracy per confidence bin, and the predictions themselves.
+  const fs::path out = args.flag("out").value_or((fs::path("results") / "recognizers" / file.stem()).string());
+  fs::create_directories(out);
+  std::string rows = "path,class,predicted,confidence,detail\n", bins = "bin_low,bin_high,count,accuracy,mean_confidence\n";
+  const int kBins = 10;
+  std::vector<int> count(kBins, 0), right(kBins, 0);
+  std::vector<double> conf(kBins, 0);
+  for (std::size_t i = 0; i < which.size(); ++i) {
+    const Recording& r = bank.recordings[which[i]];
+    const Prediction& p = predictions[i].prediction;
+    std::string detail = predictions[i].detail;
+    std::replace(detail.begin(), detail.end(), '"', '\'');
+    rows += fmt::format("{},{},{},{},\"{}\"\n", fs::relative(r.file, manifest.parent_path()).string(),
+                        classes[static_cast<std::size_t>(r.label)],
+                        p.label >= 0 && static_cast<std::size_t>(p.label) < classes.size() ? classes[static_cast<std::size_t>(p.label)] : "?",
+                        p.confidence, detail);
+    const int b = std::min(kBins - 1, static_cast<int>(p.confidence * kBins));
+    ++count[static_cast<std::size_t>(b)];
+    right[static_cast<std::size_t>(b)] += p.label == r.label;
+    conf[static_cast<std::size_t>(b)] += p.confidence;
+  }
+  for (int b = 0; b < kBins; ++b) {
+    const auto i = static_cast<std::size_t>(b);
+    bins += fmt::format("{},{},{},{},{}\n", b / 10.0, (b + 1) / 10.0, count[i],
+                        count[i] ? static_cast<double>(right[i]) / count[i] : 0.0,
+                        count[i] ? conf[i] / count[i] : 0.0);
+  }
+  write_text(out / "predictions.csv", rows);
+  write_text(out / "reliability.csv", bins);
+  const std::string plot = fmt::format("/usr/bin/python3 {}/tools/plot_reliability.py {} --title '{} on {}' > /dev/null",
+                                       IRL_SOURCE_DIR, (out / "reliability.csv").string(),
+                                       choice.descriptor().name, manifest.parent_path().filename().string());
+  const bool plotted = std::system(plot.c_str()) == 0;
+  fmt::print("written: {}/predictions.csv, reliability.csv{}\n", out.string(), plotted ? ", reliability.png" : " (plot failed)");
+  return kExitOk;
+}
+
+}  // namespace irl::cli

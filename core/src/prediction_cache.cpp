@@ -1,0 +1,154 @@
+#include "prediction_cache.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "instantiate.h"
+#include "irl/hash.h"
+#include "results.h"
+#include "runner.h"
+
+namespace irl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string cache_key(const PluginChoice& recognizer, const Bank& bank) {
+  Fnv1a h;
+  const Descriptor& d = recognizer.descriptor();
+  h.update(d.name + "|" + d.version);
+  for (const auto& [k, v] : recognizer.params.values()) h.update("|" + k + "=" + to_text(v));
+  for (const auto& c : bank.classes) h.update("|" + c);
+  // What the recogniser trains on is part of what it predicts.
+  for (const auto& r : bank.recordings)
+    if (!r.test) h.update("|" + file_hash(r.file) + ":" + std::to_string(r.label));
+  return fmt::format("{}-{:016x}", d.name, h.value());
+}
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (c == '\t' || c == '\n' || c == '\r') ? ' ' : c;
+  return out;
+}
+
+// Cache file: one line per recording, tab-separated: content hash, label, confidence,
+// detail; a damaged line is dropped (and recomputed).
+std::map<std::string, Recognition> read_cache(const fs::path& file) {
+  std::map<std::string, Recognition> entries;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::size_t start = 0;
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t tab = line.find('\t', start);
+      if (tab == std::string::npos) break;
+      f.push_back(line.substr(start, tab - start));
+      start = tab + 1;
+    }
+    if (f.size() != 3) continue;
+    Recognition r;
+    r.detail = line.substr(start);
+    auto [p1, e1] = std::from_chars(f[1].data(), f[1].data() + f[1].size(), r.prediction.label);
+    auto [p2, e2] = std::from_chars(f[2].data(), f[2].data() + f[2].size(), r.prediction.confidence);
+    if (e1 != std::errc() || e2 != std::errc() || r.prediction.confidence < 0 ||
+        r.prediction.confidence > 1)
+      continue;
+    entries[f[0]] = r;
+  }
+  return entries;
+}
+
+}  // namespace
+
+std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const Environment& env,
+                                          const Bank& bank, const std::vector<std::size_t>& which,
+                                          int threads, const fs::path& cache_dir, bool progress,
+                                          CacheStats* stats) {
+  const fs::path file = cache_dir.empty() ? fs::path() : cache_dir / (cache_key(recognizer, bank) + ".tsv");
+  std::map<std::string, Recognition> cache = file.empty() ? decltype(cache){} : read_cache(file);
+  std::vector<std::string> hashes;
+  std::vector<std::size_t> todo;
+  std::vector<Recognition> out(which.size());
+  for (std::size_t k = 0; k < which.size(); ++k) {
+    hashes.push_back(file_hash(bank.recordings[which[k]].file));
+    auto it = cache.find(hashes.back());
+    if (it != cache.end()) out[k] = it->second;
+    else todo.push_back(k);
+  }
+  CacheStats s;
+  s.cached = which.size() - todo.size();
+  s.computed = todo.size();
+  if (!todo.empty()) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<Recording> training;
+    for (const auto& r : bank.recordings)
+      if (!r.test) training.push_back(r);
+    const int workers = std::min<int>(resolve_threads(threads), static_cast<int>(todo.size()));
+    std::atomic<std::size_t> next{0}, done{0};
+    std::exception_ptr failure;
+    std::mutex mutex;
+    double slowest_create = 0;
+    auto work = [&] {
+      try {
+        const auto t0 = std::chrono::steady_clock::now();
+        auto instance = instantiate<Recognizer>(recognizer, &env, 0);
+        instance->train(training);
+        const double created = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        {
+          std::lock_guard lock(mutex);
+          slowest_create = std::max(slowest_create, created);
+        }
+        for (std::size_t i = next++; i < todo.size(); i = next++) {
+          out[todo[i]] = instance->recognize(bank.recordings[which[todo[i]]].file);
+          const std::size_t n = ++done;
+          if (progress && (n % 10 == 0 || n == todo.size()))
+            fmt::print(stderr, "\r[irl] {}: {}/{} recordings recognised", recognizer.descriptor().name, n,
+                       todo.size());
+        }
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = todo.size();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    if (progress) fmt::print(stderr, "\n");
+    if (failure) {
+      try {
+        std::rethrow_exception(failure);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(e.what());
+      }
+    }
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    s.create_seconds = slowest_create;
+    if (!file.empty()) {
+      for (std::size_t k : todo) cache[hashes[k]] = out[k];
+      std::string text;
+      for (const auto& [hash, r] : cache)
+        text += fmt::format("{}\t{}\t{}\t{}\n", hash, r.prediction.label, r.prediction.confidence, escape(r.detail));
+      fs::create_directories(cache_dir);
+      const fs::path tmp = file.string() + fmt::format(".tmp.{}", getpid());
+      write_text(tmp, text);
+      fs::rename(tmp, file);
+    }
+  }
+  if (stats != nullptr) *stats = s;
+  return out;
+}
+
+}  // namespace irl

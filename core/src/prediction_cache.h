@@ -1,0 +1,28 @@
+// Recognisers' predictions for a bank, computed once, in parallel on all cores (one
+// recogniser instance per thread: decoders are not thread-safe), and cached on disk
+// keyed by each recording's content hash and the recogniser's name, version and
+// resolved parameters, so that experiments never decode twice.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "experiment.h"
+#include "irl/recognizer.h"
+#include "recording_bank.h"
+
+namespace irl {
+
+struct CacheStats {
+  std::size_t cached = 0, computed = 0;
+  double seconds = 0;  ///< spent computing (creating the recognisers included)
+  double create_seconds = 0;  ///< creating one recogniser (model loading), the slowest thread
+};
+
+/// The predictions for bank.recordings[i], i in `which`, in that order.
+std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const Environment& env,
+                                          const Bank& bank, const std::vector<std::size_t>& which,
+                                          int threads, const std::filesystem::path& cache_dir,
+                                          bool progress, CacheStats* stats = nullptr);
+
+}  // namespace irl

@@ -1,0 +1,27 @@
+// A bank of labelled recordings (speech utterances, gesture sequences): a manifest
+// CSV beside the files, header `path,class,speaker,take,split` (further columns, such
+// as snr_db, are kept as annotations), paths relative to the manifest's folder.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "irl/recognizer.h"
+
+namespace irl {
+
+struct Bank {
+  std::filesystem::path manifest;
+  std::vector<Recording> recordings;
+  std::vector<std::string> annotation_names;                 ///< extra columns
+  std::vector<std::vector<std::string>> annotations;         ///< per recording
+  std::vector<std::string> classes;                          ///< class names by label
+};
+
+/// Reads and checks a manifest: every row's file exists, its class is one of
+/// `classes`, its take an integer and its split train or test. Problems are an
+/// InputError naming the manifest, the line and the column.
+Bank read_bank(const std::filesystem::path& manifest, const std::vector<std::string>& classes);
+
+}  // namespace irl

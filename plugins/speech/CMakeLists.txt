@@ -1,0 +1,22 @@
+# Not a plugin: what the speech recognisers share (WAV reading, the pocketsphinx
+# decoder, phonemes, the sentence list).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx sphinxbase)
+# Debian's sphinxbase.pc names /usr/include/sphinxbase, which does not exist (the
+# headers are under the multiarch folder): keep the folders that do.
+set(pocketsphinx_includes "")
+foreach(dir IN LISTS POCKETSPHINX_INCLUDE_DIRS)
+  if(EXISTS ${dir})
+    list(APPEND pocketsphinx_includes ${dir})
+  endif()
+endforeach()
+find_library(ESPEAK_NG_LIBRARY espeak-ng REQUIRED)
+add_library(irl_speech STATIC wav.cpp phonemes.cpp sentences.cpp decoder.cpp docks.cpp
+                              speech_recognizer.cpp)
+target_include_directories(irl_speech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(irl_speech SYSTEM PRIVATE ${pocketsphinx_includes})
+target_link_libraries(irl_speech PUBLIC irl_core fmt::fmt PRIVATE ${POCKETSPHINX_LINK_LIBRARIES} yaml-cpp
+                                 ${ESPEAK_NG_LIBRARY})
+set_target_properties(irl_speech PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+irl_set_warnings(irl_speech)

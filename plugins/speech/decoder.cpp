@@ -1,0 +1,86 @@
+#include "decoder.h"
+
+#include <pocketsphinx.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace irl::speech {
+
+std::string clean_hypothesis(const std::string& text) {
+  std::istringstream words(text);
+  std::string word, out;
+  while (words >> word) {
+    if (word.front() == '<' || word.front() == '[') continue;
+    if (const auto paren = word.find('('); paren != std::string::npos) word.erase(paren);
+    if (!out.empty()) out += ' ';
+    out += word;
+  }
+  return out;
+}
+
+Decoder::Decoder(const DecoderSettings& settings) : settings_(settings) {
+  const auto& dir = settings.model_dir;
+  const std::string hmm = (dir / "en-us").string(), dict = (dir / "cmudict-en-us.dict").string(),
+                    lm = (dir / "en-us.lm.bin").string(), grammar = settings.grammar.string();
+  for (const auto& p : {hmm, dict})
+    if (!std::filesystem::exists(p))
+      throw std::invalid_argument(p + ": missing; install pocketsphinx-en-us (tools/install-deps.sh)");
+  // IRL_POCKETSPHINX_LOG names a file for the decoder's log (silenced otherwise).
+  const char* log_env = std::getenv("IRL_POCKETSPHINX_LOG");
+  const std::string log = log_env != nullptr ? log_env : "/dev/null";
+  if (settings.grammar.empty()) {
+    config_ = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-lm", lm.c_str(), "-dict",
+                          dict.c_str(), "-logfn", log.c_str(), nullptr);
+  } else {
+    config_ = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-jsgf", grammar.c_str(),
+                          "-dict", dict.c_str(), "-bestpath", "yes", "-logfn", log.c_str(), nullptr);
+  }
+
+  if (config_ == nullptr) throw std::runtime_error("pocketsphinx rejected its configuration");
+  decoder_ = ps_init(config_);
+  if (decoder_ == nullptr) {
+    cmd_ln_free_r(config_);
+    throw std::invalid_argument("pocketsphinx cannot load the model in " + dir.string() +
+                                (grammar.empty() ? "" : " with the grammar " + grammar));
+  }
+}
+
+Decoder::~Decoder() {
+  if (decoder_ != nullptr) ps_free(decoder_);
+  if (config_ != nullptr) cmd_ln_free_r(config_);
+}
+
+Hypotheses Decoder::decode(const std::vector<std::int16_t>& samples) {
+  Hypotheses h;
+  if (ps_start_utt(decoder_) < 0) throw std::runtime_error("pocketsphinx: cannot start an utterance");
+  ps_process_raw(decoder_, samples.data(), samples.size(), FALSE, TRUE);
+  ps_end_utt(decoder_);
+  auto add = [&](const char* text) {
+    if (text == nullptr) return;
+    const std::string clean = clean_hypothesis(text);
+    if (!clean.empty() && std::find(h.texts.begin(), h.texts.end(), clean) == h.texts.end())
+      h.texts.push_back(clean);
+  };
+  int32 score = 0;
+  add(ps_get_hyp(decoder_, &score));
+  if (!settings_.grammar.empty()) {
+    h.posterior = logmath_exp(ps_get_logmath(decoder_), ps_get_prob(decoder_));
+    return h;
+  }
+  // The N-best list repeats hypotheses (they differ in fillers and timing): read on
+  // until N distinct ones, or a bounded number of entries.
+  int read = 0;
+  ps_nbest_t* nbest = ps_nbest(decoder_);
+  while (nbest != nullptr && static_cast<int>(h.texts.size()) < settings_.nbest && read < 10 * settings_.nbest) {
+    add(ps_nbest_hyp(nbest, &score));
+    ++read;
+    nbest = ps_nbest_next(nbest);
+  }
+  if (nbest != nullptr) ps_nbest_free(nbest);
+  return h;
+}
+
+}  // namespace irl::speech

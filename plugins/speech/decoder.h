@@ -1,0 +1,47 @@
+// The offline speech recogniser: pocketsphinx 0.8+5prealpha (the old API) with the
+// en-us acoustic model, decoding 16 kHz audio either against the generic trigram
+// language model (keeping the N best hypotheses) or against a JSGF grammar (with the
+// posterior of the best hypothesis). The model is loaded once, when the decoder is
+// created; one decoder serves one thread.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+struct ps_decoder_s;
+struct cmd_ln_s;
+
+namespace irl::speech {
+
+struct DecoderSettings {
+  std::filesystem::path model_dir = "/usr/share/pocketsphinx/model/en-us";
+  std::filesystem::path grammar;  ///< a JSGF file; empty: the generic language model
+  int nbest = 10;
+};
+
+struct Hypotheses {
+  std::vector<std::string> texts;  ///< the 1-best first, then the N-best, without duplicates
+  double posterior = 0;            ///< of the best hypothesis (grammar mode)
+};
+
+class Decoder final {
+ public:
+  explicit Decoder(const DecoderSettings& settings);
+  ~Decoder();
+  Decoder(const Decoder&) = delete;
+  Decoder& operator=(const Decoder&) = delete;
+
+  Hypotheses decode(const std::vector<std::int16_t>& samples);
+
+ private:
+  DecoderSettings settings_;
+  cmd_ln_s* config_ = nullptr;
+  ps_decoder_s* decoder_ = nullptr;
+};
+
+/// A hypothesis without fillers (<sil>, [noise]) and pronunciation variants (word(2)).
+std::string clean_hypothesis(const std::string& text);
+
+}  // namespace irl::speech

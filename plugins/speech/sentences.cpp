@@ -1,0 +1,50 @@
+#include "sentences.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+namespace irl::speech {
+
+std::filesystem::path find_config_file(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || std::filesystem::exists(p)) return p;
+  const std::filesystem::path in_source = std::filesystem::path(IRL_SOURCE_DIR) / p;
+  return std::filesystem::exists(in_source) ? in_source : p;
+}
+
+std::vector<Sentence> load_sentences(const std::filesystem::path& file,
+                                     const std::vector<std::string>& classes) {
+  auto fail = [&](const YAML::Mark& m, const std::string& what) {
+    throw std::invalid_argument(fmt::format("{}:{}:{}: {}", file.string(), m.line + 1, m.column + 1, what));
+  };
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(file.string() + ": cannot open the sentence list");
+  } catch (const YAML::ParserException& e) {
+    fail(e.mark, "malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) fail(root.Mark(), "the sentence list must map advice classes to lists of sentences");
+  std::vector<Sentence> sentences;
+  for (const auto& kv : root) {
+    const std::string name = kv.first.as<std::string>();
+    const auto it = std::find(classes.begin(), classes.end(), name);
+    if (it == classes.end())
+      fail(kv.first.Mark(), fmt::format("'{}' is no advice class; the classes are: {}", name,
+                                        fmt::join(classes, ", ")));
+    if (!kv.second.IsSequence() || kv.second.size() == 0)
+      fail(kv.second.Mark(), fmt::format("'{}' needs a non-empty list of sentences", name));
+    for (const auto& s : kv.second) {
+      if (!s.IsScalar() || s.as<std::string>().empty()) fail(s.Mark(), "a sentence must be a non-empty text");
+      sentences.push_back({s.as<std::string>(), static_cast<int>(it - classes.begin())});
+    }
+  }
+  if (sentences.empty()) throw std::invalid_argument(file.string() + ": the sentence list is empty");
+  return sentences;
+}
+
+}  // namespace irl::speech

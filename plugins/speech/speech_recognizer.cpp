@@ -1,0 +1,87 @@
+#include "speech_recognizer.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "irl/hash.h"
+#include "wav.h"
+
+namespace irl::speech {
+
+std::vector<ParamSpec> speech_params() {
+  return {
+      text("sentences", "configs/speech/sentences.yaml", "the in-domain sentence list"),
+      text("model_dir", "/usr/share/pocketsphinx/model/en-us",
+           "pocketsphinx's en-us model: acoustic model, language model, CMU dictionary"),
+      integer("nbest", 10, "hypotheses kept from the decoder").at_least(1).at_most(100),
+      real("silence_rms", 30, "recordings quieter than this RMS get confidence 0").at_least(0),
+  };
+}
+
+std::string jsgf_grammar(const std::vector<Sentence>& sentences) {
+  std::string g = "#JSGF V1.0;\ngrammar advice;\npublic <advice> = ";
+  for (std::size_t i = 0; i < sentences.size(); ++i) {
+    if (i > 0) g += " | ";
+    g += fmt::format("{}", fmt::join(split_words(sentences[i].text), " "));
+  }
+  return g + ";\n";
+}
+
+SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
+    : grammar_(grammar), silence_rms_(args.params.get_real("silence_rms")) {
+  const Environment& env = *args.environment;
+  std::vector<std::string> classes;
+  for (int a = 0; a < env.num_actions(); ++a) classes.emplace_back(env.action_name(a));
+  sentences_ = load_sentences(find_config_file(args.params.get_text("sentences")), classes);
+  DecoderSettings settings;
+  settings.model_dir = args.params.get_text("model_dir");
+  settings.nbest = static_cast<int>(args.params.get_int("nbest"));
+  phonemizer_ = std::make_unique<Phonemizer>(settings.model_dir / "cmudict-en-us.dict");
+  for (const auto& s : sentences_) sentence_phonemes_.push_back(phonemizer_->sequence(s.text));
+  if (grammar_) {
+    for (const auto& s : sentences_)
+      for (const auto& w : split_words(s.text))
+        if (!phonemizer_->lookup(w))
+          throw std::invalid_argument(fmt::format(
+              "speech_grammar: the word '{}' of \"{}\" is not in the decoder's dictionary, so "
+              "a grammar cannot contain it",
+              w, s.text));
+    const std::string g = jsgf_grammar(sentences_);
+    // One file per instance: several threads create recognisers at once.
+    static std::atomic<int> instances{0};
+    grammar_file_ = std::filesystem::temp_directory_path() /
+                    fmt::format("irl-grammar-{:016x}-{}-{}.jsgf", fnv1a(g), getpid(), instances++);
+
+    std::ofstream(grammar_file_) << g;
+    settings.grammar = grammar_file_;
+  }
+  decoder_ = std::make_unique<Decoder>(settings);
+  if (grammar_) std::filesystem::remove(grammar_file_);
+}
+
+Recognition SpeechRecognizer::recognize(const std::filesystem::path& file) {
+  const std::vector<std::int16_t> samples = read_wav(file);
+  if (samples.empty()) return {{0, 0.0}, "empty recording"};
+  const double level = rms(samples);
+  if (level < silence_rms_) return {{0, 0.0}, fmt::format("silent (RMS {:.1f})", level)};
+  const Hypotheses h = decoder_->decode(samples);
+  if (h.texts.empty()) return {{0, 0.0}, "no hypothesis"};
+  std::vector<PhonemeSequence> heard;
+  for (const auto& t : h.texts) heard.push_back(phonemizer_->sequence(t));
+  const Match m = best_match(heard, sentence_phonemes_);
+  const Sentence& s = sentences_[static_cast<std::size_t>(m.sentence)];
+  const std::string& said = h.texts[static_cast<std::size_t>(m.hypothesis)];
+  if (grammar_) {
+    return {{s.label, std::clamp(h.posterior, 0.0, 1.0)},
+            fmt::format("\"{}\" (posterior {:.3f})", said, h.posterior)};
+  }
+  return {{s.label, m.confidence},
+          fmt::format("\"{}\" ~ \"{}\" (L={})", said, s.text, m.distance)};
+}
+
+}  // namespace irl::speech

@@ -1,0 +1,27 @@
+// Speech advice after DOCKS (Twiefel et al. 2014), as in Cruz, Parisi and Wermter
+// (IJCNN 2018), SPEC section 3: pocketsphinx decodes the utterance with the generic
+// en-us language model, its 10 best hypotheses and the in-domain sentences are turned
+// into ARPAbet phonemes (CMU dictionary; espeak-ng for unknown words), and the
+// sentence nearest to any hypothesis by phoneme Levenshtein distance L gives the
+// label, with confidence max(0, 1 - L / |s|).
+//
+// Parameters: sentences (configs/speech/sentences.yaml), model_dir (Debian's en-us
+// model), nbest (10), silence_rms (30: quieter recordings get confidence 0).
+#include "speech_recognizer.h"
+
+namespace irl::speech_docks {
+
+static const Descriptor& describe_plugin() {
+  static const Descriptor d{
+      kApiVersion, Kind::recognizer, "speech_docks", "1.0.0",
+      "pocketsphinx 10-best with DOCKS phonetic matching to a sentence list (Twiefel et al. 2014)",
+      speech::speech_params(),
+      [](const CreateArgs& args) -> std::unique_ptr<Plugin> {
+        return std::make_unique<speech::SpeechRecognizer>(args, false);
+      }};
+  return d;
+}
+
+IRL_PLUGIN(describe_plugin)
+
+}  // namespace irl::speech_docks

@@ -1,0 +1,1 @@
+irl_add_plugin(speech_grammar SOURCES speech_grammar.cpp LIBRARIES irl_speech)

@@ -1,0 +1,24 @@
+// Speech advice by a grammar: the same pocketsphinx decoder restricted to a JSGF
+// grammar that accepts exactly the in-domain sentences; the label is the class of the
+// sentence decoded, the confidence the decoder's posterior of that hypothesis. The
+// alternative to DOCKS' open-vocabulary decoding with phonetic matching.
+//
+// Parameters: those of speech_docks (nbest is unused).
+#include "speech_recognizer.h"
+
+namespace irl::speech_grammar {
+
+static const Descriptor& describe_plugin() {
+  static const Descriptor d{
+      kApiVersion, Kind::recognizer, "speech_grammar", "1.0.0",
+      "pocketsphinx restricted to a JSGF grammar of the sentence list, posterior confidence",
+      speech::speech_params(),
+      [](const CreateArgs& args) -> std::unique_ptr<Plugin> {
+        return std::make_unique<speech::SpeechRecognizer>(args, true);
+      }};
+  return d;
+}
+
+IRL_PLUGIN(describe_plugin)
+
+}  // namespace irl::speech_grammar
