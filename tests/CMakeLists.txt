@@ -45,12 +45,18 @@ irl_add_test(plugin_tests SOURCES
 irl_add_test(mlp_tests SOURCES plugins/levenberg_marquardt_test.cpp)
 target_link_libraries(mlp_tests PRIVATE irl_mlp)
 
+irl_add_test(speech_tests SOURCES plugins/speech_test.cpp)
+target_link_libraries(speech_tests PRIVATE irl_speech)
+
+
 irl_add_test(cli_tests SOURCES
   cli/affordance_run_test.cpp
 
 
   cli/bad_input_test.cpp
   cli/run_test.cpp
+  cli/speech_run_test.cpp
+
   cli/sweep_test.cpp
 
   cli/textbook_test.cpp)

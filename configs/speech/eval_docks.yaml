@@ -1,0 +1,3 @@
+environment: {plugin: cleaning_table}
+recognizer: {plugin: speech_docks}
+bank: banks/speech/manifest.csv

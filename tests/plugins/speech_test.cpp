@@ -1,0 +1,171 @@
+// The speech recognisers' parts: phoneme edit distances, the CMU dictionary and the
+// espeak-ng fallback, the DOCKS rule and its confidence, the WAV reader's refusals,
+// the sentence list and the decoder's hypothesis cleaning.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <cstring>
+
+#include "decoder.h"
+#include "docks.h"
+#include "irl/edit_distance.h"
+#include "phonemes.h"
+#include "sentences.h"
+#include "test_support.h"
+#include "wav.h"
+
+namespace irl::speech {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kDictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
+
+const Phonemizer& dictionary() {
+  static const Phonemizer p(kDictionary);
+  return p;
+}
+
+using Phonemes = std::vector<std::string>;
+
+TEST(EditDistance, OnPhonemeSequences) {
+  const Phonemes left{"L", "EH", "F", "T"}, lift{"L", "IH", "F", "T"}, right{"R", "AY", "T"};
+  EXPECT_EQ(edit_distance(left, left), 0u);
+  EXPECT_EQ(edit_distance(left, lift), 1u);         // one substitution
+  EXPECT_EQ(edit_distance(left, right), 3u);        // R/L, AY/EH, delete F
+  EXPECT_EQ(edit_distance(Phonemes{}, right), 3u);  // three insertions
+  EXPECT_EQ(edit_distance(right, Phonemes{}), 3u);
+  EXPECT_EQ(edit_distance(std::string("kitten"), std::string("sitting")), 3u);
+}
+
+TEST(Phonemizer, DictionaryWords) {
+  EXPECT_GT(dictionary().size(), 100000u);
+  EXPECT_EQ(dictionary().phonemes("go left"), (Phonemes{"G", "OW", "L", "EH", "F", "T"}));
+  EXPECT_EQ(dictionary().phonemes("Sponge!"), (Phonemes{"S", "P", "AH", "N", "JH"}));
+  EXPECT_FALSE(dictionary().lookup("zorblaxian"));
+}
+
+TEST(Phonemizer, EspeakFallbackMapsToArpabet) {
+  EXPECT_EQ(Phonemizer::espeak_to_arpabet("sp'VndZ"), (Phonemes{"S", "P", "AH", "N", "JH"}));
+  EXPECT_EQ(Phonemizer::espeak_to_arpabet("w'aIp"), (Phonemes{"W", "AY", "P"}));
+  EXPECT_EQ(Phonemizer::espeak_to_arpabet("h'oUm"), (Phonemes{"HH", "OW", "M"}));
+  EXPECT_EQ(Phonemizer::espeak_to_arpabet("gr'aasp"), (Phonemes{"G", "R", "AE", "S", "P"}));
+  // A word the dictionary does not know goes through espeak-ng's phonemiser.
+  const Phonemes made_up = dictionary().phonemes("zorblaxian");
+  EXPECT_GE(made_up.size(), 6u);
+  EXPECT_EQ(made_up.front(), "Z");
+  // espeak-ng agrees with the dictionary on a plain word.
+  EXPECT_EQ(Phonemizer::espeak_phonemes("left"), (Phonemes{"L", "EH", "F", "T"}));
+}
+
+TEST(Docks, ConfidenceFormula) {
+  EXPECT_DOUBLE_EQ(docks_confidence(0, 6), 1.0);
+  EXPECT_DOUBLE_EQ(docks_confidence(2, 8), 0.75);
+  EXPECT_DOUBLE_EQ(docks_confidence(8, 8), 0.0);
+  EXPECT_DOUBLE_EQ(docks_confidence(12, 8), 0.0);  // clipped at 0
+  EXPECT_DOUBLE_EQ(docks_confidence(1, 0), 0.0);
+}
+
+TEST(Docks, SmallestDistanceOverAllPairsWins) {
+  const auto& d = dictionary();
+  const std::vector<PhonemeSequence> sentences{d.sequence("go left"), d.sequence("go right"),
+                                               d.sequence("please go home")};
+  const std::vector<PhonemeSequence> heard{d.sequence("the only"), d.sequence("go lift")};
+  const Match m = best_match(heard, sentences);
+  EXPECT_EQ(m.hypothesis, 1);
+  EXPECT_EQ(m.sentence, 0);
+  EXPECT_EQ(m.distance, 1u);
+  EXPECT_DOUBLE_EQ(m.confidence, 1.0 - 1.0 / 6.0);
+  EXPECT_EQ(best_match({}, sentences).sentence, -1);
+}
+
+std::string wav_bytes(int rate, int channels, int bits, int format, std::size_t samples,
+                      std::int64_t data_size_override = -1) {
+  const std::uint32_t data = static_cast<std::uint32_t>(samples * channels * bits / 8);
+  std::string b = "RIFF";
+  auto u32 = [&](std::uint32_t v) { for (int i = 0; i < 4; ++i) b += static_cast<char>((v >> (8 * i)) & 0xff); };
+  auto u16 = [&](std::uint16_t v) { b += static_cast<char>(v & 0xff); b += static_cast<char>(v >> 8); };
+  u32(36 + data);
+  b += "WAVEfmt ";
+  u32(16);
+  u16(static_cast<std::uint16_t>(format));
+  u16(static_cast<std::uint16_t>(channels));
+  u32(static_cast<std::uint32_t>(rate));
+  u32(static_cast<std::uint32_t>(rate * channels * bits / 8));
+  u16(static_cast<std::uint16_t>(channels * bits / 8));
+  u16(static_cast<std::uint16_t>(bits));
+  b += "data";
+  u32(data_size_override >= 0 ? static_cast<std::uint32_t>(data_size_override) : data);
+  for (std::size_t i = 0; i < samples * channels * bits / 8; ++i) b += static_cast<char>(i * 7 % 251);
+  return b;
+}
+
+std::string wav_error(const std::string& bytes) {
+  const auto dir = test::temp_dir("wav");
+  test::write_file(dir / "x.wav", bytes);
+  try {
+    read_wav(dir / "x.wav");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Wav, ReadsSixteenKilohertzMonoPcm) {
+  const auto dir = test::temp_dir("wav-good");
+  test::write_file(dir / "ok.wav", wav_bytes(16000, 1, 16, 1, 1600));
+  EXPECT_EQ(read_wav(dir / "ok.wav").size(), 1600u);
+  test::write_file(dir / "empty.wav", wav_bytes(16000, 1, 16, 1, 0));
+  EXPECT_TRUE(read_wav(dir / "empty.wav").empty());
+}
+
+TEST(Wav, RefusesEverythingElseSayingWhatItFound) {
+  EXPECT_NE(wav_error(wav_bytes(8000, 1, 16, 1, 100)).find("8000 Hz, expected 16000 Hz"), std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(16000, 2, 16, 1, 100)).find("2 channels, expected mono"), std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(16000, 1, 8, 1, 100)).find("8-bit samples, expected 16-bit"), std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(16000, 1, 32, 3, 100)).find("audio format 3, expected PCM"), std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(16000, 1, 16, 1, 100, 100000)).find("truncated"), std::string::npos);
+  EXPECT_NE(wav_error("ID3 this is an mp3").find("not a WAV file"), std::string::npos);
+  EXPECT_NE(wav_error("").find("not a WAV file"), std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(16000, 1, 16, 1, 100).substr(0, 30)).find("truncated format chunk"),
+            std::string::npos);
+  try {
+    read_wav("/nonexistent/x.wav");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+  }
+}
+
+TEST(Sentences, ReadsTheListAndRefusesBadOnes) {
+  const std::vector<std::string> classes{"go_left", "go_right"};
+  const auto dir = test::temp_dir("sentences");
+  test::write_file(dir / "good.yaml", "go_left: [go left, to the left]\ngo_right: [go right]\n");
+  const auto s = load_sentences(dir / "good.yaml", classes);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[2].text, "go right");
+  EXPECT_EQ(s[2].label, 1);
+  auto error = [&](const std::string& text) {
+    test::write_file(dir / "bad.yaml", text);
+    try {
+      load_sentences(dir / "bad.yaml", classes);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("go_up: [go up]\n").find("bad.yaml:1:1: 'go_up' is no advice class"), std::string::npos);
+  EXPECT_NE(error("go_left: []\n").find("'go_left' needs a non-empty list"), std::string::npos);
+  EXPECT_NE(error("{}\n").find("the sentence list is empty"), std::string::npos);
+  EXPECT_NE(error("go_left: [a\n").find("malformed YAML"), std::string::npos);
+  EXPECT_NE(error("- a\n").find("must map advice classes"), std::string::npos);
+}
+
+TEST(Decoder, HypothesesLoseFillersAndVariants) {
+  EXPECT_EQ(clean_hypothesis("<s> go left(2) <sil> [noise] </s>"), "go left");
+  EXPECT_EQ(clean_hypothesis("<sil>"), "");
+}
+
+}  // namespace
+}  // namespace irl::speech
