@@ -31,12 +31,18 @@ Decoder::Decoder(const DecoderSettings& settings) : settings_(settings) {
   // IRL_POCKETSPHINX_LOG names a file for the decoder's log (silenced otherwise).
   const char* log_env = std::getenv("IRL_POCKETSPHINX_LOG");
   const std::string log = log_env != nullptr ? log_env : "/dev/null";
+  const char* dither = settings.dither ? "yes" : "no";
+  const char* noise = settings.remove_noise ? "yes" : "no";
   if (settings.grammar.empty()) {
     config_ = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-lm", lm.c_str(), "-dict",
-                          dict.c_str(), "-logfn", log.c_str(), nullptr);
+                          dict.c_str(), "-dither", dither, "-remove_noise", noise, "-logfn",
+                          log.c_str(), nullptr);
   } else {
     config_ = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-jsgf", grammar.c_str(),
-                          "-dict", dict.c_str(), "-bestpath", "yes", "-logfn", log.c_str(), nullptr);
+                          "-dict", dict.c_str(), "-bestpath", "yes", "-dither", dither,
+                          "-remove_noise", noise, "-logfn", log.c_str(), nullptr);
+
+
   }
 
   if (config_ == nullptr) throw std::runtime_error("pocketsphinx rejected its configuration");
@@ -55,7 +61,11 @@ Decoder::~Decoder() {
 
 Hypotheses Decoder::decode(const std::vector<std::int16_t>& samples) {
   Hypotheses h;
-  if (ps_start_utt(decoder_) < 0) throw std::runtime_error("pocketsphinx: cannot start an utterance");
+  // A new stream per recording: channel parameters such as the noise level are reset,
+  // so that a recognition depends on the recording alone, not on the ones before it.
+  if (ps_start_stream(decoder_) < 0 || ps_start_utt(decoder_) < 0)
+    throw std::runtime_error("pocketsphinx: cannot start an utterance");
+
   ps_process_raw(decoder_, samples.data(), samples.size(), FALSE, TRUE);
   ps_end_utt(decoder_);
   auto add = [&](const char* text) {

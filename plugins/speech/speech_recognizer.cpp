@@ -20,6 +20,8 @@ std::vector<ParamSpec> speech_params() {
            "pocketsphinx's en-us model: acoustic model, language model, CMU dictionary"),
       integer("nbest", 10, "hypotheses kept from the decoder").at_least(1).at_most(100),
       real("silence_rms", 30, "recordings quieter than this RMS get confidence 0").at_least(0),
+      boolean("dither", false, "add 1/2-bit noise before decoding (pocketsphinx -dither)"),
+      boolean("remove_noise", true, "pocketsphinx's noise tracking (-remove_noise)"),
   };
 }
 
@@ -41,6 +43,10 @@ SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
   DecoderSettings settings;
   settings.model_dir = args.params.get_text("model_dir");
   settings.nbest = static_cast<int>(args.params.get_int("nbest"));
+  settings.dither = args.params.get_bool("dither");
+  settings.remove_noise = args.params.get_bool("remove_noise");
+
+
   phonemizer_ = std::make_unique<Phonemizer>(settings.model_dir / "cmudict-en-us.dict");
   for (const auto& s : sentences_) sentence_phonemes_.push_back(phonemizer_->sequence(s.text));
   if (grammar_) {
