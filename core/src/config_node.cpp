@@ -193,7 +193,13 @@ static ConfigNode convert(const YAML::Node& node, const std::string& file) {
 
 ConfigNode parse_yaml(const std::string& text, const std::string& display_name) {
   try {
-    return convert(YAML::Load(text), display_name);
+    const auto documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw ConfigError(
+          Diagnostic{origin_of(documents[1].Mark(), display_name), "",
+                     "more than one YAML document ('---'); a config is one document"});
+    return convert(documents.empty() ? YAML::Node() : documents[0], display_name);
+
   } catch (const YAML::ParserException& e) {
     throw ConfigError(Diagnostic{origin_of(e.mark, display_name), "", "malformed YAML: " + e.msg});
   }

@@ -78,6 +78,9 @@ void apply_overrides(ConfigNode& tree, const std::vector<std::string>& overrides
     if (eq == std::string::npos || eq == 0)
       throw ConfigError(Diagnostic{origin, o, "an override is written key.path=value"});
     const std::string key = o.substr(0, eq);
+    if (split_path(key).front() == "include")
+      throw ConfigError(Diagnostic{origin, key, "includes cannot be overridden; edit the file"});
+
     ConfigNode value = parse_yaml(o.substr(eq + 1), "");
     if (value.is_null()) value = ConfigNode::scalar("", origin);
     tree.set_path(key, std::move(value), origin);
@@ -126,7 +129,13 @@ std::vector<RawPoint> expand_points(const ConfigNode& tree) {
     if (!s->is_mapping())
       throw ConfigError(Diagnostic{s->origin(), "sweep", "expected a mapping of keys to lists"});
     for (const auto& e : s->entries()) {
+      const std::string head = split_path(e.key).front();
+      if (head == "include" || head == "conditions" || head == "sweep")
+        throw ConfigError(
+            Diagnostic{e.key_origin, "sweep." + e.key,
+                       "'" + head + "' cannot be swept; sweep the keys it would set"});
       if (!e.value.is_sequence() || e.value.items().empty())
+
         throw ConfigError(
             Diagnostic{e.value.origin(), "sweep." + e.key, "expected a non-empty list of values"});
       for (const auto& v : e.value.items())
@@ -191,7 +200,19 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   }
   if (!unique.empty()) throw ConfigError(std::move(unique));
   std::vector<std::string> ids;
+  const std::string name = experiment.points.front().resolved.find("name")->text();
   for (const auto& p : experiment.points) {
+    // A point id names a folder under results/<experiment>/: one path component.
+    if (p.id.find('/') != std::string::npos || p.id.find('\0') != std::string::npos ||
+        p.id == "." || p.id == ".." || p.id.size() > 200)
+      throw ConfigError(Diagnostic{Origin{file.string()}, "sweep",
+                                   "the point id '" + p.id + "' cannot name a folder"});
+    if (p.resolved.find("name")->text() != name)
+      throw ConfigError(Diagnostic{Origin{file.string()}, "name",
+                                   "every point must have the experiment's name '" + name +
+                                       "'; point '" + p.id + "' has '" +
+                                       p.resolved.find("name")->text() + "'"});
+
     if (std::find(ids.begin(), ids.end(), p.id) != ids.end())
       throw ConfigError(
           Diagnostic{Origin{file.string()}, "sweep",

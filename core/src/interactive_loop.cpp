@@ -54,8 +54,11 @@ EpisodeRecord InteractiveLoop::run_episode() {
       break;
     }
     // On a truncated episode's last step the next action is still chosen, so that
-    // SARSA bootstraps on it as on every other step.
-    const int next_action = decide(o.next, record);
+    // SARSA bootstraps on it as on every other step; as it is never executed, its
+    // advice and bypasses are not counted.
+    EpisodeRecord unexecuted;
+    const int next_action = decide(o.next, t + 1 < parts_.max_steps ? record : unexecuted);
+
     parts_.learner.learn({state, action, o.reward, o.next, next_action, false});
     state = o.next;
     action = next_action;

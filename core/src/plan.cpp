@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -51,9 +53,18 @@ void write_plan(const fs::path& experiment_dir, const Plan& plan) {
   }
   root.set("points", points, {});
   fs::create_directories(experiment_dir);
-  const fs::path tmp = experiment_dir / fmt::format(".plan.yaml.{}", getpid());
-  write_text(tmp, root.to_yaml());
-  fs::rename(tmp, experiment_dir / "plan.yaml");
+  const std::string text = root.to_yaml();
+  const fs::path target = experiment_dir / "plan.yaml";
+  {
+    // Every task of a job array writes the same plan: leave an identical one alone.
+    std::ifstream in(target, std::ios::binary);
+    std::ostringstream current;
+    current << in.rdbuf();
+    if (in && current.str() == text) return;
+  }
+  const fs::path tmp = experiment_dir / fmt::format(".plan.yaml.{}", temp_suffix());
+  write_text(tmp, text);
+  fs::rename(tmp, target);
 }
 
 Plan read_plan(const fs::path& experiment_dir) {
@@ -140,6 +151,8 @@ std::vector<std::size_t> select_points(const Experiment& experiment, const std::
                       item, experiment.name, hint.empty() ? "" : " (" + hint + ")"));
     }
   }
+  if (!points.empty() && chosen.empty())
+    throw InputError("--points: no point named; give ids, indices or ranges A-B");
   if (!shard.empty()) {
     const std::size_t slash = shard.find('/');
     std::size_t i = 0, count = 0;

@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -23,11 +25,40 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A prediction a recogniser may give: a known class and a finite confidence in [0, 1].
+bool valid(const Prediction& p, std::size_t classes) {
+  if (!std::isfinite(p.confidence) || p.confidence < 0 || p.confidence > 1) return false;
+  if (p.label == kNoLabel) return p.confidence == 0;
+  return p.label >= 0 && static_cast<std::size_t>(p.label) < classes;
+}
+
+// What a file contributes to a cache key: the content of a regular file, or of every
+// file under a folder (model files), or nothing when the text names no file.
+void hash_named_files(Fnv1a& h, const std::string& value) {
+  std::error_code ec;
+  fs::path p(value);
+  if (!p.is_absolute() && !fs::exists(p, ec)) p = fs::path(IRL_SOURCE_DIR) / p;
+  if (fs::is_regular_file(p, ec)) {
+    h.update("|" + file_hash(p));
+  } else if (fs::is_directory(p, ec)) {
+    std::vector<fs::path> files;
+    for (const auto& f : fs::recursive_directory_iterator(p, ec))
+      if (f.is_regular_file()) files.push_back(f.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) h.update("|" + f.filename().string() + ":" + file_hash(f));
+  }
+}
+
 std::string cache_key(const PluginChoice& recognizer, const Bank& bank) {
   Fnv1a h;
   const Descriptor& d = recognizer.descriptor();
-  h.update(d.name + "|" + d.version);
-  for (const auto& [k, v] : recognizer.params.values()) h.update("|" + k + "=" + to_text(v));
+  // The plugin's code, its parameters and the content of the files they name
+  // (sentence list, model), so that a changed file is never answered from the cache.
+  h.update(d.name + "|" + d.version + "|" + file_hash(recognizer.entry->file));
+  for (const auto& [k, v] : recognizer.params.values()) {
+    h.update("|" + k + "=" + to_text(v));
+    if (std::holds_alternative<std::string>(v)) hash_named_files(h, std::get<std::string>(v));
+  }
   for (const auto& c : bank.classes) h.update("|" + c);
   // What the recogniser trains on is part of what it predicts.
   for (const auto& r : bank.recordings)
@@ -43,7 +74,7 @@ std::string escape(const std::string& s) {
 
 // Cache file: one line per recording, tab-separated: content hash, label, confidence,
 // detail; a damaged line is dropped (and recomputed).
-std::map<std::string, Recognition> read_cache(const fs::path& file) {
+std::map<std::string, Recognition> read_cache(const fs::path& file, std::size_t classes) {
   std::map<std::string, Recognition> entries;
   std::ifstream in(file);
   std::string line;
@@ -60,10 +91,12 @@ std::map<std::string, Recognition> read_cache(const fs::path& file) {
     Recognition r;
     r.detail = line.substr(start);
     auto [p1, e1] = std::from_chars(f[1].data(), f[1].data() + f[1].size(), r.prediction.label);
-    auto [p2, e2] = std::from_chars(f[2].data(), f[2].data() + f[2].size(), r.prediction.confidence);
-    if (e1 != std::errc() || e2 != std::errc() || r.prediction.confidence < 0 ||
-        r.prediction.confidence > 1)
+    auto [p2, e2] =
+        std::from_chars(f[2].data(), f[2].data() + f[2].size(), r.prediction.confidence);
+    if (e1 != std::errc() || e2 != std::errc() || p1 != f[1].data() + f[1].size() ||
+        p2 != f[2].data() + f[2].size() || !valid(r.prediction, classes))
       continue;
+
     entries[f[0]] = r;
   }
   return entries;
@@ -75,16 +108,20 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
                                           const Bank& bank, const std::vector<std::size_t>& which,
                                           int threads, const fs::path& cache_dir, bool progress,
                                           CacheStats* stats) {
-  const fs::path file = cache_dir.empty() ? fs::path() : cache_dir / (cache_key(recognizer, bank) + ".tsv");
-  std::map<std::string, Recognition> cache = file.empty() ? decltype(cache){} : read_cache(file);
+  const fs::path file =
+      cache_dir.empty() ? fs::path() : cache_dir / (cache_key(recognizer, bank) + ".tsv");
+  std::map<std::string, Recognition> cache =
+      file.empty() ? decltype(cache){} : read_cache(file, bank.classes.size());
   std::vector<std::string> hashes;
   std::vector<std::size_t> todo;
   std::vector<Recognition> out(which.size());
   for (std::size_t k = 0; k < which.size(); ++k) {
     hashes.push_back(file_hash(bank.recordings[which[k]].file));
     auto it = cache.find(hashes.back());
-    if (it != cache.end()) out[k] = it->second;
-    else todo.push_back(k);
+    if (it != cache.end())
+      out[k] = it->second;
+    else
+      todo.push_back(k);
   }
   CacheStats s;
   s.cached = which.size() - todo.size();
@@ -104,17 +141,25 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
         const auto t0 = std::chrono::steady_clock::now();
         auto instance = instantiate<Recognizer>(recognizer, &env, 0);
         instance->train(training);
-        const double created = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double created =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         {
           std::lock_guard lock(mutex);
           slowest_create = std::max(slowest_create, created);
         }
         for (std::size_t i = next++; i < todo.size(); i = next++) {
-          out[todo[i]] = instance->recognize(bank.recordings[which[todo[i]]].file);
+          const fs::path& f = bank.recordings[which[todo[i]]].file;
+          out[todo[i]] = instance->recognize(f);
+          if (!valid(out[todo[i]].prediction, bank.classes.size()))
+            throw std::runtime_error(fmt::format(
+                "{}: recogniser '{}' returned label {} with confidence {}, not a class with a "
+                "confidence in [0, 1]",
+                f.string(), recognizer.descriptor().name, out[todo[i]].prediction.label,
+                out[todo[i]].prediction.confidence));
           const std::size_t n = ++done;
           if (progress && (n % 10 == 0 || n == todo.size()))
-            fmt::print(stderr, "\r[irl] {}: {}/{} recordings recognised", recognizer.descriptor().name, n,
-                       todo.size());
+            fmt::print(stderr, "\r[irl] {}: {}/{} recordings recognised",
+                       recognizer.descriptor().name, n, todo.size());
         }
       } catch (...) {
         std::lock_guard lock(mutex);
@@ -122,10 +167,7 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
         next = todo.size();
       }
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < workers; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    run_on_threads(workers, work);
     if (progress) fmt::print(stderr, "\n");
     if (failure) {
       try {
@@ -140,7 +182,8 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
       for (std::size_t k : todo) cache[hashes[k]] = out[k];
       std::string text;
       for (const auto& [hash, r] : cache)
-        text += fmt::format("{}\t{}\t{}\t{}\n", hash, r.prediction.label, r.prediction.confidence, escape(r.detail));
+        text += fmt::format("{}\t{}\t{}\t{}\n", hash, r.prediction.label, r.prediction.confidence,
+                            escape(r.detail));
       fs::create_directories(cache_dir);
       const fs::path tmp = file.string() + fmt::format(".tmp.{}", getpid());
       write_text(tmp, text);

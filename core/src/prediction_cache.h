@@ -15,7 +15,7 @@ namespace irl {
 
 struct CacheStats {
   std::size_t cached = 0, computed = 0;
-  double seconds = 0;  ///< spent computing (creating the recognisers included)
+  double seconds = 0;         ///< spent computing (creating the recognisers included)
   double create_seconds = 0;  ///< creating one recogniser (model loading), the slowest thread
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -12,16 +13,20 @@ namespace irl {
 
 namespace fs = std::filesystem;
 
-static std::vector<std::string> split_csv_line(const std::string& line) {
+/// The fields of one CSV line; an unclosed quote returns nothing.
+static std::optional<std::vector<std::string>> split_csv_line(const std::string& line) {
   std::vector<std::string> fields;
   std::string field;
   bool quoted = false;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = false;
-      else field += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        field += c;
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {
@@ -31,6 +36,7 @@ static std::vector<std::string> split_csv_line(const std::string& line) {
       field += c;
     }
   }
+  if (quoted) return std::nullopt;
   fields.push_back(field);
   return fields;
 }
@@ -44,15 +50,20 @@ Bank read_bank(const fs::path& manifest, const std::vector<std::string>& classes
   const std::vector<std::string> required{"path", "class", "speaker", "take", "split"};
   std::string line;
   int number = 0;
+  bool header = false;
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line == "\r") continue;
-    const auto fields = split_csv_line(line);
-    if (number == 1) {
+    const auto parsed = split_csv_line(line);
+    if (!parsed)
+      throw InputError(fmt::format("{}:{}: an unclosed quote", manifest.string(), number));
+    const auto& fields = *parsed;
+    if (!header) {
+      header = true;
       for (std::size_t i = 0; i < required.size(); ++i)
         if (i >= fields.size() || fields[i] != required[i])
-          throw InputError(fmt::format("{}:1: the header must begin with {}; found '{}'",
-                                       manifest.string(), fmt::join(required, ","), line));
+          throw InputError(fmt::format("{}:{}: the header must begin with {}; found '{}'",
+                                       manifest.string(), number, fmt::join(required, ","), line));
       bank.annotation_names.assign(fields.begin() + 5, fields.end());
       continue;
     }
@@ -65,7 +76,10 @@ Bank read_bank(const fs::path& manifest, const std::vector<std::string>& classes
     Recording r;
     r.file = manifest.parent_path() / fields[0];
     if (fields[0].empty()) fail("path", "empty");
-    if (!fs::is_regular_file(r.file)) fail("path", fmt::format("'{}' does not exist", r.file.string()));
+    std::error_code file_error;
+    if (!fs::is_regular_file(r.file, file_error))
+      fail("path", fmt::format("'{}' does not exist{}", r.file.string(),
+                               file_error ? " (" + file_error.message() + ")" : ""));
     const auto cls = std::find(classes.begin(), classes.end(), fields[1]);
     if (cls == classes.end()) {
       const std::string hint = did_you_mean(fields[1], classes);
@@ -83,8 +97,10 @@ Bank read_bank(const fs::path& manifest, const std::vector<std::string>& classes
     bank.recordings.push_back(r);
     bank.annotations.emplace_back(fields.begin() + 5, fields.end());
   }
-  if (number == 0) throw InputError(manifest.string() + ": empty manifest");
-  if (bank.recordings.empty()) throw InputError(manifest.string() + ": the manifest lists no recordings");
+  if (!header) throw InputError(manifest.string() + ": empty manifest");
+
+  if (bank.recordings.empty())
+    throw InputError(manifest.string() + ": the manifest lists no recordings");
   return bank;
 }
 

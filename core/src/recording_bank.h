@@ -14,9 +14,9 @@ namespace irl {
 struct Bank {
   std::filesystem::path manifest;
   std::vector<Recording> recordings;
-  std::vector<std::string> annotation_names;                 ///< extra columns
-  std::vector<std::vector<std::string>> annotations;         ///< per recording
-  std::vector<std::string> classes;                          ///< class names by label
+  std::vector<std::string> annotation_names;          ///< extra columns
+  std::vector<std::vector<std::string>> annotations;  ///< per recording
+  std::vector<std::string> classes;                   ///< class names by label
 };
 
 /// Reads and checks a manifest: every row's file exists, its class is one of

@@ -1,10 +1,14 @@
 #include "results.h"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -108,8 +112,9 @@ Table read_table(const fs::path& file) {
     for (const auto& f : fields) {
       double v = 0;
       auto [p, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-      if (ec != std::errc() || p != f.data() + f.size())
-        throw InputError(fmt::format("{}:{}: '{}' is not a number", file.string(), number, f));
+      if (ec != std::errc() || p != f.data() + f.size() || !std::isfinite(v))
+        throw InputError(
+            fmt::format("{}:{}: '{}' is not a finite number", file.string(), number, f));
       row.push_back(v);
     }
     t.rows.push_back(std::move(row));
@@ -129,6 +134,9 @@ PointSummary summarize_point_dir(const fs::path& point_dir, const PlanEntry& ent
   s.assignment = entry.assignment;
   s.agents = static_cast<int>(returns.rows.size());
   s.episodes = static_cast<int>(curve.rows.size());
+  if (s.agents == 0) throw InputError(returns_file.string() + ": no agents (damaged point)");
+  if (s.episodes == 0) throw InputError(curve_file.string() + ": no episodes (damaged point)");
+
   s.window = std::min(100, s.episodes);
   std::vector<double> per_agent;
   for (const auto& row : returns.rows) {
@@ -212,16 +220,36 @@ std::vector<std::string> config_differences(const ConfigNode& before, const Conf
   return lines;
 }
 
+std::string temp_suffix() {
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  std::string h = host;
+  std::replace(h.begin(), h.end(), '/', '_');
+  return fmt::format("{}.{}", h.empty() ? "host" : h, getpid());
+}
+
 void remove_leftovers(const fs::path& experiment_dir, const std::string& id) {
   std::error_code ec;
   if (!fs::is_directory(experiment_dir, ec)) return;
+  const std::string mine = temp_suffix();
+  const std::string host = mine.substr(0, mine.rfind('.'));
   for (const auto& item : fs::directory_iterator(experiment_dir, ec)) {
     const std::string name = item.path().filename().string();
-    for (const char* kind : {".tmp.", ".old."}) {
+    for (const std::string kind : {".tmp.", ".old."}) {
       const std::string prefix = kind + id + ".";
       if (name.rfind(prefix, 0) != 0) continue;
-      const std::string pid = name.substr(prefix.size());
-      if (!pid.empty() && std::all_of(pid.begin(), pid.end(), ::isdigit))
+      // <host>.<pid>: only this host's, and only of processes that are gone (other
+      // shards may be writing theirs right now).
+      const std::string rest = name.substr(prefix.size());
+      const std::size_t dot = rest.rfind('.');
+      if (dot == std::string::npos || rest.substr(0, dot) != host) continue;
+      const std::string pid = rest.substr(dot + 1);
+      if (pid.empty() || !std::all_of(pid.begin(), pid.end(), ::isdigit)) continue;
+      if (kill(static_cast<pid_t>(std::stol(pid)), 0) == 0 || errno != ESRCH) continue;
+      // A run killed between its two renames left the previous result aside: restore it.
+      if (kind == ".old." && !fs::exists(experiment_dir / id, ec))
+        fs::rename(item.path(), experiment_dir / id, ec);
+      else
         fs::remove_all(item.path(), ec);
     }
   }
@@ -238,7 +266,7 @@ static std::string yaml_quote(const std::string& s) {
 
 static std::string git_commit() {
   const std::string command =
-      fmt::format("git -C {} describe --always --dirty --abbrev=40 2>/dev/null", IRL_SOURCE_DIR);
+      fmt::format("git -C '{}' describe --always --dirty --abbrev=40 2>/dev/null", IRL_SOURCE_DIR);
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) return "unknown";
   char buffer[64] = {};
@@ -289,15 +317,16 @@ void write_point(const fs::path& experiment_dir, const Experiment& experiment, c
                  const PointResult& result) {
   fs::create_directories(experiment_dir);
   const fs::path final_dir = experiment_dir / point.id;
-  const fs::path tmp = experiment_dir / fmt::format(".tmp.{}.{}", point.id, getpid());
+  const fs::path tmp = experiment_dir / fmt::format(".tmp.{}.{}", point.id, temp_suffix());
   fs::remove_all(tmp);
   fs::create_directory(tmp);
   write_text(tmp / "curve.csv", curve_csv(result));
   write_text(tmp / "returns.csv", returns_csv(result));
   write_text(tmp / "config.yaml", point.resolved.to_yaml());
   write_text(tmp / "metadata.yaml", metadata_yaml(experiment, point, result));
-  // Move an older result aside first so that the rename is the only visible step.
-  const fs::path old = experiment_dir / fmt::format(".old.{}.{}", point.id, getpid());
+  // Move an older result aside first, then rename the new one into place; a run killed
+  // in between leaves the older one in .old.*, which the next run restores.
+  const fs::path old = experiment_dir / fmt::format(".old.{}.{}", point.id, temp_suffix());
   if (fs::exists(final_dir)) fs::rename(final_dir, old);
   fs::rename(tmp, final_dir);
   fs::remove_all(old);
@@ -308,20 +337,26 @@ void write_summary(const fs::path& experiment_dir, const std::vector<PointSummar
   std::vector<std::string> axes;
   if (!rows.empty())
     for (const auto& [k, v] : rows[0].assignment) axes.push_back(k);
-  for (const auto& k : axes) csv += "," + k;
+  for (const auto& k : axes) csv += "," + k;  // sweep keys are plain dotted names
   csv +=
       ",agents,episodes,window,return_mean,return_ci95_low,return_ci95_high,success,failure,"
       "steps,advice_offered,advice_accepted,advice_correct,bypasses\n";
+  auto field = [](const std::string& v) {
+    if (v.find_first_of(",\"\n") == std::string::npos) return v;
+    std::string q = "\"";
+    for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
   for (const auto& r : rows) {
-    csv += r.id + "," + r.condition;
-    for (const auto& [k, v] : r.assignment) csv += "," + v;
+    csv += field(r.id) + "," + field(r.condition);
+    for (const auto& [k, v] : r.assignment) csv += "," + field(v);
     fmt::format_to(std::back_inserter(csv), ",{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.agents,
                    r.episodes, r.window, r.return_mean, r.return_low, r.return_high, r.success,
                    r.failure, r.steps, r.advice_offered, r.advice_accepted, r.advice_correct,
                    r.bypasses);
   }
   fs::create_directories(experiment_dir);
-  const fs::path tmp = experiment_dir / fmt::format(".summary.csv.{}", getpid());
+  const fs::path tmp = experiment_dir / fmt::format(".summary.csv.{}", temp_suffix());
   write_text(tmp, csv);
   fs::rename(tmp, experiment_dir / "summary.csv");
 }

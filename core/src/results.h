@@ -37,6 +37,9 @@ std::string stored_config_hash(const std::filesystem::path& point_dir);
 /// "learner.alpha: 0.3 -> 0.5" lines: what differs between two resolved configs.
 std::vector<std::string> config_differences(const ConfigNode& before, const ConfigNode& after);
 
+/// "<host>.<pid>": what makes a temporary name unique on a shared file system.
+std::string temp_suffix();
+
 /// Removes the temporary folders a killed run left behind for point `id` (and only
 /// for it: other shards may be writing theirs at the same time).
 void remove_leftovers(const std::filesystem::path& experiment_dir, const std::string& id);

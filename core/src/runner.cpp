@@ -44,6 +44,17 @@ void run_agent(const Point& point, const PointSetup& setup, int agent,
 
 }  // namespace
 
+void run_on_threads(int threads, const std::function<void()>& work) {
+  std::vector<std::thread> pool;
+  try {
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  } catch (const std::system_error&) {
+    // Fewer threads than asked for: the ones running share the work.
+  }
+  work();
+  for (auto& t : pool) t.join();
+}
+
 int resolve_threads(int threads) {
   if (threads > 0) return threads;
   return std::max(1u, std::thread::hardware_concurrency());
@@ -90,10 +101,7 @@ PointResult run_point(const Point& point, const PointSetup& setup, int threads,
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < result.threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  run_on_threads(result.threads, work);
   if (failure) std::rethrow_exception(failure);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const auto& agent : result.agents)

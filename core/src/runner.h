@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -39,5 +40,9 @@ PointResult run_point(const Point& point, const PointSetup& setup, int threads,
 
 /// threads, or every core when 0.
 int resolve_threads(int threads);
+
+/// Runs `work` on this thread and threads - 1 more, and joins them. `work` pulls its
+/// tasks itself, so if the system refuses a thread the others simply do more.
+void run_on_threads(int threads, const std::function<void()>& work);
 
 }  // namespace irl

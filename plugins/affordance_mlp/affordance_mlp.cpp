@@ -188,6 +188,14 @@ static const Descriptor& describe_plugin() {
         const Environment& env = *args.environment;
         if (env.encoding_size() + env.num_actions() > 1024)
           throw std::invalid_argument("the environment's encoding is too large for affordance_mlp");
+        // Levenberg-Marquardt holds J^T J (weights squared) twice: keep it to ~1.6 GB.
+        const long weights = (env.encoding_size() + env.num_actions() + 1L) * s.hidden +
+                             (s.hidden + 1L) * env.encoding_size();
+        if (weights > 10000)
+          throw std::invalid_argument(fmt::format(
+              "{} hidden units make {} weights; Levenberg-Marquardt's J^T J would need {:.1f} GB "
+              "(at most 10,000 weights)",
+              s.hidden, weights, 2.0 * 8 * weights * weights / 1e9));
         return std::make_unique<AffordanceMlp>(env, s);
       }};
   return d;

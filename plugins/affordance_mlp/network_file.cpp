@@ -27,6 +27,7 @@ class Reader {
     std::string l;
     ++number_;
     if (!std::getline(in_, l)) fail(fmt::format("ends before '{}'", expected_key));
+    if (!l.empty() && l.back() == '\r') fail("Windows line endings (CR LF): the file was altered");
     const auto space = l.find(' ');
     std::string key = l.substr(0, space);
     if (key != expected_key) fail(fmt::format("expected '{}', found '{}'", expected_key, key));
@@ -112,7 +113,8 @@ NetworkFile load_network(const std::filesystem::path& path) {
                              ": checksum mismatch: the file was altered or damaged");
 
   Reader r(path, text.substr(0, mark));
-  r.line("irl-affordance-mlp");
+  if (r.line("irl-affordance-mlp").second != "1")
+    r.fail("unknown format version (this host reads 1)");
   NetworkFile file;
   Mlp& net = file.net;
   net.inputs = static_cast<int>(r.integer("inputs", 1, kMaxHidden));
@@ -123,7 +125,9 @@ NetworkFile load_network(const std::filesystem::path& path) {
   net.sigmoid_output = output == "sigmoid";
   file.training_hash = r.line("training_hash").second;
   const std::string mse = r.line("final_mse").second;
-  file.final_mse = std::strtod(mse.c_str(), nullptr);
+  auto [end, ec] = std::from_chars(mse.data(), mse.data() + mse.size(), file.final_mse);
+  if (ec != std::errc() || end != mse.data() + mse.size() || !std::isfinite(file.final_mse))
+    r.fail("'final_mse' must be a finite number, got '" + mse + "'");
   net.w1.resize(net.hidden, net.inputs + 1);
   net.w2.resize(net.outputs, net.hidden + 1);
   r.matrix("w1", net.w1);

@@ -1,5 +1,6 @@
 # Not a plugin: what the speech recognisers share (WAV reading, the pocketsphinx
-# decoder, phonemes, the sentence list).
+# decoder, phonemes, the sentence list). A shared library, so that both speech
+# plugins use one lock around espeak-ng's global state.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx sphinxbase)
 # Debian's sphinxbase.pc names /usr/include/sphinxbase, which does not exist (the
@@ -11,12 +12,12 @@ foreach(dir IN LISTS POCKETSPHINX_INCLUDE_DIRS)
   endif()
 endforeach()
 find_library(ESPEAK_NG_LIBRARY espeak-ng REQUIRED)
-add_library(irl_speech STATIC wav.cpp phonemes.cpp sentences.cpp decoder.cpp docks.cpp
+add_library(irl_speech SHARED wav.cpp phonemes.cpp sentences.cpp decoder.cpp docks.cpp
                               speech_recognizer.cpp)
 target_include_directories(irl_speech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(irl_speech SYSTEM PRIVATE ${pocketsphinx_includes})
 target_link_libraries(irl_speech PUBLIC irl_core fmt::fmt PRIVATE ${POCKETSPHINX_LINK_LIBRARIES} yaml-cpp
                                  ${ESPEAK_NG_LIBRARY})
-set_target_properties(irl_speech PROPERTIES POSITION_INDEPENDENT_CODE ON
-                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+set_target_properties(irl_speech PROPERTIES INSTALL_RPATH "$ORIGIN")
+install(TARGETS irl_speech LIBRARY DESTINATION lib)
 irl_set_warnings(irl_speech)

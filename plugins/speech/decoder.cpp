@@ -27,7 +27,8 @@ Decoder::Decoder(const DecoderSettings& settings) : settings_(settings) {
                     lm = (dir / "en-us.lm.bin").string(), grammar = settings.grammar.string();
   for (const auto& p : {hmm, dict})
     if (!std::filesystem::exists(p))
-      throw std::invalid_argument(p + ": missing; install pocketsphinx-en-us (tools/install-deps.sh)");
+      throw std::invalid_argument(p +
+                                  ": missing; install pocketsphinx-en-us (tools/install-deps.sh)");
   // IRL_POCKETSPHINX_LOG names a file for the decoder's log (silenced otherwise).
   const char* log_env = std::getenv("IRL_POCKETSPHINX_LOG");
   const std::string log = log_env != nullptr ? log_env : "/dev/null";
@@ -41,8 +42,6 @@ Decoder::Decoder(const DecoderSettings& settings) : settings_(settings) {
     config_ = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-jsgf", grammar.c_str(),
                           "-dict", dict.c_str(), "-bestpath", "yes", "-dither", dither,
                           "-remove_noise", noise, "-logfn", log.c_str(), nullptr);
-
-
   }
 
   if (config_ == nullptr) throw std::runtime_error("pocketsphinx rejected its configuration");
@@ -84,7 +83,8 @@ Hypotheses Decoder::decode(const std::vector<std::int16_t>& samples) {
   // until N distinct ones, or a bounded number of entries.
   int read = 0;
   ps_nbest_t* nbest = ps_nbest(decoder_);
-  while (nbest != nullptr && static_cast<int>(h.texts.size()) < settings_.nbest && read < 10 * settings_.nbest) {
+  while (nbest != nullptr && static_cast<int>(h.texts.size()) < settings_.nbest &&
+         read < 10 * settings_.nbest) {
     add(ps_nbest_hyp(nbest, &score));
     ++read;
     nbest = ps_nbest_next(nbest);

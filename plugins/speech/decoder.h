@@ -19,11 +19,10 @@ struct DecoderSettings {
   std::filesystem::path model_dir = "/usr/share/pocketsphinx/model/en-us";
   std::filesystem::path grammar;  ///< a JSGF file; empty: the generic language model
   int nbest = 10;
-  bool dither = false;  ///< add 1/2-bit noise (pocketsphinx -dither): digital silence has no spectrum
+  bool dither =
+      false;  ///< add 1/2-bit noise (pocketsphinx -dither): digital silence has no spectrum
   bool remove_noise = true;  ///< pocketsphinx's noise tracking (-remove_noise)
-
 };
-
 
 struct Hypotheses {
   std::vector<std::string> texts;  ///< the 1-best first, then the N-best, without duplicates

@@ -24,7 +24,8 @@ Match best_match(const std::vector<PhonemeSequence>& hypotheses,
       }
     }
   if (best.sentence >= 0)
-    best.confidence = docks_confidence(best.distance, sentences[static_cast<std::size_t>(best.sentence)].size());
+    best.confidence =
+        docks_confidence(best.distance, sentences[static_cast<std::size_t>(best.sentence)].size());
   return best;
 }
 

@@ -31,7 +31,8 @@ const std::pair<const char*, const char*> kEspeakToArpabet[] = {
     {"w", "W"},       {"h", "HH"},      {"r", "R"},      {"l", "L"},     {"m", "M"},
     {"n", "N"},       {"p", "P"},       {"b", "B"},      {"t", "T"},     {"d", "D"},
     {"k", "K"},       {"g", "G"},       {"f", "F"},      {"v", "V"},     {"s", "S"},
-    {"z", "Z"},       {"x", "K"},       {"*", "T"},      {"C", "K"},     {"R", "R"},
+    {"z", "Z"},       {"x", "K"},       {"*", "T"},      {"?", "T"},     {"C", "K"},
+    {"R", "R"},
 };
 
 // The 39 ARPAbet phonemes, for interning.
@@ -76,12 +77,14 @@ Phonemizer::Phonemizer(const std::filesystem::path& dictionary) {
     if (!(fields >> word) || word.find('(') != std::string::npos) continue;
     std::vector<std::string> phonemes;
     while (fields >> phoneme) {
-      while (!phoneme.empty() && std::isdigit(static_cast<unsigned char>(phoneme.back()))) phoneme.pop_back();
+      while (!phoneme.empty() && std::isdigit(static_cast<unsigned char>(phoneme.back())))
+        phoneme.pop_back();
       phonemes.push_back(phoneme);
     }
     if (!phonemes.empty()) words_.emplace(word, std::move(phonemes));
   }
-  if (words_.empty()) throw std::invalid_argument(dictionary.string() + ": no pronunciations in the dictionary");
+  if (words_.empty())
+    throw std::invalid_argument(dictionary.string() + ": no pronunciations in the dictionary");
 }
 
 std::optional<std::vector<std::string>> Phonemizer::lookup(const std::string& word) const {
@@ -116,7 +119,8 @@ std::vector<std::string> Phonemizer::espeak_phonemes(const std::string& word) {
     if (espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, 0) < 0) return false;
     return espeak_SetVoiceByName("en-us") == EE_OK;
   }();
-  if (!ready) throw std::runtime_error("espeak-ng cannot be initialised (is espeak-ng-data installed?)");
+  if (!ready)
+    throw std::runtime_error("espeak-ng cannot be initialised (is espeak-ng-data installed?)");
   const void* text = word.c_str();
   std::string ascii;
   while (text != nullptr) {

@@ -18,7 +18,8 @@ std::filesystem::path find_config_file(const std::string& path) {
 std::vector<Sentence> load_sentences(const std::filesystem::path& file,
                                      const std::vector<std::string>& classes) {
   auto fail = [&](const YAML::Mark& m, const std::string& what) {
-    throw std::invalid_argument(fmt::format("{}:{}:{}: {}", file.string(), m.line + 1, m.column + 1, what));
+    throw std::invalid_argument(
+        fmt::format("{}:{}:{}: {}", file.string(), m.line + 1, m.column + 1, what));
   };
   YAML::Node root;
   try {
@@ -28,7 +29,8 @@ std::vector<Sentence> load_sentences(const std::filesystem::path& file,
   } catch (const YAML::ParserException& e) {
     fail(e.mark, "malformed YAML: " + e.msg);
   }
-  if (!root.IsMap()) fail(root.Mark(), "the sentence list must map advice classes to lists of sentences");
+  if (!root.IsMap())
+    fail(root.Mark(), "the sentence list must map advice classes to lists of sentences");
   std::vector<Sentence> sentences;
   for (const auto& kv : root) {
     const std::string name = kv.first.as<std::string>();
@@ -39,11 +41,13 @@ std::vector<Sentence> load_sentences(const std::filesystem::path& file,
     if (!kv.second.IsSequence() || kv.second.size() == 0)
       fail(kv.second.Mark(), fmt::format("'{}' needs a non-empty list of sentences", name));
     for (const auto& s : kv.second) {
-      if (!s.IsScalar() || s.as<std::string>().empty()) fail(s.Mark(), "a sentence must be a non-empty text");
+      if (!s.IsScalar() || s.as<std::string>().empty())
+        fail(s.Mark(), "a sentence must be a non-empty text");
       sentences.push_back({s.as<std::string>(), static_cast<int>(it - classes.begin())});
     }
   }
-  if (sentences.empty()) throw std::invalid_argument(file.string() + ": the sentence list is empty");
+  if (sentences.empty())
+    throw std::invalid_argument(file.string() + ": the sentence list is empty");
   return sentences;
 }
 

@@ -46,7 +46,6 @@ SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
   settings.dither = args.params.get_bool("dither");
   settings.remove_noise = args.params.get_bool("remove_noise");
 
-
   phonemizer_ = std::make_unique<Phonemizer>(settings.model_dir / "cmudict-en-us.dict");
   for (const auto& s : sentences_) sentence_phonemes_.push_back(phonemizer_->sequence(s.text));
   if (grammar_) {
@@ -72,11 +71,11 @@ SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
 
 Recognition SpeechRecognizer::recognize(const std::filesystem::path& file) {
   const std::vector<std::int16_t> samples = read_wav(file);
-  if (samples.empty()) return {{0, 0.0}, "empty recording"};
+  if (samples.empty()) return {{kNoLabel, 0.0}, "empty recording"};
   const double level = rms(samples);
-  if (level < silence_rms_) return {{0, 0.0}, fmt::format("silent (RMS {:.1f})", level)};
+  if (level < silence_rms_) return {{kNoLabel, 0.0}, fmt::format("silent (RMS {:.1f})", level)};
   const Hypotheses h = decoder_->decode(samples);
-  if (h.texts.empty()) return {{0, 0.0}, "no hypothesis"};
+  if (h.texts.empty()) return {{kNoLabel, 0.0}, "no hypothesis"};
   std::vector<PhonemeSequence> heard;
   for (const auto& t : h.texts) heard.push_back(phonemizer_->sequence(t));
   const Match m = best_match(heard, sentence_phonemes_);
@@ -86,8 +85,7 @@ Recognition SpeechRecognizer::recognize(const std::filesystem::path& file) {
     return {{s.label, std::clamp(h.posterior, 0.0, 1.0)},
             fmt::format("\"{}\" (posterior {:.3f})", said, h.posterior)};
   }
-  return {{s.label, m.confidence},
-          fmt::format("\"{}\" ~ \"{}\" (L={})", said, s.text, m.distance)};
+  return {{s.label, m.confidence}, fmt::format("\"{}\" ~ \"{}\" (L={})", said, s.text, m.distance)};
 }
 
 }  // namespace irl::speech

@@ -13,7 +13,10 @@ namespace irl::speech_docks {
 
 static const Descriptor& describe_plugin() {
   static const Descriptor d{
-      kApiVersion, Kind::recognizer, "speech_docks", "1.0.0",
+      kApiVersion,
+      Kind::recognizer,
+      "speech_docks",
+      "1.0.0",
       "pocketsphinx 10-best with DOCKS phonetic matching to a sentence list (Twiefel et al. 2014)",
       speech::speech_params(),
       [](const CreateArgs& args) -> std::unique_ptr<Plugin> {

@@ -10,7 +10,10 @@ namespace irl::speech_grammar {
 
 static const Descriptor& describe_plugin() {
   static const Descriptor d{
-      kApiVersion, Kind::recognizer, "speech_grammar", "1.0.0",
+      kApiVersion,
+      Kind::recognizer,
+      "speech_grammar",
+      "1.0.0",
       "pocketsphinx restricted to a JSGF grammar of the sentence list, posterior confidence",
       speech::speech_params(),
       [](const CreateArgs& args) -> std::unique_ptr<Plugin> {

@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 const fs::path& small_bank() {
   static const fs::path dir = [] {
     const fs::path d = test::temp_dir("speech-bank");
-    const std::string command = test::source_path("tools/make_speech_bank").string() +
-                                " --out " + (d / "bank").string() +
+    const std::string command = test::source_path("tools/make_speech_bank").string() + " --out " +
+                                (d / "bank").string() +
                                 " --speakers 2 --train-speakers 1 --snr inf "
                                 "--classes go_left,go_right,grasp > /dev/null 2>&1";
     if (std::system(command.c_str()) != 0) throw std::runtime_error("make_speech_bank failed");
@@ -28,8 +28,8 @@ const fs::path& small_bank() {
 
 test::Run eval(const fs::path& cwd, const std::string& plugin, const fs::path& manifest,
                std::vector<std::string> extra = {}) {
-  test::write_file(cwd / "eval.yaml", "recognizer: {plugin: " + plugin + "}\nbank: " +
-                                          manifest.string() + "\n");
+  test::write_file(cwd / "eval.yaml",
+                   "recognizer: {plugin: " + plugin + "}\nbank: " + manifest.string() + "\n");
   std::vector<std::string> args{"recognizer", "eval", "eval.yaml", "--quiet", "--out", "out"};
   args.insert(args.end(), extra.begin(), extra.end());
   return test::run_irl(args, cwd);
@@ -54,6 +54,28 @@ TEST(SpeechRun, DocksLabelsMostUtterancesAndCachesItsPredictions) {
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_NE(again.out.find("0 recognised now, 15 from the cache"), std::string::npos) << again.out;
   EXPECT_EQ(test::read_file(cwd / "out" / "predictions.csv").empty(), false);
+  // Another sentence list is another recogniser: not answered from the cache.
+  test::write_file(cwd / "fewer.yaml",
+                   "go_left: [go left]\ngo_right: [go right]\ngrasp: [grasp]\n");
+  const auto other = eval(cwd, "speech_docks", small_bank() / "manifest.csv",
+                          {"recognizer.sentences=" + (cwd / "fewer.yaml").string()});
+  ASSERT_EQ(other.status, 0) << other.err;
+  EXPECT_NE(other.out.find("15 recognised now"), std::string::npos) << other.out;
+  // A damaged cache line (a confidence that is no number in [0, 1]) is recomputed.
+  fs::path cache_file;
+  for (const auto& f : fs::directory_iterator(cwd / "cache" / "predictions"))  // the newest
+    if (cache_file.empty() || f.last_write_time() > fs::last_write_time(cache_file))
+      cache_file = f.path();
+
+  std::string text = test::read_file(cache_file);
+  const auto tab = text.find('\t', text.find('\t') + 1);
+  text.replace(tab + 1, text.find('\t', tab + 1) - tab - 1, "nan");
+  test::write_file(cache_file, text);
+  const auto damaged = eval(cwd, "speech_docks", small_bank() / "manifest.csv",
+                            {"recognizer.sentences=" + (cwd / "fewer.yaml").string()});
+  ASSERT_EQ(damaged.status, 0) << damaged.err;
+  EXPECT_NE(damaged.out.find("1 recognised now, 14 from the cache"), std::string::npos)
+      << damaged.out;
 }
 
 TEST(SpeechRun, GrammarDecodingLabelsCleanUtterances) {
@@ -67,7 +89,9 @@ TEST(SpeechRun, SilenceGetsConfidenceZeroWithAReason) {
   const fs::path cwd = test::temp_dir("silence");
   // 1 s of digital silence, as a valid 16 kHz mono WAV.
   std::string wav = "RIFF";
-  auto u32 = [&](std::uint32_t v) { for (int i = 0; i < 4; ++i) wav += static_cast<char>((v >> (8 * i)) & 0xff); };
+  auto u32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) wav += static_cast<char>((v >> (8 * i)) & 0xff);
+  };
   u32(36 + 32000);
   wav += "WAVEfmt ";
   u32(16);
@@ -79,11 +103,13 @@ TEST(SpeechRun, SilenceGetsConfidenceZeroWithAReason) {
   u32(32000);
   wav += std::string(32000, '\0');
   test::write_file(cwd / "bank" / "quiet.wav", wav);
-  test::write_file(cwd / "bank" / "manifest.csv", "path,class,speaker,take,split\nquiet.wav,go_left,s,0,test\n");
+  test::write_file(cwd / "bank" / "manifest.csv",
+                   "path,class,speaker,take,split\nquiet.wav,go_left,s,0,test\n");
   const auto r = eval(cwd, "speech_docks", cwd / "bank" / "manifest.csv");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(test::read_file(cwd / "out" / "predictions.csv").find(",0,\"silent (RMS 0.0)\""),
-            std::string::npos) << test::read_file(cwd / "out" / "predictions.csv");
+            std::string::npos)
+      << test::read_file(cwd / "out" / "predictions.csv");
 }
 
 struct BadBank {
@@ -119,7 +145,8 @@ TEST(SpeechRun, BadBanksAndRecordingsAreRefused) {
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.name << "\n" << r.err;
   }
   test::write_file(cwd / "empty.yaml", "{}\n");
-  test::write_file(cwd / "bank" / "manifest.csv", "path,class,speaker,take,split\n" + one_good + ",go_left,s,0,test\n");
+  test::write_file(cwd / "bank" / "manifest.csv",
+                   "path,class,speaker,take,split\n" + one_good + ",go_left,s,0,test\n");
   const auto r = eval(cwd, "speech_docks", cwd / "bank" / "manifest.csv",
                       {"recognizer.sentences=" + (cwd / "empty.yaml").string()});
   EXPECT_EQ(r.status, 2) << r.err;

@@ -115,6 +115,26 @@ TEST(Sweep, MergeRefusesWhatIsNotThisExperiment) {
   EXPECT_NE(into.err.find("holds another experiment's results"), std::string::npos) << into.err;
 }
 
+TEST(Sweep, MergeRefusesDamagedPointFiles) {
+  const fs::path cwd = test::temp_dir("merge-damaged");
+  ASSERT_EQ(irl_run(cwd, {}).status, 0);
+  test::write_file(cwd / "results/rl_vs_irl/irl+learner.alpha=0.3/returns.csv", "agent,1,2\n");
+  const auto r = test::run_irl({"merge", "results/rl_vs_irl/"}, cwd);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("returns.csv: no agents (damaged point)"), std::string::npos) << r.err;
+}
+
+TEST(Sweep, TheLastDecisionOfATruncatedEpisodeIsNotCounted) {
+  const fs::path cwd = test::temp_dir("truncated");
+  const auto r = test::run_irl(
+      {"run", test::source_path("experiments/rl_vs_irl.yaml").string(), "run.agents=3",
+       "run.episodes=5", "run.max_steps=1", "conditions.irl.feedback.probability=1", "--quiet"},
+      cwd);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (double offered : test::csv_column(cwd / "results/rl_vs_irl/irl/curve.csv", "advice_offered"))
+    EXPECT_EQ(offered, 1.0);  // one executed decision per one-step episode
+}
+
 TEST(Sweep, PlanListsThePoints) {
   const fs::path cwd = test::temp_dir("plan");
   std::vector<std::string> args{"plan"};

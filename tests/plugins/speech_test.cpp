@@ -84,8 +84,13 @@ std::string wav_bytes(int rate, int channels, int bits, int format, std::size_t 
                       std::int64_t data_size_override = -1) {
   const std::uint32_t data = static_cast<std::uint32_t>(samples * channels * bits / 8);
   std::string b = "RIFF";
-  auto u32 = [&](std::uint32_t v) { for (int i = 0; i < 4; ++i) b += static_cast<char>((v >> (8 * i)) & 0xff); };
-  auto u16 = [&](std::uint16_t v) { b += static_cast<char>(v & 0xff); b += static_cast<char>(v >> 8); };
+  auto u32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) b += static_cast<char>((v >> (8 * i)) & 0xff);
+  };
+  auto u16 = [&](std::uint16_t v) {
+    b += static_cast<char>(v & 0xff);
+    b += static_cast<char>(v >> 8);
+  };
   u32(36 + data);
   b += "WAVEfmt ";
   u32(16);
@@ -97,7 +102,8 @@ std::string wav_bytes(int rate, int channels, int bits, int format, std::size_t 
   u16(static_cast<std::uint16_t>(bits));
   b += "data";
   u32(data_size_override >= 0 ? static_cast<std::uint32_t>(data_size_override) : data);
-  for (std::size_t i = 0; i < samples * channels * bits / 8; ++i) b += static_cast<char>(i * 7 % 251);
+  for (std::size_t i = 0; i < samples * channels * bits / 8; ++i)
+    b += static_cast<char>(i * 7 % 251);
   return b;
 }
 
@@ -121,15 +127,27 @@ TEST(Wav, ReadsSixteenKilohertzMonoPcm) {
 }
 
 TEST(Wav, RefusesEverythingElseSayingWhatItFound) {
-  EXPECT_NE(wav_error(wav_bytes(8000, 1, 16, 1, 100)).find("8000 Hz, expected 16000 Hz"), std::string::npos);
-  EXPECT_NE(wav_error(wav_bytes(16000, 2, 16, 1, 100)).find("2 channels, expected mono"), std::string::npos);
-  EXPECT_NE(wav_error(wav_bytes(16000, 1, 8, 1, 100)).find("8-bit samples, expected 16-bit"), std::string::npos);
-  EXPECT_NE(wav_error(wav_bytes(16000, 1, 32, 3, 100)).find("audio format 3, expected PCM"), std::string::npos);
-  EXPECT_NE(wav_error(wav_bytes(16000, 1, 16, 1, 100, 100000)).find("truncated"), std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(8000, 1, 16, 1, 100)).find("8000 Hz, expected 16000 Hz"),
+            std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(16000, 2, 16, 1, 100)).find("2 channels, expected mono"),
+            std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(16000, 1, 8, 1, 100)).find("8-bit samples, expected 16-bit"),
+            std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(16000, 1, 32, 3, 100)).find("audio format 3, expected PCM"),
+            std::string::npos);
+  EXPECT_NE(wav_error(wav_bytes(16000, 1, 16, 1, 100, 100000)).find("truncated"),
+            std::string::npos);
   EXPECT_NE(wav_error("ID3 this is an mp3").find("not a WAV file"), std::string::npos);
   EXPECT_NE(wav_error("").find("not a WAV file"), std::string::npos);
   EXPECT_NE(wav_error(wav_bytes(16000, 1, 16, 1, 100).substr(0, 30)).find("truncated format chunk"),
             std::string::npos);
+  // An unknown chunk announcing nearly 4 GB: an error, not an endless loop.
+  std::string huge = wav_bytes(16000, 1, 16, 1, 10);
+  huge.insert(12, std::string("LIST\xf8\xff\xff\xff", 8));
+  EXPECT_NE(wav_error(huge).find("truncated: a 'LIST' chunk announces 4294967288 bytes"),
+            std::string::npos)
+      << wav_error(huge);
+
   try {
     read_wav("/nonexistent/x.wav");
     FAIL();
@@ -155,7 +173,8 @@ TEST(Sentences, ReadsTheListAndRefusesBadOnes) {
     }
     return std::string();
   };
-  EXPECT_NE(error("go_up: [go up]\n").find("bad.yaml:1:1: 'go_up' is no advice class"), std::string::npos);
+  EXPECT_NE(error("go_up: [go up]\n").find("bad.yaml:1:1: 'go_up' is no advice class"),
+            std::string::npos);
   EXPECT_NE(error("go_left: []\n").find("'go_left' needs a non-empty list"), std::string::npos);
   EXPECT_NE(error("{}\n").find("the sentence list is empty"), std::string::npos);
   EXPECT_NE(error("go_left: [a\n").find("malformed YAML"), std::string::npos);

@@ -4,8 +4,12 @@
 
 namespace irl {
 
+/// The label of a recogniser that gives no answer (silence, nothing heard); its
+/// confidence is 0, so such advice is never accepted.
+inline constexpr int kNoLabel = -1;
+
 struct Prediction {
-  int label = 0;          ///< an advice class (an action of the environment)
+  int label = kNoLabel;   ///< an advice class (an action of the environment), or kNoLabel
   double confidence = 0;  ///< in [0, 1]
 };
 

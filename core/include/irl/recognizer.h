@@ -19,7 +19,7 @@ struct Recording {
   int label = 0;        ///< the advice class: an action of the environment
   std::string speaker;  ///< the speaker or subject
   int take = 0;
-  bool test = false;    ///< in the test split (recordings never trained on)
+  bool test = false;  ///< in the test split (recordings never trained on)
 };
 
 /// A recogniser's answer, with what it based it on.

@@ -12,13 +12,15 @@ std::optional<std::string> Args::flag(const std::string& name) const {
   return it->second;
 }
 
-std::optional<long> Args::positive(const std::string& name) const {
+std::optional<long> Args::positive(const std::string& name, long max) const {
   const auto v = flag(name);
   if (!v) return std::nullopt;
   long n = 0;
   auto [ptr, ec] = std::from_chars(v->data(), v->data() + v->size(), n);
-  if (ec != std::errc() || ptr != v->data() + v->size() || n < 1)
-    throw InputError("--" + name + ": expected a positive integer, got '" + *v + "'");
+  if (ec != std::errc() || ptr != v->data() + v->size() || n < 1 || n > max)
+    throw InputError("--" + name + ": expected an integer in [1, " + std::to_string(max) +
+                     "], got '" + *v + "'");
+
   return n;
 }
 

@@ -18,8 +18,8 @@ struct Args {
   /// The flag's value, if given.
   std::optional<std::string> flag(const std::string& name) const;
   bool has(const std::string& name) const { return flags.count(name) != 0; }
-  /// The flag as a positive integer; an InputError names the flag otherwise.
-  std::optional<long> positive(const std::string& name) const;
+  /// The flag as an integer in [1, max]; an InputError names the flag otherwise.
+  std::optional<long> positive(const std::string& name, long max = 1L << 30) const;
 };
 
 /// Parses argv[first..]; `valued` names the flags that take a value, `switches` the

@@ -20,7 +20,6 @@ int merge_command(int argc, char** argv);       ///< irl merge RESULTS/EXPERIMEN
 int slurm_command(int argc, char** argv);       ///< irl slurm FILE [--submit]
 int recognizer_command(int argc, char** argv);  ///< irl recognizer eval CONFIG
 
-
 /// The experiment file named by the one positional argument; InputError otherwise.
 std::filesystem::path experiment_file(const Args& args, const char* command);
 

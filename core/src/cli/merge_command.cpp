@@ -35,9 +35,16 @@ static std::string experiment_of(const fs::path& point_dir) {
 int merge_command(int argc, char** argv) {
   const Args args = parse_args(argc, argv, 2, {}, {});
   if (args.positional.size() != 1) throw InputError("usage: irl merge RESULTS/EXPERIMENT");
-  const fs::path dir = args.positional[0];
-  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": no such results folder");
+  const fs::path given = args.positional[0];
+  if (!fs::is_directory(given)) throw InputError(given.string() + ": no such results folder");
+  fs::path dir = fs::absolute(given).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();  // a trailing '/'
   const Plan plan = read_plan(dir);
+  if (dir.filename() != plan.experiment)
+    throw InputError(
+        fmt::format("{}: its plan is experiment '{}', but the folder is named '{}'; "
+                    "give results/{}",
+                    given.string(), plan.experiment, dir.filename().string(), plan.experiment));
 
   std::vector<std::string> missing, stale;
   for (const auto& entry : plan.points) {

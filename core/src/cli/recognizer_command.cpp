@@ -50,10 +50,13 @@ Scores score(const Bank& bank, const std::vector<std::size_t>& which,
   return s;
 }
 
-void print_scores(const std::string& title, const Scores& s, const std::vector<std::string>& classes) {
-  fmt::print("{}: {} recordings, accuracy {:.1f}% ({} right); mean confidence right {:.3f}, wrong {:.3f}\n",
-             title, s.n, s.n ? 100.0 * s.right / s.n : 0.0, s.right, s.confidence_right,
-             s.confidence_wrong);
+void print_scores(const std::string& title, const Scores& s,
+                  const std::vector<std::string>& classes) {
+  fmt::print(
+      "{}: {} recordings, accuracy {:.1f}% ({} right); mean confidence right {:.3f}, wrong "
+      "{:.3f}\n",
+      title, s.n, s.n ? 100.0 * s.right / s.n : 0.0, s.right, s.confidence_right,
+      s.confidence_wrong);
   fmt::print("  {:<10}", "true \\ heard");
   for (const auto& c : classes) fmt::print(" {:>8}", c.substr(0, 8));
   fmt::print("  {:>8}\n", "accuracy");
@@ -70,9 +73,11 @@ void print_scores(const std::string& title, const Scores& s, const std::vector<s
 }  // namespace
 
 int recognizer_command(int argc, char** argv) {
-  const Args args = parse_args(argc, argv, 2, {"plugin-path", "split", "by", "threads", "out", "cache"}, {"quiet"});
+  const Args args = parse_args(
+      argc, argv, 2, {"plugin-path", "split", "by", "threads", "out", "cache"}, {"quiet"});
   if (args.positional.size() != 2 || args.positional[0] != "eval")
-    throw InputError("usage: irl recognizer eval CONFIG [key=value ...] [--split test|train|all] [--by COLUMN]");
+    throw InputError(
+        "usage: irl recognizer eval CONFIG [key=value ...] [--split test|train|all] [--by COLUMN]");
   const fs::path file = args.positional[1];
   if (!fs::is_regular_file(file))
     throw ConfigError(Diagnostic{Origin{file.string()}, "", "no such config file"});
@@ -86,7 +91,8 @@ int recognizer_command(int argc, char** argv) {
   ConfigNode resolved = ConfigNode::mapping({});
   for (const auto& e : tree.entries())
     if (e.key != "environment" && e.key != "recognizer" && e.key != "bank")
-      problems.push_back({e.key_origin, e.key, "unknown key; known: environment, recognizer, bank"});
+      problems.push_back(
+          {e.key_origin, e.key, "unknown key; known: environment, recognizer, bank"});
   PluginChoice env_choice = resolve_plugin_section(tree, "environment", Kind::environment,
                                                    "cleaning_table", registry, problems, resolved);
   PluginChoice choice = resolve_plugin_section(tree, "recognizer", Kind::recognizer, nullptr,
@@ -106,11 +112,13 @@ int recognizer_command(int argc, char** argv) {
   std::vector<std::size_t> which;
   for (std::size_t i = 0; i < bank.recordings.size(); ++i)
     if (split == "all" || bank.recordings[i].test == (split == "test")) which.push_back(i);
-  if (which.empty()) throw InputError(manifest.string() + ": no recordings in the " + split + " split");
+  if (which.empty())
+    throw InputError(manifest.string() + ": no recordings in the " + split + " split");
   std::size_t by = bank.annotation_names.size();
   if (auto b = args.flag("by")) {
-    by = static_cast<std::size_t>(std::find(bank.annotation_names.begin(), bank.annotation_names.end(), *b) -
-                                  bank.annotation_names.begin());
+    by = static_cast<std::size_t>(
+        std::find(bank.annotation_names.begin(), bank.annotation_names.end(), *b) -
+        bank.annotation_names.begin());
     if (by == bank.annotation_names.size())
       throw InputError(fmt::format("--by: the manifest has no column '{}' (extra columns: {})", *b,
                                    fmt::join(bank.annotation_names, ", ")));
@@ -118,7 +126,7 @@ int recognizer_command(int argc, char** argv) {
 
   CacheStats stats;
   const auto predictions = bank_predictions(
-      choice, *env, bank, which, static_cast<int>(args.positive("threads").value_or(0)),
+      choice, *env, bank, which, static_cast<int>(args.positive("threads", 1024).value_or(0)),
       args.flag("cache").value_or("cache/predictions"), !args.has("quiet"), &stats);
   fmt::print("{} on {} ({} split): {} recognised now, {} from the cache", choice.descriptor().name,
              manifest.string(), split, stats.computed, stats.cached);
@@ -131,15 +139,19 @@ int recognizer_command(int argc, char** argv) {
   print_scores("all", score(bank, which, predictions, all), classes);
   if (by < bank.annotation_names.size()) {
     std::map<std::string, std::vector<std::size_t>> groups;
-    for (std::size_t i = 0; i < which.size(); ++i) groups[bank.annotations[which[i]][by]].push_back(i);
+    for (std::size_t i = 0; i < which.size(); ++i)
+      groups[bank.annotations[which[i]][by]].push_back(i);
     for (const auto& [value, subset] : groups)
-      print_scores(fmt::format("{} = {}", bank.annotation_names[by], value), score(bank, which, predictions, subset), classes);
+      print_scores(fmt::format("{} = {}", bank.annotation_names[by], value),
+                   score(bank, which, predictions, subset), classes);
   }
 
   // Reliability: accuracy per confidence bin, and the predictions themselves.
-  const fs::path out = args.flag("out").value_or((fs::path("results") / "recognizers" / file.stem()).string());
+  const fs::path out =
+      args.flag("out").value_or((fs::path("results") / "recognizers" / file.stem()).string());
   fs::create_directories(out);
-  std::string rows = "path,class,predicted,confidence,detail\n", bins = "bin_low,bin_high,count,accuracy,mean_confidence\n";
+  std::string rows = "path,class,predicted,confidence,detail\n",
+              bins = "bin_low,bin_high,count,accuracy,mean_confidence\n";
   const int kBins = 10;
   std::vector<int> count(kBins, 0), right(kBins, 0);
   std::vector<double> conf(kBins, 0);
@@ -148,11 +160,14 @@ int recognizer_command(int argc, char** argv) {
     const Prediction& p = predictions[i].prediction;
     std::string detail = predictions[i].detail;
     std::replace(detail.begin(), detail.end(), '"', '\'');
-    rows += fmt::format("{},{},{},{},\"{}\"\n", fs::relative(r.file, manifest.parent_path()).string(),
-                        classes[static_cast<std::size_t>(r.label)],
-                        p.label >= 0 && static_cast<std::size_t>(p.label) < classes.size() ? classes[static_cast<std::size_t>(p.label)] : "?",
-                        p.confidence, detail);
-    const int b = std::min(kBins - 1, static_cast<int>(p.confidence * kBins));
+    rows +=
+        fmt::format("{},{},{},{},\"{}\"\n", fs::relative(r.file, manifest.parent_path()).string(),
+                    classes[static_cast<std::size_t>(r.label)],
+                    p.label >= 0 && static_cast<std::size_t>(p.label) < classes.size()
+                        ? classes[static_cast<std::size_t>(p.label)]
+                        : "none",
+                    p.confidence, detail);
+    const int b = std::clamp(static_cast<int>(p.confidence * kBins), 0, kBins - 1);
     ++count[static_cast<std::size_t>(b)];
     right[static_cast<std::size_t>(b)] += p.label == r.label;
     conf[static_cast<std::size_t>(b)] += p.confidence;
@@ -165,11 +180,19 @@ int recognizer_command(int argc, char** argv) {
   }
   write_text(out / "predictions.csv", rows);
   write_text(out / "reliability.csv", bins);
-  const std::string plot = fmt::format("/usr/bin/python3 {}/tools/plot_reliability.py {} --title '{} on {}' > /dev/null",
-                                       IRL_SOURCE_DIR, (out / "reliability.csv").string(),
-                                       choice.descriptor().name, manifest.parent_path().filename().string());
+  auto quote = [](const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  };
+  const std::string plot = fmt::format(
+      "/usr/bin/python3 {} {} --title {} > /dev/null",
+      quote(std::string(IRL_SOURCE_DIR) + "/tools/plot_reliability.py"),
+      quote((out / "reliability.csv").string()),
+      quote(choice.descriptor().name + " on " + manifest.parent_path().filename().string()));
   const bool plotted = std::system(plot.c_str()) == 0;
-  fmt::print("written: {}/predictions.csv, reliability.csv{}\n", out.string(), plotted ? ", reliability.png" : " (plot failed)");
+  fmt::print("written: {}/predictions.csv, reliability.csv{}\n", out.string(),
+             plotted ? ", reliability.png" : " (plot failed)");
   return kExitOk;
 }
 

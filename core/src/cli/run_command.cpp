@@ -54,12 +54,19 @@ static std::vector<bool> finished_points(const fs::path& dir, const Experiment& 
     const fs::path point_dir = dir / point.id;
     if (!point_complete(point_dir)) continue;
     const std::string stored = stored_config_hash(point_dir);
+    if (stored.empty())
+      throw InputError(
+          fmt::format("--resume: {} has no config hash in its metadata.yaml (damaged?); "
+                      "remove the folder, or run without --resume to replace it",
+                      point_dir.string()));
     if (stored != point.config_hash) {
       std::string what;
       try {
         const ConfigNode before =
             load_yaml_file(point_dir / "config.yaml", (point_dir / "config.yaml").string());
         for (const auto& line : config_differences(before, point.resolved)) what += "\n  " + line;
+        if (what.empty()) what = "\n  no key differs: the stored config.yaml was edited by hand?";
+
       } catch (const ConfigError&) {
         what = "\n  (its config.yaml cannot be read)";
       }
@@ -77,7 +84,7 @@ int run_command(int argc, char** argv) {
   const Args args = parse_args(
       argc, argv, 2, {"plugin-path", "results", "threads", "shard", "points"}, {"quiet", "resume"});
   const fs::path file = experiment_file(args, "run");
-  const auto threads_flag = args.positive("threads");
+  const auto threads_flag = args.positive("threads", 1024);
   const Registry registry = load_registry(args);
   const Experiment experiment = load_experiment(file, args.overrides, registry);
   const std::vector<std::size_t> selected =
