@@ -53,7 +53,8 @@ std::vector<std::int16_t> read_wav(const std::filesystem::path& file) {
                          available));
       if (size % 2 != 0) fail("odd number of data bytes for 16-bit samples");
       std::vector<std::int16_t> samples(size / 2);
-      std::memcpy(samples.data(), body, size);
+      if (size > 0) std::memcpy(samples.data(), body, size);
+
       return samples;
     }
     const std::size_t next = pos + 8 + size + (size % 2);
