@@ -34,7 +34,7 @@ Scores score(const Bank& bank, const std::vector<std::size_t>& which,
              const std::vector<Recognition>& predictions, const std::vector<std::size_t>& subset) {
   Scores s;
   const std::size_t k = bank.classes.size();
-  s.confusion.assign(k, std::vector<int>(k, 0));
+  s.confusion.assign(k, std::vector<int>(k + 1, 0));  // the last column: no label
   for (std::size_t i : subset) {
     const int truth = bank.recordings[which[i]].label;
     const Prediction& p = predictions[i].prediction;
@@ -42,8 +42,8 @@ Scores score(const Bank& bank, const std::vector<std::size_t>& which,
     ++s.n;
     s.right += right;
     (right ? s.confidence_right : s.confidence_wrong) += p.confidence;
-    if (p.label >= 0 && static_cast<std::size_t>(p.label) < k)
-      ++s.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(p.label)];
+    const bool labelled = p.label >= 0 && static_cast<std::size_t>(p.label) < k;
+    ++s.confusion[static_cast<std::size_t>(truth)][labelled ? static_cast<std::size_t>(p.label) : k];
   }
   if (s.right > 0) s.confidence_right /= s.right;
   if (s.n - s.right > 0) s.confidence_wrong /= (s.n - s.right);
@@ -59,7 +59,7 @@ void print_scores(const std::string& title, const Scores& s,
       s.confidence_wrong);
   fmt::print("  {:<10}", "true \\ heard");
   for (const auto& c : classes) fmt::print(" {:>8}", c.substr(0, 8));
-  fmt::print("  {:>8}\n", "accuracy");
+  fmt::print(" {:>8}  {:>8}\n", "none", "accuracy");
   for (std::size_t t = 0; t < classes.size(); ++t) {
     int total = 0;
     for (int v : s.confusion[t]) total += v;
