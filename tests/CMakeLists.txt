@@ -39,6 +39,8 @@ irl_add_test(plugin_tests SOURCES
 
   plugins/cleaning_table_test.cpp
   plugins/grid_worlds_test.cpp
+  plugins/integration_test.cpp
+
 
   plugins/learners_test.cpp
   plugins/oracle_test.cpp)

@@ -26,6 +26,9 @@ TEST(Registry, FindsTheBuiltPlugins) {
             (std::vector<std::string>{"cleaning_table", "cliff_walking", "windy_gridworld"}));
   EXPECT_EQ(r.names(Kind::affordance),
             (std::vector<std::string>{"affordance_mlp", "affordance_oracle"}));
+  EXPECT_EQ(r.names(Kind::integration),
+            (std::vector<std::string>{"cruz2018", "product_rule", "unimodal"}));
+
 
   EXPECT_EQ(r.names(Kind::learner), (std::vector<std::string>{"q_learning", "sarsa"}));
   EXPECT_EQ(r.names(Kind::trainer), std::vector<std::string>{"oracle"});

@@ -1,0 +1,1 @@
+irl_add_plugin(unimodal SOURCES unimodal.cpp)
