@@ -19,6 +19,7 @@ add_library(irl_core SHARED
   src/registry.cpp
   src/results.cpp
   src/runner.cpp
+  src/shell.cpp
   src/stats.cpp)
 target_include_directories(irl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,7 +1,5 @@
 #include "plan.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <charconv>
 #include <fstream>
@@ -62,9 +60,7 @@ void write_plan(const fs::path& experiment_dir, const Plan& plan) {
     current << in.rdbuf();
     if (in && current.str() == text) return;
   }
-  const fs::path tmp = experiment_dir / fmt::format(".plan.yaml.{}", temp_suffix());
-  write_text(tmp, text);
-  fs::rename(tmp, target);
+  write_text_atomically(target, text);
 }
 
 Plan read_plan(const fs::path& experiment_dir) {

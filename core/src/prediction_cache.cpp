@@ -1,7 +1,5 @@
 #include "prediction_cache.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <charconv>
@@ -184,10 +182,7 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
       for (const auto& [hash, r] : cache)
         text += fmt::format("{}\t{}\t{}\t{}\n", hash, r.prediction.label, r.prediction.confidence,
                             escape(r.detail));
-      fs::create_directories(cache_dir);
-      const fs::path tmp = file.string() + fmt::format(".tmp.{}", getpid());
-      write_text(tmp, text);
-      fs::rename(tmp, file);
+      write_text_atomically(file, text);
     }
   }
   if (stats != nullptr) *stats = s;

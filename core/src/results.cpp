@@ -16,11 +16,20 @@
 
 #include <fmt/format.h>
 
+#include "shell.h"
 #include "stats.h"
 
 namespace irl {
 
 namespace fs = std::filesystem;
+
+void write_text_atomically(const fs::path& path, const std::string& text) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  const fs::path tmp =
+      path.parent_path() / fmt::format(".{}.{}", path.filename().string(), temp_suffix());
+  write_text(tmp, text);
+  fs::rename(tmp, path);
+}
 
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -174,16 +183,21 @@ bool point_complete(const fs::path& point_dir) {
   return true;
 }
 
-std::string stored_config_hash(const fs::path& point_dir) {
+std::string metadata_value(const fs::path& point_dir, const std::string& key) {
   std::ifstream in(point_dir / "metadata.yaml");
   std::string line;
+  const std::string prefix = key + ": ";
   while (std::getline(in, line)) {
-    if (line.rfind("config_hash: ", 0) != 0) continue;
-    std::string v = line.substr(13);
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::string v = line.substr(prefix.size());
     std::erase(v, '"');
     return v;
   }
   return "";
+}
+
+std::string stored_config_hash(const fs::path& point_dir) {
+  return metadata_value(point_dir, "config_hash");
 }
 
 static void flatten(const ConfigNode& n, const std::string& prefix,
@@ -265,8 +279,8 @@ static std::string yaml_quote(const std::string& s) {
 }
 
 static std::string git_commit() {
-  const std::string command =
-      fmt::format("git -C '{}' describe --always --dirty --abbrev=40 2>/dev/null", IRL_SOURCE_DIR);
+  const std::string command = fmt::format(
+      "git -C {} describe --always --dirty --abbrev=40 2>/dev/null", shell_quote(IRL_SOURCE_DIR));
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) return "unknown";
   char buffer[64] = {};
@@ -355,10 +369,7 @@ void write_summary(const fs::path& experiment_dir, const std::vector<PointSummar
                    r.failure, r.steps, r.advice_offered, r.advice_accepted, r.advice_correct,
                    r.bypasses);
   }
-  fs::create_directories(experiment_dir);
-  const fs::path tmp = experiment_dir / fmt::format(".summary.csv.{}", temp_suffix());
-  write_text(tmp, csv);
-  fs::rename(tmp, experiment_dir / "summary.csv");
+  write_text_atomically(experiment_dir / "summary.csv", csv);
 }
 
 }  // namespace irl

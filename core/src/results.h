@@ -31,6 +31,9 @@ PointSummary summarize_point_dir(const std::filesystem::path& point_dir, const P
 /// True when a point folder holds every result file (folders appear only complete).
 bool point_complete(const std::filesystem::path& point_dir);
 
+/// A top-level value of a point folder's metadata.yaml ("" if none).
+std::string metadata_value(const std::filesystem::path& point_dir, const std::string& key);
+
 /// The config hash recorded in a point folder's metadata ("" if none).
 std::string stored_config_hash(const std::filesystem::path& point_dir);
 
@@ -60,5 +63,9 @@ std::string returns_csv(const PointResult& result);
 
 /// Writes `text` to `path` (the folder must exist); an I/O failure throws.
 void write_text(const std::filesystem::path& path, const std::string& text);
+
+/// Writes `text` to a temporary file beside `path` and renames it into place, so that
+/// readers never see a half-written file; creates the folder.
+void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace irl

@@ -1,35 +1,20 @@
 // irl merge RESULTS: checks every point of results/<experiment>/plan.yaml (present,
 // complete, of this experiment, run with the planned config), writes summary.csv,
 // and lists missing or stale points as a ready resubmit command.
-#include <fstream>
 
 #include <fmt/format.h>
 
 #include "../plan.h"
 #include "../results.h"
+#include "../shell.h"
 #include "commands.h"
 
 namespace irl::cli {
 
 namespace fs = std::filesystem;
 
-static std::string quote(const std::string& s) {
-  if (s.find_first_of(" '\"$`\\!*?&;|<>()[]{}") == std::string::npos) return s;
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 static std::string experiment_of(const fs::path& point_dir) {
-  std::ifstream in(point_dir / "metadata.yaml");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("experiment: ", 0) == 0) {
-      std::string v = line.substr(12);
-      std::erase(v, '"');
-      return v;
-    }
-  return "";
+  return metadata_value(point_dir, "experiment");
 }
 
 int merge_command(int argc, char** argv) {
@@ -76,10 +61,10 @@ int merge_command(int argc, char** argv) {
     if (!missing.empty()) fmt::print("missing ({}): {}\n", missing.size(), fmt::join(missing, " "));
     if (!stale.empty())
       fmt::print("run with another config ({}): {}\n", stale.size(), fmt::join(stale, " "));
-    std::string command = "irl run " + quote(plan.file);
-    for (const auto& o : plan.overrides) command += " " + quote(o);
-    command += fmt::format(" --results {} --points {}", quote(dir.parent_path().string()),
-                           quote(fmt::format("{}", fmt::join(redo, ","))));
+    std::string command = "irl run " + shell_quote(plan.file);
+    for (const auto& o : plan.overrides) command += " " + shell_quote(o);
+    command += fmt::format(" --results {} --points {}", shell_quote(dir.parent_path().string()),
+                           shell_quote(fmt::format("{}", fmt::join(redo, ","))));
     fmt::print("resubmit: {}{}\n", command, stale.empty() ? " --resume" : "");
     return kExitFailure;
   }

@@ -15,6 +15,7 @@
 #include "../prediction_cache.h"
 #include "../recording_bank.h"
 #include "../results.h"
+#include "../shell.h"
 #include "commands.h"
 #include "irl/environment.h"
 
@@ -43,7 +44,8 @@ Scores score(const Bank& bank, const std::vector<std::size_t>& which,
     s.right += right;
     (right ? s.confidence_right : s.confidence_wrong) += p.confidence;
     const bool labelled = p.label >= 0 && static_cast<std::size_t>(p.label) < k;
-    ++s.confusion[static_cast<std::size_t>(truth)][labelled ? static_cast<std::size_t>(p.label) : k];
+    ++s.confusion[static_cast<std::size_t>(truth)]
+                 [labelled ? static_cast<std::size_t>(p.label) : k];
   }
   if (s.right > 0) s.confidence_right /= s.right;
   if (s.n - s.right > 0) s.confidence_wrong /= (s.n - s.right);
@@ -180,16 +182,11 @@ int recognizer_command(int argc, char** argv) {
   }
   write_text(out / "predictions.csv", rows);
   write_text(out / "reliability.csv", bins);
-  auto quote = [](const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-  };
   const std::string plot = fmt::format(
       "/usr/bin/python3 {} {} --title {} > /dev/null",
-      quote(std::string(IRL_SOURCE_DIR) + "/tools/plot_reliability.py"),
-      quote((out / "reliability.csv").string()),
-      quote(choice.descriptor().name + " on " + manifest.parent_path().filename().string()));
+      shell_quote(std::string(IRL_SOURCE_DIR) + "/tools/plot_reliability.py"),
+      shell_quote((out / "reliability.csv").string()),
+      shell_quote(choice.descriptor().name + " on " + manifest.parent_path().filename().string()));
   const bool plotted = std::system(plot.c_str()) == 0;
   fmt::print("written: {}/predictions.csv, reliability.csv{}\n", out.string(),
              plotted ? ", reliability.png" : " (plot failed)");

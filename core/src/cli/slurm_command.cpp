@@ -14,17 +14,12 @@
 #include "../plan.h"
 #include "../results.h"
 #include "../runner.h"
+#include "../shell.h"
 #include "commands.h"
 
 namespace irl::cli {
 
 namespace fs = std::filesystem;
-
-static std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 /// Runs a command and returns its standard output; a failure is a runtime error.
 static std::string capture(const std::string& command) {
