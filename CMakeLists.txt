@@ -29,6 +29,7 @@ include(cmake/IrlPlugin.cmake)
 
 add_subdirectory(core)
 add_subdirectory(plugins)
+add_subdirectory(tools/gesture_bank)
 
 if(IRL_BUILD_TESTS)
   enable_testing()

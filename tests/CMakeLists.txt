@@ -51,6 +51,10 @@ irl_add_test(speech_tests SOURCES plugins/speech_test.cpp)
 target_link_libraries(speech_tests PRIVATE irl_speech)
 
 
+file(GLOB gesture_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/gesture/*_test.cpp)
+irl_add_test(gesture_tests SOURCES ${gesture_test_sources})
+target_link_libraries(gesture_tests PRIVATE irl_gesture $<TARGET_NAME_IF_EXISTS:irl_gesture_synth>)
+
 irl_add_test(cli_tests SOURCES
   cli/affordance_run_test.cpp
 
