@@ -9,6 +9,14 @@ then averaged over agents with a 95% confidence band over agents (Student's t).
   tools/plot.py results/x --points rl,irl --window 20   # some points
   tools/plot.py results/x --panels affordance.eta       # one panel per value of a sweep key
   tools/plot.py results/x --x steps                     # episodes completed against time steps
+  tools/plot.py results/thresholds --figure thresholds  # the paper's figures: thresholds,
+  tools/plot.py results/modalities --figure modalities  #   modalities and a 2 x 2 panel
+  tools/plot.py results/affordances --figure affordances  # per eta for affordances
+
+A figure preset names the curves in the paper's terms (RL, IRL with theta_min,
+modalities, affordances), orders them and, for affordances, draws one panel per eta.
+Colours follow the condition in every figure: RL is always black, IRL with multi-modal
+feedback at theta_min 0.25 always blue.
 
 Runs with Debian's /usr/bin/python3 (python3-matplotlib, python3-numpy).
 """
@@ -16,6 +24,7 @@ import argparse
 import csv
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -23,6 +32,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+
+class PlotError(Exception):
+    """Bad input: the message names the file or option."""
 
 
 def fail(message):
@@ -43,25 +56,43 @@ def t_975(dof):
 
 
 def read_returns(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if len(rows) < 2:
-        fail(f"{path}: no agents")
+    """returns.csv as an agents x episodes array; PlotError names the file and line."""
     try:
-        return np.array([[float(x) for x in r[1:]] for r in rows[1:]])
-    except ValueError as e:
-        fail(f"{path}: {e}")
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError as e:
+        raise PlotError(f"{path}: {e.strerror}")
+    if len(rows) < 2:
+        raise PlotError(f"{path}: no agents")
+    header = rows[0]
+    if not header or header[0] != "agent" or len(header) < 2:
+        raise PlotError(f"{path}:1: expected a header 'agent,1,2,...'")
+    values = []
+    for number, r in enumerate(rows[1:], start=2):
+        if len(r) != len(header):
+            raise PlotError(f"{path}:{number}: {len(r)} fields, the header has {len(header)}")
+        try:
+            row = [float(x) for x in r[1:]]
+        except ValueError as e:
+            raise PlotError(f"{path}:{number}: {e}")
+        if not all(math.isfinite(v) for v in row):
+            raise PlotError(f"{path}:{number}: a value is not finite")
+        values.append(row)
+    return np.array(values)
 
 
 def read_column(path, name):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        raise PlotError(f"{path}: {e.strerror}")
     if not rows or name not in rows[0]:
-        fail(f"{path}: no column '{name}'")
+        raise PlotError(f"{path}: no column '{name}'")
     try:
         return np.array([float(r[name]) for r in rows])
-    except ValueError as e:
-        fail(f"{path}: {e}")
+    except (ValueError, TypeError) as e:
+        raise PlotError(f"{path}: {e}")
 
 
 def smooth(returns, window):
@@ -95,22 +126,342 @@ def parse_id(point):
     return condition, values
 
 
+# --- A small YAML reader for the files irl writes (config.yaml, metadata.yaml) --------
+# Block mappings and block lists of scalars or mappings, quoted or plain scalars; a flow
+# collection is kept as its text. Debian's python3-yaml is not a dependency.
+
+def _scalar(text):
+    text = text.strip()
+    if len(text) >= 2 and text[0] == text[-1] and text[0] in "\"'":
+        body = text[1:-1]
+        return body.replace('\\"', '"').replace("\\\\", "\\") if text[0] == '"' else body.replace("''", "'")
+    if text in ("{}", "[]"):
+        return {} if text == "{}" else []
+    hash_at = text.find(" #")
+    return text[:hash_at].rstrip() if hash_at >= 0 else text
+
+
+def _split_key(content):
+    """'key: value' -> (key, value) or None; the key may be quoted."""
+    if content[:1] in "\"'":
+        end = content.find(content[0], 1)
+        if end < 0 or content[end + 1:end + 2] != ":":
+            return None
+        return content[1:end], content[end + 2:].strip()
+    m = re.match(r"([^:#]+?):(?:\s+(.*))?$", content)
+    return (m.group(1).strip(), (m.group(2) or "").strip()) if m else None
+
+
+def parse_yaml(text):
+    lines = []
+    for raw in text.splitlines():
+        stripped = raw.strip()
+        if not stripped or stripped.startswith("#") or stripped in ("---", "..."):
+            continue
+        lines.append((len(raw) - len(raw.lstrip(" ")), stripped))
+
+    def block(i, indent):
+        if i < len(lines) and lines[i][1].startswith("- "):
+            return seq(i, lines[i][0])
+        return mapping(i, indent)
+
+    def mapping(i, indent):
+        out = {}
+        while i < len(lines) and lines[i][0] == indent and not lines[i][1].startswith("- "):
+            kv = _split_key(lines[i][1])
+            if kv is None:
+                i += 1
+                continue
+            key, value = kv
+            i += 1
+            if value:
+                out[key] = _scalar(value)
+            elif i < len(lines) and (lines[i][0] > indent or
+                                     (lines[i][0] == indent and lines[i][1].startswith("- "))):
+                out[key], i = block(i, lines[i][0])
+            else:
+                out[key] = ""
+        return out, i
+
+    def seq(i, indent):
+        out = []
+        while i < len(lines) and lines[i][0] == indent and lines[i][1].startswith("- "):
+            item = lines[i][1][2:].strip()
+            kv = _split_key(item)
+            if kv is None or item[:1] in "{[":
+                out.append(_scalar(item))
+                i += 1
+                continue
+            # A mapping whose first key shares the dash's line: the rest sit at indent + 2.
+            lines[i] = (indent + 2, item)
+            value, i = mapping(i, indent + 2)
+            out.append(value)
+        return out, i
+
+    if not lines:
+        return {}
+    value, _ = block(0, lines[0][0])
+    return value if isinstance(value, dict) else {}
+
+
+def read_yaml(path):
+    """The file as nested dicts and lists of strings; {} if it is missing."""
+    try:
+        with open(path) as f:
+            return parse_yaml(f.read())
+    except OSError:
+        return {}
+
+
+def lookup(tree, dotted, default=None):
+    for part in dotted.split("."):
+        if not isinstance(tree, dict) or part not in tree:
+            return default
+        tree = tree[part]
+    return tree
+
+
+def as_float(text, default=None):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return default
+
+
+# --- Figure presets ------------------------------------------------------------------
+
+# One colour per condition across all figures; IRL with multi-modal feedback at
+# theta_min 0.25 is the same condition in all three experiments.
+COLOURS = {
+    "rl": "black",
+    "irl": "tab:blue",
+    "theta=0": "tab:orange",
+    "theta=0.25": "tab:blue",
+    "theta=0.5": "tab:green",
+    "theta=0.75": "tab:red",
+    "speech": "tab:purple",
+    "gestures": "tab:brown",
+    "multimodal": "tab:blue",
+    "rl_affordances": "darkgoldenrod",
+    "irl_affordances": "deeppink",
+}
+SPARE_COLOURS = ["tab:pink", "tab:gray", "gold", "darkred", "navy", "teal", "magenta"]
+DASHED = {"rl_affordances", "irl_affordances"}
+
+
+def theta_of(condition, config):
+    """theta_min of an IRL point: from its resolved config, else from 'irl_theta_0_25'."""
+    theta = as_float(lookup(config, "feedback.theta_min"))
+    if theta is None:
+        m = re.fullmatch(r"irl_theta_(\d+)(?:[._](\d+))?", condition)
+        if m:
+            theta = float(m.group(1) + "." + (m.group(2) or "0"))
+    return theta
+
+
+def is_rl(condition, config):
+    probability = as_float(lookup(config, "feedback.probability"))
+    return condition == "rl" or probability == 0.0
+
+
+def describe_thresholds(condition, config):
+    if is_rl(condition, config):
+        return "RL", "rl", (0, 0.0)
+    theta = theta_of(condition, config)
+    if theta is None:
+        return condition, condition, (2, 0.0)
+    return f"IRL, θ_min = {theta:g}", f"theta={theta:g}", (1, theta)
+
+
+MODALITY_LABELS = {"rl": "RL", "speech": "IRL, speech", "gestures": "IRL, gestures",
+                   "multimodal": "IRL, multi-modal (speech + gestures)"}
+AFFORDANCE_LABELS = {"rl": "RL", "irl": "IRL", "rl_affordances": "RL + affordances",
+                     "irl_affordances": "IRL + affordances"}
+
+
+def describe_by_name(labels):
+    order = list(labels)
+
+    def describe(condition, config):
+        key = "rl" if is_rl(condition, config) and condition not in labels else condition
+        rank = order.index(key) if key in order else len(order)
+        return labels.get(key, condition), key, (rank, 0.0)
+    return describe
+
+
+def common_theta(root, points):
+    """' (θ_min = X)' if every IRL point has the same theta_min, else ''."""
+    thetas = set()
+    for p in points:
+        condition, config = parse_id(p)[0], read_yaml(os.path.join(root, p, "config.yaml"))
+        if not is_rl(condition, config):
+            thetas.add(theta_of(condition, config))
+    return f" (θ_min = {thetas.pop():g})" if len(thetas) == 1 and None not in thetas else ""
+
+
+FIGURES = {
+    "thresholds": {
+        "describe": describe_thresholds, "panels": None,
+        "title": lambda root, points: "Confidence threshold: RL and IRL with multi-modal feedback",
+    },
+    "modalities": {
+        "describe": describe_by_name(MODALITY_LABELS), "panels": None,
+        "title": lambda root, points: (
+            "Modalities: RL and IRL with speech, gestures or both" + common_theta(root, points)),
+    },
+    "affordances": {
+        "describe": describe_by_name(AFFORDANCE_LABELS), "panels": "affordance.eta",
+        "panel_title": lambda key, value: f"η = {value}  (affordance availability)",
+        "title": lambda root, points: (
+            "Contextual affordances: RL and IRL without and with them" + common_theta(root, points)),
+    },
+}
+
+
+def list_points(root):
+    return sorted(d for d in os.listdir(root)
+                  if not d.startswith(".") and os.path.isfile(os.path.join(root, d, "returns.csv")))
+
+
+def curve_range(root, points, window):
+    """Lowest band edge and highest band edge over the points' smoothed curves."""
+    lo, hi = math.inf, -math.inf
+    for p in points:
+        mean, low, high = curve(read_returns(os.path.join(root, p, "returns.csv")), window)
+        lo, hi = min(lo, low.min()), max(hi, high.max())
+    return lo, hi
+
+
+def draw(results, points=None, window=10, panels=None, out=None, title=None, x="episodes",
+         ylim=None, figure=None):
+    """Draws the figure and returns the PNG's path; PlotError on bad input."""
+    if window < 1:
+        raise PlotError("--window must be at least 1")
+    preset = None
+    if figure is not None:
+        if figure not in FIGURES:
+            raise PlotError(f"no figure '{figure}'; known: {', '.join(FIGURES)}")
+        preset = FIGURES[figure]
+        if panels is None:
+            panels = preset["panels"]
+    root = results.rstrip("/") or "/"
+    if not os.path.isdir(root):
+        raise PlotError(f"{root}: no such results folder")
+    available = list_points(root)
+    if points:
+        missing = [p for p in points if p not in available]
+        if missing:
+            raise PlotError(f"no point {', '.join(missing)} in {root}; points: {', '.join(available)}")
+    else:
+        points = available
+    if not points:
+        raise PlotError(f"{root}: no points with returns.csv")
+    name = os.path.basename(os.path.abspath(root))
+
+    # (label, point, colour key, sort key) per panel
+    groups = {}
+    for p in points:
+        condition, values = parse_id(p)
+        if panels and panels not in values:
+            raise PlotError(f"point {p} has no sweep key {panels}")
+        key = values.get(panels, "") if panels else ""
+        if preset:
+            label, colour_key, order = preset["describe"](condition, read_yaml(os.path.join(root, p, "config.yaml")))
+        else:
+            rest = {k: v for k, v in values.items() if k != panels}
+            label = p if not panels else (
+                "+".join([condition] * bool(condition) + [f"{k}={v}" for k, v in rest.items()]) or p)
+            colour_key, order = condition or p, (0, 0.0)
+        groups.setdefault(key, []).append((label, p, colour_key, order))
+    if preset:
+        for members in groups.values():
+            members.sort(key=lambda m: m[3])
+
+    colours = dict(COLOURS)
+    spare = iter(SPARE_COLOURS + [f"C{i}" for i in range(10)] * 10)
+    for members in groups.values():
+        for _, _, colour_key, _ in members:
+            if colour_key not in colours:
+                colours[colour_key] = next(spare)
+
+    keys = sorted(groups, key=lambda k: (float(k) if k.replace(".", "", 1).lstrip("-").isdigit() else math.inf, k))
+    cols = 1 if len(keys) == 1 else 2
+    rows = math.ceil(len(keys) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(7 * cols, 4.5 * rows + (0.4 if preset else 0)),
+                             squeeze=False, sharey=x == "episodes", sharex=True)
+    for ax in axes.flat[len(keys):]:
+        ax.set_visible(False)
+    agents = set()
+    for i, (ax, key) in enumerate(zip(axes.flat, keys)):
+        for label, p, colour_key, _ in groups[key]:
+            style = {"color": colours[colour_key], "linewidth": 1.4,
+                     "linestyle": "--" if colour_key in DASHED else "-"}
+            if x == "steps":
+                steps = read_column(os.path.join(root, p, "curve.csv"), "steps")
+                xs = np.concatenate([[0], np.cumsum(steps)])
+                ax.plot(xs, np.arange(len(xs)), label=label, **style)
+                continue
+            returns = read_returns(os.path.join(root, p, "returns.csv"))
+            agents.add(returns.shape[0])
+            mean, lo, hi = curve(returns, window)
+            xs = np.arange(1, len(mean) + 1)
+            ax.plot(xs, mean, label=label if preset else f"{label} (n={returns.shape[0]})", **style)
+            ax.fill_between(xs, lo, hi, color=style["color"], alpha=0.2, linewidth=0)
+        first_column, bottom_row = i % cols == 0, i + cols >= len(keys)
+        if x == "steps":
+            ax.set_xlabel("time steps (mean over agents)")
+            ax.set_ylabel("episodes completed")
+        else:
+            if bottom_row:
+                ax.set_xlabel("episode")
+            if first_column:
+                ax.set_ylabel(f"return (moving average, window {window})")
+        if ylim:
+            ax.set_ylim(*ylim)
+        if panels:
+            ax.set_title(preset["panel_title"](panels, key) if preset and "panel_title" in preset
+                         else f"{panels} = {key}")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="best" if preset else "lower right", fontsize=8)
+    for ax in axes.flat:
+        ax.xaxis.set_tick_params(labelbottom=True)
+    heading = title or (preset["title"](root, points) if preset else name)
+    if preset and x == "episodes":
+        n = ", ".join(str(a) for a in sorted(agents))
+        heading += (f"\nmean over {n} agents of each agent's moving-average return (window {window})"
+                    + ("; " if cols > 1 else "\n") + "bands: 95% confidence intervals over agents")
+    fig.suptitle(heading, fontsize=11 if preset else None)
+    fig.tight_layout()
+    out = out or os.path.join(root, f"{name}.png")
+    tmp = out + ".tmp.png"
+    try:
+        fig.savefig(tmp, dpi=110)
+        os.replace(tmp, out)
+    except OSError as e:
+        raise PlotError(f"{out}: {e.strerror}")
+    finally:
+        plt.close(fig)
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("results", help="an experiment's results folder (results/<name>)")
     ap.add_argument("--points", help="comma-separated point ids (default: all)")
     ap.add_argument("--window", type=int, default=10, help="moving-average window (default 10)")
     ap.add_argument("--panels", help="one panel per value of this sweep key")
+    ap.add_argument("--figure", choices=sorted(FIGURES),
+                    help="one of the paper's figures: labels, order, colours and panels for it")
     ap.add_argument("--out", help="PNG file (default: inside the results folder, <name>.png)")
-    ap.add_argument("--title", help="figure title (default: the experiment name)")
+    ap.add_argument("--title", help="figure title (default: the experiment name or the figure's)")
     ap.add_argument("--x", choices=["episodes", "steps"], default="episodes",
                     help="episodes: smoothed return per episode (default); steps: episodes "
                          "completed against time steps (mean steps per episode, summed)")
     ap.add_argument("--ylim", help="y range as LOW,HIGH")
     args = ap.parse_args()
 
-    if args.window < 1:
-        fail("--window must be at least 1")
     ylim = None
     if args.ylim:
         try:
@@ -118,72 +469,12 @@ def main():
             assert len(ylim) == 2 and ylim[0] < ylim[1]
         except (ValueError, AssertionError):
             fail(f"--ylim expects LOW,HIGH with LOW < HIGH, got '{args.ylim}'")
-    root = args.results.rstrip("/")
-    if not os.path.isdir(root):
-        fail(f"{root}: no such results folder")
-    points = sorted(d for d in os.listdir(root)
-                    if not d.startswith(".") and os.path.isfile(os.path.join(root, d, "returns.csv")))
-    if args.points:
-        wanted = args.points.split(",")
-        missing = [p for p in wanted if p not in points]
-        if missing:
-            fail(f"no point {', '.join(missing)} in {root}; points: {', '.join(points)}")
-        points = wanted
-    if not points:
-        fail(f"{root}: no points with returns.csv")
-    name = os.path.basename(root)
-
-    groups = {}
-    for p in points:
-        condition, values = parse_id(p)
-        key = values.get(args.panels, "") if args.panels else ""
-        if args.panels and args.panels not in values:
-            fail(f"point {p} has no sweep key {args.panels}")
-        label = condition or p
-        if not args.panels:
-            label = p
-        else:
-            rest = {k: v for k, v in values.items() if k != args.panels}
-            label = "+".join([condition] * bool(condition) + [f"{k}={v}" for k, v in rest.items()]) or p
-        groups.setdefault(key, []).append((label, p))
-
-    keys = sorted(groups, key=lambda k: (float(k) if k.replace(".", "", 1).lstrip("-").isdigit() else math.inf, k))
-    cols = 1 if len(keys) == 1 else 2
-    rows = math.ceil(len(keys) / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(7 * cols, 4.5 * rows), squeeze=False,
-                             sharey=args.x == "episodes")
-    for ax in axes.flat[len(keys):]:
-        ax.set_visible(False)
-    for ax, key in zip(axes.flat, keys):
-        for label, p in groups[key]:
-            if args.x == "steps":
-                steps = read_column(os.path.join(root, p, "curve.csv"), "steps")
-                x = np.concatenate([[0], np.cumsum(steps)])
-                ax.plot(x, np.arange(len(x)), label=label, linewidth=1.4)
-                continue
-            returns = read_returns(os.path.join(root, p, "returns.csv"))
-            mean, lo, hi = curve(returns, args.window)
-            x = np.arange(1, len(mean) + 1)
-            line, = ax.plot(x, mean, label=f"{label} (n={returns.shape[0]})", linewidth=1.4)
-            ax.fill_between(x, lo, hi, color=line.get_color(), alpha=0.2, linewidth=0)
-        if args.x == "steps":
-            ax.set_xlabel("time steps (mean over agents)")
-            ax.set_ylabel("episodes completed")
-        else:
-            ax.set_xlabel("episode")
-            ax.set_ylabel(f"return (moving average, window {args.window})")
-        if ylim:
-            ax.set_ylim(*ylim)
-        if args.panels:
-            ax.set_title(f"{args.panels} = {key}")
-        ax.grid(alpha=0.3)
-        ax.legend(loc="lower right", fontsize=8)
-    fig.suptitle(args.title or name)
-    fig.tight_layout()
-    out = args.out or os.path.join(root, f"{name}.png")
-    tmp = out + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, out)
+    try:
+        out = draw(args.results, points=args.points.split(",") if args.points else None,
+                   window=args.window, panels=args.panels, out=args.out, title=args.title,
+                   x=args.x, ylim=ylim, figure=args.figure)
+    except PlotError as e:
+        fail(str(e))
     print(f"plot: {out}")
 
 
