@@ -72,6 +72,10 @@ add_test(NAME PlotTool.DrawsCurvesAndRefusesBadInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(PlotTool.DrawsCurvesAndRefusesBadInput PROPERTIES TIMEOUT 120)
 
+add_test(NAME ReportTool.TablesFiguresAndRefusesBadInput
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ReportTool.TablesFiguresAndRefusesBadInput PROPERTIES TIMEOUT 180)
+
 add_test(NAME Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/resume_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun PROPERTIES TIMEOUT 180)
