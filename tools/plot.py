@@ -127,16 +127,46 @@ def parse_id(point):
 
 
 # --- A small YAML reader for the files irl writes (config.yaml, metadata.yaml) --------
-# Block mappings and block lists of scalars or mappings, quoted or plain scalars; a flow
-# collection is kept as its text. Debian's python3-yaml is not a dependency.
+# Block mappings and lists, flow mappings and lists ({a: 1, b: "x"}, [1, 2]), quoted or
+# plain scalars, all values as strings. Debian's python3-yaml is not a dependency.
+
+def _split_flow(body):
+    """'a: 1, b: {c: 2}' -> ['a: 1', 'b: {c: 2}']: commas outside quotes and brackets."""
+    parts, depth, quote, start = [], 0, None, 0
+    for i, c in enumerate(body):
+        if quote:
+            if c == "\\" and quote == '"':
+                continue
+            if c == quote and (i == 0 or body[i - 1] != "\\"):
+                quote = None
+        elif c in "\"'":
+            quote = c
+        elif c in "{[":
+            depth += 1
+        elif c in "}]":
+            depth -= 1
+        elif c == "," and depth == 0:
+            parts.append(body[start:i])
+            start = i + 1
+    parts.append(body[start:])
+    return [p.strip() for p in parts if p.strip()]
+
 
 def _scalar(text):
     text = text.strip()
     if len(text) >= 2 and text[0] == text[-1] and text[0] in "\"'":
         body = text[1:-1]
         return body.replace('\\"', '"').replace("\\\\", "\\") if text[0] == '"' else body.replace("''", "'")
-    if text in ("{}", "[]"):
-        return {} if text == "{}" else []
+    if len(text) >= 2 and text[0] == "[" and text[-1] == "]":
+        return [_scalar(p) for p in _split_flow(text[1:-1])]
+    if len(text) >= 2 and text[0] == "{" and text[-1] == "}":
+        out = {}
+        for part in _split_flow(text[1:-1]):
+            kv = _split_key(part)
+            if kv is None:
+                return text
+            out[kv[0]] = _scalar(kv[1])
+        return out
     hash_at = text.find(" #")
     return text[:hash_at].rstrip() if hash_at >= 0 else text
 
