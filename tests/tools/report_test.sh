@@ -18,13 +18,14 @@ done
 cat >> "$root/modalities/speech/metadata.yaml" <<'EOF'
 feedback:
   delivery: recorded
-  integration: unimodal
+  integration: "unimodal"
   modalities:
-    - name: speech
-      recognizer: speech_docks
-      bank: banks/speech/manifest.csv
+    - name: "speech"
+      recognizer: "speech_docks"
+      bank: "banks/speech/manifest.csv"
       test_recordings: 630
-      accuracy: 0.597
+      accuracy: 0.597000
+      above_theta_min: 0.452381
 EOF
 
 "$src/tools/report" "$root" > /dev/null
@@ -65,7 +66,7 @@ awk -v a="$e_mean $e_low $e_high" -v b="$s_mean $s_low $s_high" 'BEGIN {
   echo "irl_theta_0_25: report shows '$shown', returns.csv gives '$expected'"; exit 1; }
 
 # Recognisers from metadata, and "—" where there are none.
-grep -F '| `speech`' "$report" | grep -qF "speech: speech_docks 0.597 (630 test)" || {
+grep -F '| `speech`' "$report" | grep -qF "speech: speech_docks 0.597 (630 test, 0.452 above θ_min)" || {
   echo "recogniser accuracy missing"; grep -F '| `speech`' "$report"; exit 1; }
 grep -F '| `rl`' "$report" | head -1 | grep -q '| — |$' || { echo "no — for RL's recognisers"; exit 1; }
 grep -q "Student-t" "$report" && grep -q "m(1) + 0.9 (max m - m(1))" "$report" || {
