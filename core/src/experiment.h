@@ -24,18 +24,29 @@ struct RunSize {
   int threads = 0;  ///< 0: all cores
 };
 
-/// How the trainer's advice reaches the agent (SPEC section 2, step 1).
-struct FeedbackSettings {
-  double probability = 0;  ///< chance per decision that the trainer advises
-  double theta_min = 0;    ///< advice is accepted when its confidence exceeds this
-  std::string delivery;    ///< "perfect": the advised class with confidence 1
-};
-
 /// A plugin picked for one role, with its validated parameters.
 struct PluginChoice {
   const PluginEntry* entry = nullptr;
   Params params;
   const Descriptor& descriptor() const { return *entry->descriptor; }
+};
+
+/// One modality of recorded feedback (SPEC section 3): a recogniser and the bank of
+/// recordings the trainer's advice is drawn from.
+struct Modality {
+  std::string name;  ///< its key under feedback.modalities ("speech", "gestures")
+  PluginChoice recognizer;
+  std::filesystem::path bank;  ///< the manifest, as found (see feedback_settings.h)
+  Origin origin;               ///< where the bank is named, for messages
+};
+
+/// How the trainer's advice reaches the agent (SPEC section 2, step 1).
+struct FeedbackSettings {
+  double probability = 0;  ///< chance per decision that the trainer advises
+  double theta_min = 0;    ///< advice is accepted when its confidence exceeds this
+  std::string delivery;    ///< "perfect" (the advised class, confidence 1) or "recorded"
+  std::vector<Modality> modalities;  ///< recorded: in the order the experiment lists them
+  PluginChoice integration;          ///< recorded: fuses the modalities' predictions
 };
 
 /// One point of the experiment: a condition and one value per sweep axis, resolved.

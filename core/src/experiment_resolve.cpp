@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "experiment.h"
+#include "feedback_settings.h"
 #include "params_check.h"
 
 namespace irl {
@@ -28,17 +29,6 @@ const std::vector<ParamSpec>& run_specs() {
       integer("episodes", 500, "episodes per agent").at_least(1).at_most(100000000),
       integer("max_steps", 100, "steps before an episode is truncated").at_least(1).at_most(1e9),
       integer("threads", 0, "worker threads; 0 uses every core").at_least(0).at_most(1024),
-  };
-  return specs;
-}
-
-const std::vector<ParamSpec>& feedback_specs() {
-  static const std::vector<ParamSpec> specs = {
-      real("probability", 0.3, "chance per decision that the trainer advises").probability(),
-      real("theta_min", 0.0, "advice is accepted when its confidence exceeds theta_min")
-          .probability(),
-      choice("delivery", {"perfect"}, "perfect",
-             "how advice reaches the agent; perfect: the advised class, confidence 1"),
   };
   return specs;
 }
@@ -205,12 +195,7 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
   point.trainer = resolve_role(tree, kRoles[2], registry, problems, resolved);
   point.affordance = resolve_role(tree, kRoles[3], registry, problems, resolved);
   if (point.affordance.params.has("eta")) point.eta = point.affordance.params.get_real("eta");
-  const Params feedback = check_section(tree, "feedback", feedback_specs(), problems, resolved);
-  if (feedback.has("probability") && feedback.has("theta_min") && feedback.has("delivery")) {
-    point.feedback =
-        FeedbackSettings{feedback.get_real("probability"), feedback.get_real("theta_min"),
-                         feedback.get_text("delivery")};
-  }
+  point.feedback = resolve_feedback(tree, registry, problems, resolved);
   point.resolved = std::move(resolved);
   point.config_hash = fmt::format("{:016x}", fnv1a(point.resolved.to_yaml()));
   return point;

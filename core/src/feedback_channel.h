@@ -1,6 +1,7 @@
-// The feedback channel: how an advised class reaches the agent. It is the plug point
-// for the recognisers and an integration rule (SPEC section 3); until they exist, the
-// perfect delivery passes the advised class with confidence 1.
+// The feedback channel: how an advised class reaches the agent. The perfect delivery
+// passes the advised class with confidence 1; the recorded delivery
+// (recorded_feedback.h) goes through recordings, recognisers and an integration rule
+// (SPEC section 3).
 #pragma once
 
 #include <memory>
@@ -17,6 +18,8 @@ class FeedbackChannel {
   /// The (label, confidence) the agent perceives when the trainer advises `advised`.
   /// Called concurrently by every agent: implementations keep no mutable state.
   virtual Prediction deliver(int advised, Rng& rng) const = 0;
+  /// A YAML block for the point's metadata.yaml describing the channel ("" for none).
+  virtual std::string metadata_yaml() const { return ""; }
 };
 
 /// The advised class, confidence 1: a trainer whose advice is always understood.
@@ -25,7 +28,15 @@ class PerfectDelivery final : public FeedbackChannel {
   Prediction deliver(int advised, Rng&) const override { return {advised, 1.0}; }
 };
 
-/// The channel named by feedback.delivery.
-std::unique_ptr<FeedbackChannel> make_feedback_channel(const std::string& delivery);
+struct Point;
+class Environment;
+struct PredictionOptions;
+
+/// The channel of `point` (feedback.delivery). A point whose trainer never advises
+/// (feedback.probability 0) gets the perfect one, never called. See
+/// make_recorded_delivery for `predict`.
+std::unique_ptr<FeedbackChannel> make_feedback_channel(const Point& point, const Environment& env,
+                                                       bool predict,
+                                                       const PredictionOptions& options);
 
 }  // namespace irl

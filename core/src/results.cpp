@@ -269,7 +269,7 @@ void remove_leftovers(const fs::path& experiment_dir, const std::string& id) {
   }
 }
 
-static std::string yaml_quote(const std::string& s) {
+std::string yaml_quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') out += '\\';
@@ -324,7 +324,7 @@ static std::string metadata_yaml(const Experiment& experiment, const Point& poin
   line("seconds", fmt::format("{:.6f}", result.seconds));
   line("steps", std::to_string(result.steps));
   line("steps_per_second", fmt::format("{:.0f}", result.steps / std::max(result.seconds, 1e-9)));
-  return y;
+  return y + result.feedback_metadata;
 }
 
 void write_point(const fs::path& experiment_dir, const Experiment& experiment, const Point& point,

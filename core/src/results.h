@@ -31,6 +31,9 @@ PointSummary summarize_point_dir(const std::filesystem::path& point_dir, const P
 /// True when a point folder holds every result file (folders appear only complete).
 bool point_complete(const std::filesystem::path& point_dir);
 
+/// `s` as a double-quoted YAML scalar.
+std::string yaml_quote(const std::string& s);
+
 /// A top-level value of a point folder's metadata.yaml ("" if none).
 std::string metadata_value(const std::filesystem::path& point_dir, const std::string& key);
 

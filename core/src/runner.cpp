@@ -60,7 +60,7 @@ int resolve_threads(int threads) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-PointSetup prepare_point(const Point& point, bool models) {
+PointSetup prepare_point(const Point& point, bool models, const PredictionOptions& options) {
   PointSetup setup;
   setup.environment = instantiate<Environment>(point.environment, nullptr, point.seed);
   const Environment& env = *setup.environment;
@@ -70,7 +70,7 @@ PointSetup prepare_point(const Point& point, bool models) {
         "actions are supported)",
         point.environment.descriptor().name, env.num_states(), env.num_actions(), kMaxActions));
   }
-  setup.channel = make_feedback_channel(point.feedback.delivery);
+  setup.channel = make_feedback_channel(point, env, models, options);
   // Creating agent 0's parts once surfaces plugin complaints before anything runs.
   instantiate<Learner>(point.learner, &env, 0);
   instantiate<Trainer>(point.trainer, &env, 0);
@@ -106,6 +106,7 @@ PointResult run_point(const Point& point, const PointSetup& setup, int threads,
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const auto& agent : result.agents)
     for (const auto& r : agent) result.steps += r.steps;
+  result.feedback_metadata = setup.channel->metadata_yaml();
   return result;
 }
 

@@ -10,6 +10,7 @@
 
 #include "experiment.h"
 #include "interactive_loop.h"
+#include "recorded_feedback.h"
 
 namespace irl {
 
@@ -19,6 +20,7 @@ struct PointResult {
   double seconds = 0;
   std::int64_t steps = 0;
   int threads = 1;
+  std::string feedback_metadata;  ///< the feedback channel's block of metadata.yaml
 };
 
 /// The instances a point shares between its agents.
@@ -31,8 +33,11 @@ struct PointSetup {
 /// Creates the environment and channel and checks that the per-agent plugins can
 /// be created; plugin complaints about their parameters are InputErrors. With
 /// `models`, also creates the models a point trains or loads (the affordance model);
-/// validation leaves them out, as they may take time and write caches.
-PointSetup prepare_point(const Point& point, bool models = true);
+/// validation leaves them out, as they may take time and write caches. The banks of
+/// recorded feedback are checked either way; their predictions are computed (or read
+/// from the cache) with `models`.
+PointSetup prepare_point(const Point& point, bool models = true,
+                         const PredictionOptions& options = {});
 
 /// Runs every agent of `point`; `episodes_done` is advanced as episodes finish.
 PointResult run_point(const Point& point, const PointSetup& setup, int threads,

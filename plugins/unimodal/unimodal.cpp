@@ -1,20 +1,40 @@
 // Uni-modal feedback (SPEC section 3): one modality's recogniser alone, its label and
 // confidence passed on unchanged, the others ignored.
 //
-// Parameters: modality (0: the first modality the experiment lists).
+// Parameters: modality (its name under feedback.modalities; "" for the first listed).
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <stdexcept>
+
 #include "irl/integration.h"
 
 namespace irl::unimodal {
 
 class Unimodal final : public Integration {
  public:
-  explicit Unimodal(std::size_t modality) : modality_(modality) {}
+  explicit Unimodal(std::string modality) : name_(std::move(modality)) {}
   Prediction integrate(std::span<const Prediction> modalities) const override {
-    return modality_ < modalities.size() ? modalities[modality_] : Prediction{};
+    return index_ < modalities.size() ? modalities[index_] : Prediction{};
+  }
+  void bind(std::span<const std::string> names) override {
+    if (name_.empty()) {
+      index_ = 0;
+      return;
+    }
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name_) {
+        index_ = i;
+        return;
+      }
+    throw std::invalid_argument(fmt::format("modality '{}' has no recogniser (the experiment's "
+                                            "feedback.modalities: {})",
+                                            name_, fmt::join(names, ", ")));
   }
 
  private:
-  std::size_t modality_;
+  std::string name_;
+  std::size_t index_ = 0;
 };
 
 static const Descriptor& describe_plugin() {
@@ -22,14 +42,11 @@ static const Descriptor& describe_plugin() {
       kApiVersion,
       Kind::integration,
       "unimodal",
-      "1.0.0",
+      "1.1.0",
       "one modality's prediction alone",
-      {integer("modality", 0, "which modality, in the order the experiment lists them")
-           .at_least(0)
-           .at_most(15)},
+      {text("modality", "", "the modality's name under feedback.modalities; \"\": the first")},
       [](const CreateArgs& args) -> std::unique_ptr<Plugin> {
-        return std::make_unique<Unimodal>(
-            static_cast<std::size_t>(args.params.get_int("modality")));
+        return std::make_unique<Unimodal>(args.params.get_text("modality"));
       }};
   return d;
 }

@@ -167,7 +167,7 @@ std::vector<Case> cases() {
       {"wrong_api_plugin",
        good,
        {"--plugin-path", faulty + "/wrong_api"},
-       {"irl_fault_wrong_api.so: built for API 2, host speaks API 1"}},
+       {"irl_fault_wrong_api.so: built for API 3, host speaks API 2"}},
       {"duplicate_plugin",
        good,
        {"--plugin-path", faulty + "/duplicate"},

@@ -64,12 +64,19 @@ TEST_F(Integrations, Cruz2018ForOneAndThreeModalitiesAndWithoutLabels) {
   EXPECT_EQ(rule->integrate(std::vector<Prediction>{{kNoLabel, 0}, {kNoLabel, 0}}).label, kNoLabel);
 }
 
-TEST_F(Integrations, UnimodalPassesOneModalityOn) {
-  auto second = make("unimodal", {"modality=1"});
+TEST_F(Integrations, UnimodalPassesOneNamedModalityOn) {
+  const std::vector<std::string> names{"speech", "gestures"};
+  auto second = make("unimodal", {"modality=gestures"});
+  second->bind(names);
   const Prediction p = second->integrate(std::vector<Prediction>{{2, 0.9}, {4, 0.3}});
   EXPECT_EQ(p.label, 4);
   EXPECT_DOUBLE_EQ(p.confidence, 0.3);
-  EXPECT_EQ(make("unimodal")->integrate(std::vector<Prediction>{{2, 0.9}, {4, 0.3}}).label, 2);
+  auto first = make("unimodal");
+  first->bind(names);
+  EXPECT_EQ(first->integrate(std::vector<Prediction>{{2, 0.9}, {4, 0.3}}).label, 2);
+  // A modality the experiment does not have is refused when the rule is bound.
+  auto missing = make("unimodal", {"modality=gesture"});
+  EXPECT_THROW(missing->bind(names), std::invalid_argument);
 }
 
 TEST_F(Integrations, ProductRuleMultipliesTheEvidence) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 
 #include "irl/plugin.h"
 #include "irl/prediction.h"
@@ -16,6 +17,9 @@ class IRL_API Integration : public Plugin {
   /// order the experiment lists them (the paper's: speech, then gestures). A modality
   /// that gave no label (kNoLabel, confidence 0) takes no part.
   virtual Prediction integrate(std::span<const Prediction> modalities) const = 0;
+  /// Called once, before integrate, with the experiment's modality names in order; a
+  /// rule that names a modality the experiment lacks throws std::invalid_argument.
+  virtual void bind(std::span<const std::string> names) { (void)names; }
 };
 
 }  // namespace irl

@@ -17,7 +17,7 @@
 namespace irl {
 
 /// Raised whenever the layout of Descriptor or of a plugin interface changes.
-inline constexpr int kApiVersion = 1;
+inline constexpr int kApiVersion = 2;
 
 enum class Kind { environment, learner, trainer, recognizer, integration, affordance };
 

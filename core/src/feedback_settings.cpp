@@ -1,0 +1,129 @@
+#include "feedback_settings.h"
+
+#include <fmt/format.h>
+
+#include "params_check.h"
+
+namespace irl {
+
+namespace fs = std::filesystem;
+
+const std::vector<ParamSpec>& feedback_specs() {
+  static const std::vector<ParamSpec> specs = {
+      real("probability", 0.3, "chance per decision that the trainer advises").probability(),
+      real("theta_min", 0.0, "advice is accepted when its confidence exceeds theta_min")
+          .probability(),
+      choice("delivery", {"perfect", "recorded"}, "perfect",
+             "how advice reaches the agent; perfect: the advised class, confidence 1; "
+             "recorded: a recording per modality, recognised and integrated"),
+  };
+  return specs;
+}
+
+namespace {
+
+constexpr const char* kIntegrationDefault = "cruz2018";
+
+fs::path find_bank(const std::string& text, const Origin& origin) {
+  const fs::path given = text;
+  if (given.is_absolute()) return given;
+  std::error_code ec;
+  if (fs::exists(given, ec)) return given;
+  if (!origin.file.empty()) {
+    const fs::path beside = fs::path(origin.file).parent_path() / given;
+    if (fs::exists(beside, ec)) return beside;
+  }
+  const fs::path source = fs::path(IRL_SOURCE_DIR) / given;
+  if (fs::exists(source, ec)) return source;
+  return given;
+}
+
+Modality resolve_modality(const ConfigNode::Entry& entry, const Registry& registry,
+                          std::vector<Diagnostic>& problems, ConfigNode& resolved) {
+  const std::string key = "feedback.modalities." + entry.key;
+  Modality m;
+  m.name = entry.key;
+  m.origin = entry.value.origin();
+  if (!entry.value.is_mapping()) {
+    problems.push_back({entry.value.origin(), key,
+                        "expected a mapping with 'recognizer' and 'bank', got " +
+                            entry.value.type_name()});
+    return m;
+  }
+  ConfigNode out = ConfigNode::mapping({});
+  for (const auto& e : entry.value.entries())
+    if (e.key != "recognizer" && e.key != "bank")
+      problems.push_back({e.key_origin, key + "." + e.key, "unknown key; known: recognizer, bank"});
+  std::vector<Diagnostic> mine;
+  m.recognizer =
+      resolve_plugin_section(entry.value, "recognizer", Kind::recognizer, nullptr, registry, mine, out);
+  for (auto& d : mine) {
+    d.key = key + "." + d.key;
+    problems.push_back(std::move(d));
+  }
+  const ConfigNode* bank = entry.value.find("bank");
+  if (bank == nullptr || !bank->is_scalar() || bank->text().empty()) {
+    problems.push_back({bank != nullptr ? bank->origin() : entry.value.origin(), key + ".bank",
+                        "expected the path of a bank manifest (manifest.csv)"});
+  } else {
+    m.origin = bank->origin();
+    m.bank = find_bank(bank->text(), bank->origin());
+    out.set("bank", *bank, {});
+  }
+  resolved.set(entry.key, std::move(out), {});
+  return m;
+}
+
+}  // namespace
+
+FeedbackSettings resolve_feedback(const ConfigNode& tree, const Registry& registry,
+                                  std::vector<Diagnostic>& problems, ConfigNode& resolved) {
+  FeedbackSettings settings;
+  const ConfigNode* section = tree.find("feedback");
+  ConfigNode empty = ConfigNode::mapping(tree.origin());
+  if (section == nullptr || section->is_null()) section = &empty;
+  if (!section->is_mapping()) {
+    problems.push_back(
+        {section->origin(), "feedback", "expected a mapping, got " + section->type_name()});
+    section = &empty;
+  }
+  ConfigNode out = ConfigNode::mapping({});
+  const Params p = check_params(*section, "feedback", feedback_specs(), {"integration", "modalities"},
+                                problems, out);
+  if (p.has("probability") && p.has("theta_min") && p.has("delivery")) {
+    settings.probability = p.get_real("probability");
+    settings.theta_min = p.get_real("theta_min");
+    settings.delivery = p.get_text("delivery");
+  }
+  const ConfigNode* modalities = section->find("modalities");
+  const bool recorded = settings.delivery == "recorded";
+  if (recorded || section->find("integration") != nullptr) {
+    std::vector<Diagnostic> mine;
+    settings.integration = resolve_plugin_section(*section, "integration", Kind::integration,
+                                                  kIntegrationDefault, registry, mine, out);
+    for (auto& d : mine) {
+      d.key = "feedback." + d.key;
+      problems.push_back(std::move(d));
+    }
+  }
+  if (modalities != nullptr && !modalities->is_null()) {
+    if (!modalities->is_mapping()) {
+      problems.push_back({modalities->origin(), "feedback.modalities",
+                          "expected a mapping of modality names to {recognizer, bank}, got " +
+                              modalities->type_name()});
+    } else {
+      ConfigNode list = ConfigNode::mapping({});
+      for (const auto& e : modalities->entries())
+        settings.modalities.push_back(resolve_modality(e, registry, problems, list));
+      out.set("modalities", std::move(list), {});
+    }
+  }
+  if (recorded && settings.modalities.empty())
+    problems.push_back({section->origin(), "feedback.modalities",
+                        "delivery 'recorded' needs at least one modality: feedback.modalities."
+                        "NAME: {recognizer: {plugin: ...}, bank: MANIFEST}"});
+  resolved.set("feedback", std::move(out), {});
+  return settings;
+}
+
+}  // namespace irl
