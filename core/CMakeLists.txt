@@ -10,6 +10,8 @@ add_library(irl_core SHARED
   src/experiment_load.cpp
   src/experiment_resolve.cpp
   src/feedback_channel.cpp
+  src/feedback_settings.cpp
+  src/recorded_feedback.cpp
   src/interactive_loop.cpp
   src/params.cpp
   src/params_check.cpp

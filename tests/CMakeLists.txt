@@ -32,6 +32,7 @@ endforeach()
 irl_add_test(core_tests SOURCES
   core/config_test.cpp
   core/experiment_test.cpp
+  core/recorded_feedback_test.cpp
   core/registry_test.cpp
   core/rng_stats_test.cpp)
 irl_add_test(plugin_tests SOURCES
