@@ -275,7 +275,9 @@ COLOURS = {
     "rl_affordances": "darkgoldenrod",
     "irl_affordances": "deeppink",
 }
-SPARE_COLOURS = ["tab:pink", "tab:gray", "gold", "darkred", "navy", "teal", "magenta"]
+TAB10 = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink",
+         "tab:gray", "tab:olive", "tab:cyan"]
+EXTRA_COLOURS = ["navy", "darkred", "teal", "darkviolet", "saddlebrown", "olive", "crimson"]
 DASHED = {"rl_affordances", "irl_affordances"}
 
 
@@ -407,12 +409,15 @@ def draw(results, points=None, window=10, panels=None, out=None, title=None, x="
         for members in groups.values():
             members.sort(key=lambda m: m[3])
 
+    # Conditions without a colour of their own take the default cycle's colours that the
+    # figure's known conditions leave free.
+    keys_shown = [m[2] for members in groups.values() for m in members]
+    taken = {COLOURS[k] for k in keys_shown if k in COLOURS}
+    spare = iter([c for c in TAB10 if c not in taken] + EXTRA_COLOURS * 20)
     colours = dict(COLOURS)
-    spare = iter(SPARE_COLOURS + [f"C{i}" for i in range(10)] * 10)
-    for members in groups.values():
-        for _, _, colour_key, _ in members:
-            if colour_key not in colours:
-                colours[colour_key] = next(spare)
+    for colour_key in keys_shown:
+        if colour_key not in colours:
+            colours[colour_key] = next(spare)
 
     keys = sorted(groups, key=lambda k: (float(k) if k.replace(".", "", 1).lstrip("-").isdigit() else math.inf, k))
     cols = 1 if len(keys) == 1 else 2
