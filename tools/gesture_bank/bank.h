@@ -1,0 +1,53 @@
+// A gesture bank: every subject performs every chosen gesture `takes` times; the first
+// `train_subjects` subjects are the train split, the others the test split, so that
+// test subjects are never trained on. Layout under the output folder:
+//   skeleton/<subject>_<class>_<take>.csv   the tracked skeleton (skeleton.h)
+//   manifest.csv                            path,class,speaker,take,split, then annotations
+//   depth/<subject>_<class>_<take>/         with --depth: frame_NNNNN.png, intrinsics.yaml
+//   manifest_depth.csv                      with --depth: the same rows, path = the folder
+// The bank is written to a temporary folder beside the output and renamed into place
+// when complete, so an interrupted run leaves no half bank.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gestures.h"
+
+namespace irl::gesture::synth {
+
+struct BankOptions {
+  std::filesystem::path out = "banks/gestures";
+  std::uint64_t seed = 2018;
+  int subjects = 10;
+  int train_subjects = 4;
+  int takes = 4;  ///< per subject and class
+  std::vector<Gesture> classes{Gesture::go_left, Gesture::go_right, Gesture::go_home,
+                               Gesture::grasp,   Gesture::place,    Gesture::wipe,
+                               Gesture::abort};
+  bool depth = false;  ///< also render depth recordings (depth_renderer.h)
+  int threads = 1;
+};
+
+/// What is wrong with `options`, one message per problem (empty: nothing). Checks the
+/// counts and that the output is either absent, an empty folder or an earlier bank
+/// (a folder with a manifest.csv), which is then replaced.
+std::vector<std::string> check_bank_options(const BankOptions& options);
+
+struct BankSummary {
+  int recordings = 0, test_recordings = 0, frames = 0;
+};
+
+/// Writes the bank; `progress(done, total)` is called (from one thread at a time) as
+/// recordings are finished. Throws std::invalid_argument for bad options and
+/// std::runtime_error if writing fails; nothing is then left behind.
+BankSummary write_bank(const BankOptions& options,
+                       const std::function<void(int, int)>& progress = {});
+
+/// The name of a recording: <subject>_<class>_<take>.
+std::string recording_name(const std::string& subject, Gesture gesture, int take);
+
+}  // namespace irl::gesture::synth

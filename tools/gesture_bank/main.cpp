@@ -1,0 +1,160 @@
+// irl_make_gesture_bank: the command line of the synthetic gesture trainer (bank.h);
+// tools/make_gesture_bank runs it. Bad arguments: a message and exit status 2, and
+// nothing is written.
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "bank.h"
+
+namespace {
+
+using irl::gesture::synth::BankOptions;
+using irl::gesture::synth::Gesture;
+using irl::gesture::synth::kGestureNames;
+
+constexpr const char* kUsage = R"(usage: irl_make_gesture_bank [options]
+
+Synthesises a bank of skeleton recordings of the seven advice gestures, performed by
+synthetic trainers facing the sensor; train and test subjects apart.
+
+  --out DIR             output folder (default banks/gestures); replaced if it is a bank
+  --seed N              seed (default 2018): the same seed gives the same bank
+  --subjects N          subjects in all (default 10)
+  --train-subjects N    of which the first N are the train split (default 4)
+  --takes N             recordings per subject and class (default 4)
+  --classes LIST        comma-separated subset of go_left,go_right,go_home,grasp,place,wipe,abort
+  --depth               also render depth recordings (depth/, manifest_depth.csv)
+  --threads N           worker threads (default: the number of cores)
+  --help                this text
+)";
+
+struct Parsed {
+  BankOptions options;
+  std::vector<std::string> problems;
+  bool help = false;
+};
+
+template <class Int>
+void parse_int(std::string_view option, std::string_view text, Int& value,
+               std::vector<std::string>& problems) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+    problems.push_back(fmt::format("{}: '{}' is not a non-negative integer", option, text));
+}
+
+std::vector<Gesture> parse_classes(std::string_view list, std::vector<std::string>& problems) {
+  std::vector<Gesture> classes;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string_view name = list.substr(start, comma - start);
+    bool known = false;
+    for (int g = 0; g < irl::gesture::synth::kGestures; ++g)
+      if (kGestureNames[g] == name) {
+        known = true;
+        bool repeated = false;
+        for (Gesture c : classes) repeated |= c == static_cast<Gesture>(g);
+        if (repeated)
+          problems.push_back(fmt::format("--classes: '{}' twice", name));
+        else
+          classes.push_back(static_cast<Gesture>(g));
+      }
+    if (!known)
+      problems.push_back(fmt::format("--classes: '{}' is no advice class; the classes are: {}",
+                                     name, fmt::join(kGestureNames, ", ")));
+    start = comma + 1;
+  }
+  return classes;
+}
+
+Parsed parse(int argc, char** argv) {
+  Parsed p;
+  p.options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (int i = 1; i < argc; ++i) {
+    std::string_view arg = argv[i], value;
+    bool has_value = false;
+    if (const auto eq = arg.find('='); arg.starts_with("--") && eq != std::string_view::npos) {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+      has_value = true;
+    }
+    auto take_value = [&]() -> bool {
+      if (has_value) return true;
+      if (i + 1 >= argc || std::string_view(argv[i + 1]).starts_with("--")) {
+        p.problems.push_back(fmt::format("{} needs a value", arg));
+        return false;
+      }
+      value = argv[++i];
+      return true;
+    };
+    if (arg == "--help" || arg == "-h") {
+      p.help = true;
+    } else if (arg == "--depth") {
+      if (has_value) p.problems.push_back("--depth takes no value");
+      p.options.depth = true;
+    } else if (arg == "--out") {
+      if (take_value()) p.options.out = std::string(value);
+    } else if (arg == "--seed") {
+      if (take_value()) parse_int(arg, value, p.options.seed, p.problems);
+    } else if (arg == "--subjects") {
+      if (take_value()) parse_int(arg, value, p.options.subjects, p.problems);
+    } else if (arg == "--train-subjects") {
+      if (take_value()) parse_int(arg, value, p.options.train_subjects, p.problems);
+    } else if (arg == "--takes") {
+      if (take_value()) parse_int(arg, value, p.options.takes, p.problems);
+    } else if (arg == "--threads") {
+      if (take_value()) parse_int(arg, value, p.options.threads, p.problems);
+    } else if (arg == "--classes") {
+      if (take_value()) p.options.classes = parse_classes(value, p.problems);
+    } else {
+      p.problems.push_back(fmt::format("unknown argument '{}' (see --help)", argv[i]));
+    }
+  }
+  if (p.problems.empty())
+    for (auto& problem : irl::gesture::synth::check_bank_options(p.options))
+      p.problems.push_back(std::move(problem));
+  return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Parsed p = parse(argc, argv);
+  if (p.help) {
+    std::cout << kUsage;
+    return p.problems.empty() ? 0 : 2;
+  }
+  if (!p.problems.empty()) {
+    for (const auto& problem : p.problems)
+      std::cerr << "make_gesture_bank: error: " << problem << '\n';
+    return 2;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const auto summary = irl::gesture::synth::write_bank(p.options, [](int done, int total) {
+      if (done == total || done % std::max(1, total / 20) == 0)
+        std::cerr << fmt::format("\r[make_gesture_bank] {}/{} recordings", done, total)
+                  << (done == total ? "\n" : "") << std::flush;
+    });
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << fmt::format(
+        "bank: {} ({} recordings, {} test, {} frames, {} subjects, {} classes{}) in {:.1f} s\n",
+        (p.options.out / "manifest.csv").string(), summary.recordings, summary.test_recordings,
+        summary.frames, p.options.subjects, p.options.classes.size(),
+        p.options.depth ? ", with depth" : "", seconds);
+  } catch (const std::exception& e) {
+    std::cerr << "\nmake_gesture_bank: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
