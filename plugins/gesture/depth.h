@@ -33,7 +33,8 @@ struct DepthRecording {
 /// Reads and checks a depth recording folder: intrinsics.yaml with positive fx, fy and
 /// cx, cy inside the image; frames numbered from 0 without gaps; every PNG 16-bit, one
 /// channel, the size of the first. Problems are std::invalid_argument naming the file
-/// (and the frame).
+/// (and the frame). Also refused: no frames or only one, unknown keys in intrinsics.yaml,
+/// frame_*.png files not named frame_%05d.png.
 DepthRecording read_depth_recording(const std::filesystem::path& folder);
 
 /// Writes `recording` as such a folder (created if missing).
