@@ -22,7 +22,8 @@ add_library(irl_core SHARED
   src/results.cpp
   src/runner.cpp
   src/shell.cpp
-  src/stats.cpp)
+  src/stats.cpp
+  src/suite.cpp)
 target_include_directories(irl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>

@@ -36,15 +36,7 @@ void hash_named_files(Fnv1a& h, const std::string& value) {
   std::error_code ec;
   fs::path p(value);
   if (!p.is_absolute() && !fs::exists(p, ec)) p = fs::path(IRL_SOURCE_DIR) / p;
-  if (fs::is_regular_file(p, ec)) {
-    h.update("|" + file_hash(p));
-  } else if (fs::is_directory(p, ec)) {
-    std::vector<fs::path> files;
-    for (const auto& f : fs::recursive_directory_iterator(p, ec))
-      if (f.is_regular_file()) files.push_back(f.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) h.update("|" + f.filename().string() + ":" + file_hash(f));
-  }
+  if (fs::exists(p, ec)) h.update("|" + file_hash(p));
 }
 
 std::string cache_key(const PluginChoice& recognizer, const Bank& bank) {
@@ -134,17 +126,29 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
     std::exception_ptr failure;
     std::mutex mutex;
     double slowest_create = 0;
+    auto create = [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      auto instance = instantiate<Recognizer>(recognizer, &env, 0);
+      instance->train(training);
+      const double created =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::lock_guard lock(mutex);
+      slowest_create = std::max(slowest_create, created);
+      return instance;
+    };
+    // The first instance is trained before the others start, so that a recogniser
+    // which saves what it learned (the gesture networks) trains once and the other
+    // threads load its file.
+    std::unique_ptr<Recognizer> first;
+    try {
+      first = create();
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    std::atomic<bool> first_taken{false};
     auto work = [&] {
       try {
-        const auto t0 = std::chrono::steady_clock::now();
-        auto instance = instantiate<Recognizer>(recognizer, &env, 0);
-        instance->train(training);
-        const double created =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        {
-          std::lock_guard lock(mutex);
-          slowest_create = std::max(slowest_create, created);
-        }
+        auto instance = first_taken.exchange(true) ? create() : std::move(first);
         for (std::size_t i = next++; i < todo.size(); i = next++) {
           const fs::path& f = bank.recordings[which[todo[i]]].file;
           out[todo[i]] = instance->recognize(f);

@@ -77,7 +77,8 @@ Bank read_bank(const fs::path& manifest, const std::vector<std::string>& classes
     r.file = manifest.parent_path() / fields[0];
     if (fields[0].empty()) fail("path", "empty");
     std::error_code file_error;
-    if (!fs::is_regular_file(r.file, file_error))
+    // A recording is a file (WAV, skeleton CSV) or a folder (depth frames).
+    if (!fs::exists(r.file, file_error))
       fail("path", fmt::format("'{}' does not exist{}", r.file.string(),
                                file_error ? " (" + file_error.message() + ")" : ""));
     const auto cls = std::find(classes.begin(), classes.end(), fields[1]);

@@ -157,6 +157,18 @@ std::vector<fs::path> plugin_search_path(const std::string& cli_paths) {
 }
 
 std::string file_hash(const fs::path& file) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) {
+    // A folder (a depth recording, a model): its files' names and contents, in order.
+    std::vector<fs::path> files;
+    for (const auto& f : fs::recursive_directory_iterator(file, ec))
+      if (f.is_regular_file()) files.push_back(f.path());
+    std::sort(files.begin(), files.end());
+    Fnv1a h;
+    for (const auto& f : files)
+      h.update(fs::relative(f, file).string() + ":" + file_hash(f) + "|");
+    return fmt::format("{:016x}", h.value());
+  }
   std::ifstream in(file, std::ios::binary);
   Fnv1a h;
   char buffer[1 << 16];

@@ -42,7 +42,8 @@ std::vector<std::filesystem::path> plugin_search_path(const std::string& cli_pat
 /// True for file names the registry loads: irl_<name>.so.
 bool is_plugin_file_name(const std::filesystem::path& file);
 
-/// A short content hash of a file (FNV-1a 64, hex), for result metadata.
+/// A short content hash of a file, or of a folder's files and their names (FNV-1a 64,
+/// hex), for result metadata and cache keys.
 std::string file_hash(const std::filesystem::path& file);
 
 }  // namespace irl

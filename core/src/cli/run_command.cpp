@@ -10,6 +10,7 @@
 #include "../plan.h"
 #include "../results.h"
 #include "../runner.h"
+#include "../suite.h"
 #include "commands.h"
 #include "progress.h"
 
@@ -34,13 +35,18 @@ int validate_command(int argc, char** argv) {
   const Args args = parse_args(argc, argv, 2, {"plugin-path"}, {});
   const fs::path file = experiment_file(args, "validate");
   const Registry registry = load_registry(args);
-  const Experiment experiment = load_experiment(file, args.overrides, registry);
-  for (const auto& point : experiment.points) prepare_point(point, false);
-  fmt::print("{}: valid; experiment '{}', {} point(s):\n", file.string(), experiment.name,
-             experiment.points.size());
-  for (const auto& p : experiment.points)
-    fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents, p.run.episodes,
-               p.config_hash);
+  std::vector<Experiment> experiments;
+  for (const auto& f : suite_experiments(file)) {
+    experiments.push_back(load_experiment(f, args.overrides, registry));
+    for (const auto& point : experiments.back().points) prepare_point(point, false);
+  }
+  for (const auto& experiment : experiments) {
+    fmt::print("{}: valid; experiment '{}', {} point(s):\n", experiment.file.string(),
+               experiment.name, experiment.points.size());
+    for (const auto& p : experiment.points)
+      fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents,
+                 p.run.episodes, p.config_hash);
+  }
   return kExitOk;
 }
 
@@ -80,53 +86,65 @@ static std::vector<bool> finished_points(const fs::path& dir, const Experiment& 
   return finished;
 }
 
-int run_command(int argc, char** argv) {
-  const Args args = parse_args(
-      argc, argv, 2, {"plugin-path", "results", "threads", "shard", "points"}, {"quiet", "resume"});
-  const fs::path file = experiment_file(args, "run");
-  const auto threads_flag = args.positive("threads", 1024);
-  const Registry registry = load_registry(args);
-  const Experiment experiment = load_experiment(file, args.overrides, registry);
-  const std::vector<std::size_t> selected =
-      select_points(experiment, args.flag("shard").value_or(""), args.flag("points").value_or(""));
-  const bool everything = selected.size() == experiment.points.size();
+namespace {
 
-  const fs::path root = args.flag("results").value_or("results");
-  const fs::path dir = root / experiment.name;
-  if (fs::is_regular_file(dir / "plan.yaml") && read_plan(dir).experiment != experiment.name)
-    throw InputError(dir.string() + " holds another experiment's results");
-  const std::vector<bool> finished = args.has("resume")
-                                         ? finished_points(dir, experiment, selected)
-                                         : std::vector<bool>(experiment.points.size(), false);
-
-  // Everything that can be checked is checked before the first folder is created.
-  std::vector<std::size_t> todo;
-  for (std::size_t i : selected)
-    if (!finished[i]) todo.push_back(i);
+/// One experiment of a run, checked and ready: its points' setups are made (and the
+/// recognisers' predictions computed) before anything is written.
+struct PreparedRun {
+  Experiment experiment;
+  std::vector<std::size_t> selected, todo;
   std::vector<PointSetup> setups;
-  std::int64_t total_episodes = 0;
-  for (std::size_t i : todo) {
-    const Point& point = experiment.points[i];
-    setups.push_back(prepare_point(point));
-    total_episodes += static_cast<std::int64_t>(point.run.agents) * point.run.episodes;
-  }
+  fs::path dir;
+  std::int64_t episodes = 0;
+};
 
+PreparedRun prepare_run(const fs::path& file, const Args& args, const Registry& registry) {
+  PreparedRun run;
+  run.experiment = load_experiment(file, args.overrides, registry);
+  const Experiment& experiment = run.experiment;
+  run.selected =
+      select_points(experiment, args.flag("shard").value_or(""), args.flag("points").value_or(""));
+  const fs::path root = args.flag("results").value_or("results");
+  run.dir = root / experiment.name;
+  if (fs::is_regular_file(run.dir / "plan.yaml") &&
+      read_plan(run.dir).experiment != experiment.name)
+    throw InputError(run.dir.string() + " holds another experiment's results");
+  const std::vector<bool> finished =
+      args.has("resume") ? finished_points(run.dir, experiment, run.selected)
+                         : std::vector<bool>(experiment.points.size(), false);
+  PredictionOptions options;
+  options.cache_dir = args.flag("cache").value_or("cache/predictions");
+  options.progress = !args.has("quiet");
+  for (std::size_t i : run.selected)
+    if (!finished[i]) run.todo.push_back(i);
+  for (std::size_t i : run.todo) {
+    const Point& point = experiment.points[i];
+    run.setups.push_back(prepare_point(point, true, options));
+    run.episodes += static_cast<std::int64_t>(point.run.agents) * point.run.episodes;
+  }
+  return run;
+}
+
+void execute_run(PreparedRun& run, const Args& args,
+                 const std::optional<std::int64_t>& threads_flag) {
+  const Experiment& experiment = run.experiment;
+  const fs::path& dir = run.dir;
   write_plan(dir, make_plan(experiment, args.overrides));
-  if (todo.size() < selected.size())
+  if (run.todo.size() < run.selected.size())
     fmt::print(stderr, "[irl] --resume: {} of {} points already finished\n",
-               selected.size() - todo.size(), selected.size());
+               run.selected.size() - run.todo.size(), run.selected.size());
   {
-    Progress progress(static_cast<int>(todo.size()), total_episodes, args.has("quiet"));
+    Progress progress(static_cast<int>(run.todo.size()), run.episodes, args.has("quiet"));
     // With several threads, a point's files are written while the next point runs,
     // so that formatting the results does not leave cores idle; with one thread
     // everything stays on one core.
     std::future<void> writing;
-    for (std::size_t k = 0; k < todo.size(); ++k) {
-      const Point& point = experiment.points[todo[k]];
+    for (std::size_t k = 0; k < run.todo.size(); ++k) {
+      const Point& point = experiment.points[run.todo[k]];
       remove_leftovers(dir, point.id);
       const int threads =
           resolve_threads(threads_flag ? static_cast<int>(*threads_flag) : point.run.threads);
-      PointResult result = run_point(point, setups[k], threads, progress.episodes());
+      PointResult result = run_point(point, run.setups[k], threads, progress.episodes());
       if (writing.valid()) writing.get();
       auto write = [&, &point = point](PointResult r) {
         write_point(dir, experiment, point, r);
@@ -142,10 +160,10 @@ int run_command(int argc, char** argv) {
   }
 
   fmt::print("results: {}\n", dir.string());
-  if (!everything) {
+  if (run.selected.size() != experiment.points.size()) {
     fmt::print("  ran {} of {} points; `irl merge {}` writes the summary once all are done\n",
-               todo.size(), experiment.points.size(), dir.string());
-    return kExitOk;
+               run.todo.size(), experiment.points.size(), dir.string());
+    return;
   }
   const Plan plan = make_plan(experiment, args.overrides);
   std::vector<PointSummary> summaries;
@@ -156,6 +174,22 @@ int run_command(int argc, char** argv) {
     fmt::print(
         "  {:<40} return over the last {} episodes {:.4f} [{:.4f}, {:.4f}], success {:.3f}\n", s.id,
         s.window, s.return_mean, s.return_low, s.return_high, s.success);
+}
+
+}  // namespace
+
+int run_command(int argc, char** argv) {
+  const Args args = parse_args(argc, argv, 2,
+                               {"plugin-path", "results", "threads", "shard", "points", "cache"},
+                               {"quiet", "resume"});
+  const fs::path file = experiment_file(args, "run");
+  const auto threads_flag = args.positive("threads", 1024);
+  const Registry registry = load_registry(args);
+  // A suite (paper.yaml) lists experiments; every one is checked and prepared before
+  // the first is run, so bad input anywhere writes nothing.
+  std::vector<PreparedRun> runs;
+  for (const auto& f : suite_experiments(file)) runs.push_back(prepare_run(f, args, registry));
+  for (auto& run : runs) execute_run(run, args, threads_flag);
   return kExitOk;
 }
 
