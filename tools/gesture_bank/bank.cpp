@@ -1,8 +1,10 @@
 #include "bank.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <exception>
 #include <fstream>
 #include <mutex>
@@ -24,6 +26,16 @@ namespace {
 constexpr std::string_view kManifestHeader =
     "path,class,speaker,take,split,handedness,subject_height,arm_length,amplitude,tempo,frames,"
     "gesture_begin,gesture_end,tracker_noise_m,hand_lost_frames";
+
+/// The file that marks a folder as a bank this tool wrote, and its first line.
+constexpr std::string_view kBankFile = "bank.yaml";
+constexpr std::string_view kBankMark = "# written by irl_make_gesture_bank";
+
+bool is_gesture_bank(const fs::path& folder) {
+  std::ifstream in(folder / kBankFile);
+  std::string line;
+  return std::getline(in, line) && line.starts_with(kBankMark);
+}
 
 /// The output folder as an absolute path without a trailing separator.
 fs::path target_of(const fs::path& out) {
@@ -65,6 +77,20 @@ DepthRenderOptions depth_options(const Take& t, std::uint64_t seed) {
       derive_seed(seed, static_cast<std::uint64_t>(t.subject.index),
                   static_cast<std::uint64_t>(t.gesture) + 100, static_cast<std::uint64_t>(t.take));
   return o;
+}
+
+/// Temporary folders of earlier runs into `target` that were killed outright.
+void remove_abandoned(const fs::path& target) {
+  const std::string prefix = "." + target.filename().string() + ".tmp-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(target.parent_path(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const std::string pid = name.substr(prefix.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH)
+      fs::remove_all(entry.path(), ec);
+  }
 }
 
 /// Runs `work(i)` for i in [0, n) on `threads` threads; the first exception stops the
@@ -120,11 +146,11 @@ std::vector<std::string> check_bank_options(const BankOptions& o) {
     if (fs::exists(target, ec)) {
       if (!fs::is_directory(target, ec))
         problems.push_back(fmt::format("--out {}: exists and is not a folder", o.out.string()));
-      else if (!fs::is_empty(target, ec) && !fs::exists(target / "manifest.csv", ec))
-        problems.push_back(fmt::format(
-            "--out {}: a folder that is neither empty nor a bank (no manifest.csv); not "
-            "replacing it",
-            o.out.string()));
+      else if (!fs::is_empty(target, ec) && !is_gesture_bank(target))
+        problems.push_back(
+            fmt::format("--out {}: a folder that is neither empty nor a gesture bank (no {} "
+                        "written by this tool); not replacing it",
+                        o.out.string(), kBankFile));
     }
   }
   return problems;
@@ -138,6 +164,7 @@ BankSummary write_bank(const BankOptions& o, const std::function<void(int, int)>
   const fs::path tmp = target.parent_path() / fmt::format(".{}.tmp-{}", stem, ::getpid());
   const fs::path old = target.parent_path() / fmt::format(".{}.old-{}", stem, ::getpid());
   fs::create_directories(target.parent_path());
+  remove_abandoned(target);
   fs::remove_all(tmp);
   fs::create_directories(tmp / "skeleton");
   if (o.depth) fs::create_directories(tmp / "depth");
@@ -156,6 +183,7 @@ BankSummary write_bank(const BankOptions& o, const std::function<void(int, int)>
   int done = 0;
   try {
     parallel_for(total, o.threads, [&](int i) {
+      if (o.cancel != nullptr && *o.cancel) throw std::runtime_error("interrupted");
       const Job& job = jobs[i];
       const Take take = synthesise_take(o.seed, subjects[job.subject], job.gesture, job.take);
       const std::string name = recording_name(take.subject.id, job.gesture, job.take);
@@ -181,11 +209,12 @@ BankSummary write_bank(const BankOptions& o, const std::function<void(int, int)>
     std::string classes;
     for (Gesture g : o.classes)
       classes += (classes.empty() ? "" : ", ") + std::string(kGestureNames[static_cast<int>(g)]);
-    write_text(tmp / "bank.yaml",
-               fmt::format("# written by irl_make_gesture_bank (tools/make_gesture_bank)\n"
-                           "seed: {}\nsubjects: {}\ntrain_subjects: {}\ntakes: {}\n"
-                           "classes: [{}]\ndepth: {}\n",
-                           o.seed, o.subjects, o.train_subjects, o.takes, classes, o.depth));
+    write_text(
+        tmp / kBankFile,
+        fmt::format("{} (tools/make_gesture_bank)\n"
+                    "seed: {}\nsubjects: {}\ntrain_subjects: {}\ntakes: {}\n"
+                    "classes: [{}]\ndepth: {}\n",
+                    kBankMark, o.seed, o.subjects, o.train_subjects, o.takes, classes, o.depth));
     // Set an earlier bank aside, move the new one in, and only then drop the old one.
     const bool replacing = fs::exists(target);
     if (replacing) fs::rename(target, old);

@@ -5,10 +5,13 @@
 //   manifest.csv                            path,class,speaker,take,split, then annotations
 //   depth/<subject>_<class>_<take>/         with --depth: frame_NNNNN.png, intrinsics.yaml
 //   manifest_depth.csv                      with --depth: the same rows, path = the folder
+//   bank.yaml                               the options it was made with
 // The bank is written to a temporary folder beside the output and renamed into place
-// when complete, so an interrupted run leaves no half bank.
+// when complete, so an interrupted run leaves no half bank (a run killed outright leaves
+// its temporary folder, .<name>.tmp-<pid>, which the next run removes).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -30,11 +33,14 @@ struct BankOptions {
                                Gesture::abort};
   bool depth = false;  ///< also render depth recordings (depth_renderer.h)
   int threads = 1;
+  /// Set (from a signal handler, say) to stop early; write_bank then throws
+  /// std::runtime_error and leaves nothing behind.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// What is wrong with `options`, one message per problem (empty: nothing). Checks the
 /// counts and that the output is either absent, an empty folder or an earlier bank
-/// (a folder with a manifest.csv), which is then replaced.
+/// (a folder with the bank.yaml this tool writes), which is then replaced.
 std::vector<std::string> check_bank_options(const BankOptions& options);
 
 struct BankSummary {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -36,6 +37,9 @@ synthetic trainers facing the sensor; train and test subjects apart.
   --threads N           worker threads (default: the number of cores)
   --help                this text
 )";
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_signal(int) { interrupted = true; }
 
 struct Parsed {
   BankOptions options;
@@ -139,8 +143,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto start = std::chrono::steady_clock::now();
+  // Ctrl-C and kill stop the workers and remove the temporary folder.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  BankOptions options = p.options;
+  options.cancel = &interrupted;
   try {
-    const auto summary = irl::gesture::synth::write_bank(p.options, [](int done, int total) {
+    const auto summary = irl::gesture::synth::write_bank(options, [](int done, int total) {
       if (done == total || done % std::max(1, total / 20) == 0)
         std::cerr << fmt::format("\r[make_gesture_bank] {}/{} recordings", done, total)
                   << (done == total ? "\n" : "") << std::flush;
@@ -154,7 +163,7 @@ int main(int argc, char** argv) {
         p.options.depth ? ", with depth" : "", seconds);
   } catch (const std::exception& e) {
     std::cerr << "\nmake_gesture_bank: error: " << e.what() << '\n';
-    return 1;
+    return interrupted ? 130 : 1;
   }
   return 0;
 }

@@ -117,7 +117,9 @@ TEST(GestureBank, ReplacesAnEarlierBankButNoOtherFolder) {
   EXPECT_TRUE(fs::exists(dir / "b" / "skeleton" / "s00_go_right_0.csv"));
   EXPECT_FALSE(fs::exists(dir / "b" / "skeleton" / "s00_go_left_0.csv"));
 
+  // A folder of someone else's, even another bank (a speech bank has a manifest.csv too).
   test::write_file(dir / "mine" / "notes.txt", "not a bank");
+  test::write_file(dir / "mine" / "manifest.csv", "path,class,speaker,take,split\n");
   o.out = dir / "mine";
   EXPECT_THROW(write_bank(o), std::invalid_argument);
   EXPECT_EQ(test::read_file(dir / "mine" / "notes.txt"), "not a bank");
