@@ -26,6 +26,12 @@ struct Planner {
   /// A stroke's duration at this take's tempo, jittered.
   double d(double seconds) { return seconds * u(0.85, 1.15) / tempo; }
   Vector3d jitter(double sigma) { return sigma * Vector3d(normal(rng), normal(rng), normal(rng)); }
+  /// How far in front of the body the hand reaches at (dx, dy) from the shoulder, with
+  /// the arm nearly straight; the trunk's forward lean (body_pose.cpp) adds some cm.
+  double forward_reach(double dx, double dy) const {
+    const double arm = std::sqrt(std::max(0.0, std::pow(0.95 * L, 2) - dx * dx - dy * dy));
+    return arm + std::min(0.05, 0.35 * std::max(0.0, arm - 0.30));
+  }
   /// Raising or lowering the arm swings the hand out to the side on the way.
   Vector3d outward() { return {g * u(0.03, 0.07), 0, -u(0.0, 0.04)}; }
 
@@ -87,10 +93,7 @@ HandPath Planner::grasp() {
   HandPath path(rest);
   Vector3d object(g * (s.shoulder_width / 2 - u(0.03, 0.09)), s.table_y() + u(-0.04, 0.04), 0);
   const double dy = shoulder.y() - object.y(), dx = object.x() - shoulder.x();
-  // The trunk's forward lean (body_pose.cpp) adds some 8 cm to what the arm reaches.
-  const double reachable =
-      std::sqrt(std::max(0.0, std::pow(0.97 * L, 2) - dy * dy - dx * dx)) + 0.08;
-  object.z() = -std::min(reachable, u(0.38, 0.50) * std::sqrt(A));
+  object.z() = -std::min(forward_reach(dx, dy), u(0.38, 0.50) * std::sqrt(A));
   path.to(object, d(0.65), Vector3d(g * 0.04, 0.03, 0));
   path.hold(d(0.2));
   path.to(object + Vector3d(0, -0.015, 0.01), d(0.15));  // closing the hand on the object
@@ -122,9 +125,13 @@ HandPath Planner::place() {
 
 HandPath Planner::wipe() {
   HandPath path(rest);
-  const Vector3d centre(g * (s.shoulder_width / 2 - u(0.08, 0.16)), s.table_y() + u(-0.03, 0.03),
-                        -u(0.32, 0.42));
+  Vector3d centre(g * (s.shoulder_width / 2 - u(0.08, 0.16)), s.table_y() + u(-0.03, 0.03), 0);
   const Vector3d half(g * u(0.13, 0.22) * A, 0, 0);
+  // Not so far forward that the stroke's far end is out of reach.
+  const double dy = shoulder.y() - centre.y();
+  const double dx = std::max(std::abs(centre.x() + half.x() - shoulder.x()),
+                             std::abs(centre.x() - half.x() - shoulder.x()));
+  centre.z() = -std::min(forward_reach(dx, dy), u(0.32, 0.42));
   const int strokes = uniform_int(rng, 2, 4);
   path.to(centre + half, d(0.5), outward());
   for (int i = 0; i < strokes; ++i) {
