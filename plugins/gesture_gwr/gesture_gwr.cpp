@@ -1,0 +1,222 @@
+// Gesture advice after Parisi et al. (HandSOM 2014), as in Cruz, Parisi and Wermter
+// (IJCNN 2018), SPEC section 3: hand-independent motion features of the gesturing hand
+// (motion_features.h) from a skeleton recording (a CSV file) or from a depth recording
+// (a folder of frames, through the depth hand tracker), learned by two hierarchically
+// arranged Growing When Required networks (gesture_classifier.h); a label every 3
+// frames, the recording's label the mode of the last 5, the confidence N / 5.
+//
+// Trained on train_per_class recordings of each class (4, as in the paper; 0: all),
+// picked round-robin over the training subjects. The trained networks are saved under
+// model_dir, named by a hash of the training recordings and the parameters, and
+// loaded from there the next time (a file that fails its checksum is retrained).
+//
+// Parameters: train_per_class, model_dir, epochs, layer1_activity, layer2_activity
+// (the insertion thresholds a_T), window, stride, vote, velocity_weight, smoothing.
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "gesture_classifier.h"
+#include "gwr_file.h"
+#include "hand_tracker.h"
+#include "irl/environment.h"
+#include "irl/hash.h"
+#include "irl/recognizer.h"
+#include "motion_features.h"
+#include "skeleton.h"
+
+namespace irl::gesture_gwr {
+
+namespace fs = std::filesystem;
+using namespace irl::gesture;
+
+namespace {
+
+void hash_file(Fnv1a& h, const fs::path& file) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) {
+    std::vector<fs::path> files;
+    for (const auto& f : fs::directory_iterator(file, ec))
+      if (f.is_regular_file()) files.push_back(f.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      h.update(f.filename().string());
+      hash_file(h, f);
+    }
+    return;
+  }
+  std::ifstream in(file, std::ios::binary);
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
+    h.update(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
+}
+
+class GestureGwr final : public Recognizer {
+ public:
+  GestureGwr(const CreateArgs& args)
+      : classes_(args.environment != nullptr ? args.environment->num_actions() : 7),
+        per_class_(static_cast<int>(args.params.get_int("train_per_class"))),
+        model_dir_(args.params.get_text("model_dir")),
+        seed_(args.seed) {
+    options_.epochs = static_cast<int>(args.params.get_int("epochs"));
+    options_.window = static_cast<int>(args.params.get_int("window"));
+    options_.stride = static_cast<int>(args.params.get_int("stride"));
+    options_.vote = static_cast<int>(args.params.get_int("vote"));
+    options_.layer1.activity_threshold = args.params.get_real("layer1_activity");
+    options_.layer2.activity_threshold = args.params.get_real("layer2_activity");
+    options_.layer1.max_nodes = options_.layer2.max_nodes = 2000;
+    features_.velocity_weight = args.params.get_real("velocity_weight");
+    features_.smoothing_frames = static_cast<int>(args.params.get_int("smoothing"));
+    // Everything that shapes the networks names their file.
+    key_ = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", per_class_, options_.epochs, options_.window,
+                       options_.stride, options_.layer1.activity_threshold,
+                       options_.layer2.activity_threshold, features_.velocity_weight,
+                       features_.smoothing_frames, seed_, classes_);
+  }
+
+  void train(std::span<const Recording> recordings) override {
+    const auto chosen = choose(recordings);
+    Fnv1a h;
+    h.update(key_);
+    for (const Recording* r : chosen) {
+      h.update(fmt::format("|{}|", r->label));
+      hash_file(h, r->file);
+    }
+    const fs::path file =
+        model_dir_.empty() ? fs::path() : fs::path(model_dir_) / fmt::format("gesture_gwr-{:016x}.txt", h.value());
+    if (!file.empty() && fs::exists(file)) {
+      try {
+        std::ifstream in(file, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        classifier_ = GestureClassifier::from_text(text.str(), file.string(), classes_, options_);
+        return;
+      } catch (const std::invalid_argument&) {
+        // A damaged file (bad checksum, truncated) is never used: retrain and replace it.
+      }
+    }
+    std::vector<MotionFeatures> features;
+    std::vector<int> labels;
+    for (const Recording* r : chosen) {
+      features.push_back(features_of(r->file));
+      labels.push_back(r->label);
+    }
+    GestureClassifier c(classes_, options_);
+    Rng rng(derive_seed(seed_, h.value()));
+    c.train(features, labels, rng);
+    if (!file.empty()) {
+      fs::create_directories(file.parent_path());
+      const fs::path tmp = file.string() + fmt::format(".tmp{}", ::getpid());
+      {
+        std::ofstream out(tmp, std::ios::binary);
+        out << c.to_text();
+        if (!out.flush()) throw std::runtime_error(tmp.string() + ": cannot write the gesture networks");
+      }
+      fs::rename(tmp, file);
+    }
+    classifier_ = std::move(c);
+  }
+
+  Recognition recognize(const fs::path& file) override {
+    if (!classifier_)
+      throw std::logic_error("gesture_gwr: recognize before train (the host trains first)");
+    const MotionFeatures f = features_of(file);
+    const auto predictions = classifier_->predictions(f);
+    const Prediction p = vote_on(predictions, options_.vote);
+    std::string detail = "predictions:";
+    for (int label : predictions) detail += " " + std::to_string(label);
+    return {p, detail};
+  }
+
+ private:
+  MotionFeatures features_of(const fs::path& file) const {
+    std::error_code ec;
+    if (fs::is_directory(file, ec)) {
+      const DepthRecording depth = read_depth_recording(file);
+      return depth_features(track_hand(depth, file), file, features_);
+    }
+    return skeleton_features(read_skeleton_csv(file), file, features_);
+  }
+
+  /// per_class_ recordings of each class, round-robin over the subjects in name order
+  /// (each subject's takes in order), so that a few recordings span several trainers.
+  std::vector<const Recording*> choose(std::span<const Recording> recordings) const {
+    std::vector<const Recording*> chosen;
+    for (int c = 0; c < classes_; ++c) {
+      std::map<std::string, std::vector<const Recording*>> by_subject;
+      for (const auto& r : recordings)
+        if (r.label == c && !r.test) by_subject[r.speaker].push_back(&r);
+      for (auto& [s, list] : by_subject)
+        std::sort(list.begin(), list.end(), [](const Recording* a, const Recording* b) {
+          return a->take != b->take ? a->take < b->take : a->file < b->file;
+        });
+      int taken = 0;
+      for (std::size_t round = 0;; ++round) {
+        bool any = false;
+        for (auto& [s, list] : by_subject)
+          if (round < list.size() && (per_class_ == 0 || taken < per_class_)) {
+            chosen.push_back(list[round]);
+            ++taken;
+            any = true;
+          }
+        if (!any) break;
+      }
+      if (taken == 0)
+        throw std::invalid_argument(fmt::format(
+            "gesture_gwr: no training recordings of class {} (the bank's train split must hold "
+            "every class)",
+            c));
+    }
+    return chosen;
+  }
+
+  int classes_;
+  int per_class_;
+  std::string model_dir_;
+  std::uint64_t seed_;
+  ClassifierOptions options_;
+  FeatureOptions features_;
+  std::string key_;
+  std::optional<GestureClassifier> classifier_;
+};
+
+}  // namespace
+
+static const Descriptor& describe_plugin() {
+  static const Descriptor d{
+      kApiVersion,
+      Kind::recognizer,
+      "gesture_gwr",
+      "1.0.0",
+      "hand motion features learned by two hierarchical Growing When Required networks "
+      "(Parisi et al. 2014); skeleton CSV or depth folder",
+      {integer("train_per_class", 4, "training recordings per class (4 as in the paper; 0: all)")
+           .at_least(0)
+           .at_most(100000),
+       text("model_dir", "cache/gestures",
+            "where the trained networks are saved and reused (\"\": never saved)"),
+       integer("epochs", 20, "passes over the training samples, per layer").at_least(1).at_most(10000),
+       real("layer1_activity", 0.82, "first layer's insertion threshold a_T (activity exp(-distance))")
+           .above(0)
+           .at_most(1),
+       real("layer2_activity", 0.67, "second layer's insertion threshold a_T").above(0).at_most(1),
+       integer("window", 4, "first-layer BMUs concatenated per second-layer input").at_least(1).at_most(64),
+       integer("stride", 3, "frames between them, and between predictions").at_least(1).at_most(300),
+       integer("vote", 5, "predictions whose mode is the label; confidence N / vote").at_least(1).at_most(100),
+       real("velocity_weight", 0.2, "scale of the velocity features (body widths per second)").at_least(0),
+       integer("smoothing", 5, "frames of the centred moving average of the hand position")
+           .at_least(1)
+           .at_most(61)},
+      [](const CreateArgs& args) -> std::unique_ptr<Plugin> {
+        return std::make_unique<GestureGwr>(args);
+      }};
+  return d;
+}
+
+IRL_PLUGIN(describe_plugin)
+
+}  // namespace irl::gesture_gwr
