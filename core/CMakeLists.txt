@@ -47,9 +47,12 @@ add_executable(irl
   src/cli/plugins_command.cpp
   src/cli/recognizer_command.cpp
   src/cli/progress.cpp
+  src/cli/replay_command.cpp
+  src/cli/replay_media.cpp
   src/cli/run_command.cpp
-  src/cli/slurm_command.cpp)
-target_link_libraries(irl PRIVATE irl_core)
+  src/cli/slurm_command.cpp
+  src/cli/table_renderer.cpp)
+target_link_libraries(irl PRIVATE irl_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 set_target_properties(irl PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 irl_set_warnings(irl)
 # Building irl builds the plugins it loads.

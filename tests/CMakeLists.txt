@@ -61,12 +61,14 @@ irl_add_test(cli_tests SOURCES
 
 
   cli/bad_input_test.cpp
+  cli/replay_test.cpp
   cli/run_test.cpp
   cli/speech_run_test.cpp
 
   cli/sweep_test.cpp
 
   cli/textbook_test.cpp)
+target_link_libraries(cli_tests PRIVATE opencv_videoio opencv_imgcodecs)
 
 
 add_test(NAME PlotTool.DrawsCurvesAndRefusesBadInput

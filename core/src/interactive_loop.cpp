@@ -38,8 +38,29 @@ int InteractiveLoop::decide(int state, EpisodeRecord& record) {
   return candidate;
 }
 
-EpisodeRecord InteractiveLoop::run_episode() {
+namespace {
+
+/// What one decision did, from the counters before and after it.
+StepRecord step_record(const EpisodeRecord& before, const EpisodeRecord& after, int state,
+                       int action, const Outcome& o) {
+  return {state,
+          action,
+          o.next,
+          o.reward,
+          o.terminal,
+          after.advice_offered > before.advice_offered,
+          after.advice_accepted > before.advice_accepted,
+          after.bypasses - before.bypasses};
+}
+
+}  // namespace
+
+template <bool kRecord>
+EpisodeRecord InteractiveLoop::run(std::vector<StepRecord>* trajectory) {
   EpisodeRecord record;
+  // The counters before the decision of the action executed next, so that a
+  // recorded step tells what its decision did without a hook inside decide().
+  [[maybe_unused]] EpisodeRecord before;
   const Environment& env = parts_.environment;
   int state = env.initial_state(rng_);
   int action = decide(state, record);
@@ -47,6 +68,7 @@ EpisodeRecord InteractiveLoop::run_episode() {
     const Outcome o = env.step(state, action);
     record.ret += o.reward;
     ++record.steps;
+    if constexpr (kRecord) trajectory->push_back(step_record(before, record, state, action, o));
     if (o.terminal) {
       parts_.learner.learn({state, action, o.reward, 0, 0, true});
       record.failure = o.failed();
@@ -57,6 +79,7 @@ EpisodeRecord InteractiveLoop::run_episode() {
     // SARSA bootstraps on it as on every other step; as it is never executed, its
     // advice and bypasses are not counted.
     EpisodeRecord unexecuted;
+    if constexpr (kRecord) before = record;
     const int next_action = decide(o.next, t + 1 < parts_.max_steps ? record : unexecuted);
 
     parts_.learner.learn({state, action, o.reward, o.next, next_action, false});
@@ -64,6 +87,13 @@ EpisodeRecord InteractiveLoop::run_episode() {
     action = next_action;
   }
   return record;
+}
+
+EpisodeRecord InteractiveLoop::run_episode() { return run<false>(nullptr); }
+
+EpisodeRecord InteractiveLoop::run_episode(std::vector<StepRecord>& trajectory) {
+  trajectory.clear();
+  return run<true>(&trajectory);
 }
 
 }  // namespace irl

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "feedback_channel.h"
 #include "irl/affordance.h"
@@ -27,6 +28,18 @@ struct EpisodeRecord {
   std::int32_t advice_accepted = 0;  ///< confidence above theta_min
   std::int32_t advice_correct = 0;   ///< accepted, and the label is the advised class
   std::int32_t bypasses = 0;         ///< actions bypassed by the affordance model
+};
+
+/// One executed decision of an episode, recorded for replays (irl replay).
+struct StepRecord {
+  int state = 0;            ///< the state the action was taken in
+  int action = 0;           ///< the action executed
+  int next = kFailedState;  ///< the state it led to (kFailedState: failed)
+  double reward = 0;
+  bool terminal = false;        ///< the episode ended here (final or failed state)
+  bool advice_offered = false;  ///< the trainer advised on this decision
+  bool advised = false;         ///< the candidate was the accepted advice (above theta_min)
+  std::int32_t bypasses = 0;    ///< candidates the affordance model bypassed
 };
 
 /// The parts one agent's loop calls; the loop owns none of them.
@@ -50,8 +63,16 @@ class InteractiveLoop final {
 
   /// Runs one episode from an initial state and returns its record.
   EpisodeRecord run_episode();
+  /// The same episode, also recording every executed step into `trajectory`
+  /// (cleared first). The random draws are the same as run_episode()'s, so a
+  /// recorded episode is the episode the agent would have run anyway.
+  EpisodeRecord run_episode(std::vector<StepRecord>& trajectory);
 
  private:
+  /// The episode; `kRecord` is a template argument so that the unrecorded loop,
+  /// the hot path, compiles to exactly what it would be without recording.
+  template <bool kRecord>
+  EpisodeRecord run(std::vector<StepRecord>* trajectory);
   /// The action for `state`: accepted advice, else the learner's choice; then the
   /// affordance step.
   int decide(int state, EpisodeRecord& record);

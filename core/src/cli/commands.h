@@ -19,6 +19,7 @@ int plan_command(int argc, char** argv);        ///< irl plan FILE
 int merge_command(int argc, char** argv);       ///< irl merge RESULTS/EXPERIMENT
 int slurm_command(int argc, char** argv);       ///< irl slurm FILE [--submit]
 int recognizer_command(int argc, char** argv);  ///< irl recognizer eval CONFIG
+int replay_command(int argc, char** argv);      ///< irl replay FILE [--point ID] [--agent N]
 
 /// The experiment file named by the one positional argument; InputError otherwise.
 std::filesystem::path experiment_file(const Args& args, const char* command);

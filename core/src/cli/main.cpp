@@ -32,6 +32,13 @@ commands:
         --chunk M --parallel K     M points per task (default 1); at most K tasks at once
         --submit                   submit the arrays and the merge job (afterok)
 
+  replay FILE [key.path=value]     train one agent as run does and draw one of its episodes:
+        --point ID --agent N       the point (default the first) and agent (default 0)
+        --episode E                the episode, 1-based as in returns.csv (default the last)
+        --out DIR --fps F          results/<name>/replay/<point>/agent<N>_episode<E>/ by
+                                   default: replay.avi, replay.mp4, replay_strip.png,
+                                   trajectory.csv (cleaning_table only)
+
   validate FILE [key.path=value]   check an experiment without running it
   plugins                          list the plugins found, with their parameters
   env table NAME [key=value ...]   the transition table of the states episodes visit, as CSV
@@ -67,9 +74,10 @@ int main(int argc, char** argv) {
     if (command == "merge") return cli::merge_command(argc, argv);
     if (command == "slurm") return cli::slurm_command(argc, argv);
     if (command == "recognizer") return cli::recognizer_command(argc, argv);
+    if (command == "replay") return cli::replay_command(argc, argv);
     const std::string hint =
         did_you_mean(command, {"run", "validate", "plugins", "env", "bench", "affordance", "plan",
-                               "merge", "slurm", "recognizer", "help"});
+                               "merge", "slurm", "recognizer", "replay", "help"});
 
     fmt::print(stderr, "irl: unknown command '{}'{}\n{}", command,
                hint.empty() ? "" : " (" + hint + ")", kUsage);

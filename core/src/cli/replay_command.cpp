@@ -1,0 +1,193 @@
+// irl replay: trains one agent of one point exactly as irl run does (same seeds, so
+// it is the agent of the results), records the requested episode while it is
+// trained, and draws it (replay_media.h) so that a person can watch what the robot
+// learned. Recording during training rather than re-running a finished agent keeps
+// the replay true to the episode in returns.csv: a greedy re-run would show another
+// episode than the one the agent actually ran.
+#include <charconv>
+#include <chrono>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "../experiment.h"
+#include "../instantiate.h"
+#include "../results.h"
+#include "../runner.h"
+#include "commands.h"
+#include "replay_media.h"
+
+namespace irl::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The streams of runner.cpp's run_agent: a replayed agent must draw what the run's did.
+constexpr std::uint64_t kLearnerStream = 1;
+constexpr std::uint64_t kTrainerStream = 2;
+constexpr std::uint64_t kLoopStream = 3;
+constexpr std::uint64_t kAvailabilityStream = 4;
+
+/// Agent `agent` of `point`, trained for its episodes as run_point trains it, with
+/// episode `episode` (1-based) recorded.
+ReplayEpisode train_and_record(const Point& point, const PointSetup& setup, int agent,
+                               int episode) {
+  const std::uint64_t key = point.seed_key();
+  const Environment& env = *setup.environment;
+  auto learner = instantiate<Learner>(point.learner, &env,
+                                      derive_seed(point.seed, key, agent, kLearnerStream));
+  auto trainer = instantiate<Trainer>(point.trainer, &env,
+                                      derive_seed(point.seed, key, agent, kTrainerStream));
+  const LoopParts parts{env,
+                        *learner,
+                        *trainer,
+                        *setup.channel,
+                        point.feedback.probability,
+                        point.feedback.theta_min,
+                        point.run.max_steps,
+                        setup.affordance.get(),
+                        point.eta};
+  InteractiveLoop loop(parts, derive_seed(point.seed, key, agent, kLoopStream),
+                       derive_seed(point.seed, key, agent, kAvailabilityStream));
+  ReplayEpisode replay;
+  replay.point = point.id;
+  replay.agent = agent;
+  replay.episode = episode;
+  replay.episodes = point.run.episodes;
+  replay.max_steps = point.run.max_steps;
+  replay.environment = &env;
+  // Later episodes cannot change the recorded one, so training stops there.
+  for (int e = 1; e < episode; ++e) loop.run_episode();
+  replay.record = loop.run_episode(replay.steps);
+  return replay;
+}
+
+/// The point named by --point (an id, or an index), or the first.
+const Point& pick_point(const Experiment& experiment, const std::optional<std::string>& name) {
+  if (!name) return experiment.points.front();
+  std::vector<std::string> ids;
+  for (const auto& p : experiment.points) {
+    if (p.id == *name) return p;
+    ids.push_back(p.id);
+  }
+  std::size_t index = 0;
+  const auto [end, ec] = std::from_chars(name->data(), name->data() + name->size(), index);
+  if (ec == std::errc() && end == name->data() + name->size() && index < ids.size())
+    return experiment.points[index];
+  const std::string hint = did_you_mean(*name, ids);
+  throw InputError(fmt::format("--point: experiment '{}' has no point '{}'{}; its points: {}",
+                               experiment.name, *name, hint.empty() ? "" : " (" + hint + ")",
+                               fmt::join(ids, ", ")));
+}
+
+/// An integer flag in [low, high], or `fallback` when absent.
+int int_flag(const Args& args, const std::string& name, int low, int high, int fallback,
+             const std::string& what) {
+  const auto v = args.flag(name);
+  if (!v) return fallback;
+  int n = 0;
+  const auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), n);
+  if (ec != std::errc() || end != v->data() + v->size() || n < low || n > high)
+    throw InputError(
+        fmt::format("--{}: expected {} in [{}, {}], got '{}'", name, what, low, high, *v));
+  return n;
+}
+
+/// Moves `tmp` into place as `dir`, replacing an older replay; a killed replay leaves
+/// either the old folder or the new one, plus at worst a dot-folder beside them.
+void rename_into_place(const fs::path& tmp, const fs::path& dir) {
+  const fs::path old =
+      dir.parent_path() / fmt::format(".old.{}.{}", dir.filename().string(), temp_suffix());
+  if (fs::exists(dir)) fs::rename(dir, old);
+  fs::rename(tmp, dir);
+  fs::remove_all(old);
+}
+
+}  // namespace
+
+int replay_command(int argc, char** argv) {
+  const Args args =
+      parse_args(argc, argv, 2, {"plugin-path", "point", "agent", "episode", "out", "fps"}, {});
+  if (args.positional.size() != 1)
+    throw InputError(
+        "usage: irl replay FILE [key.path=value ...] [--point ID] [--agent N] [--episode E] "
+        "[--out DIR] [--fps F]");
+  const fs::path file = experiment_file(args, "replay");
+  const Registry registry = load_registry(args);
+  const Experiment experiment = load_experiment(file, args.overrides, registry);
+  const Point& point = pick_point(experiment, args.flag("point"));
+  const int agent = int_flag(args, "agent", 0, point.run.agents - 1, 0,
+                             fmt::format("an agent of point '{}'", point.id));
+  const int episode = int_flag(args, "episode", 1, point.run.episodes, point.run.episodes,
+                               "an episode (1-based, as in returns.csv)");
+  const int fps = int_flag(args, "fps", 1, 120, 12, "frames per second");
+  fs::path dir = args.flag("out") ? fs::path(*args.flag("out"))
+                                  : fs::path("results") / experiment.name / "replay" / point.id /
+                                        fmt::format("agent{}_episode{}", agent, episode);
+  dir = fs::absolute(dir).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  // An older replay is replaced; anything else is left alone, as --out may name a
+  // folder that holds other things.
+  if (fs::exists(dir) && (!fs::is_directory(dir) ||
+                          (!fs::is_empty(dir) && !fs::is_regular_file(dir / "trajectory.csv"))))
+    throw InputError(fmt::format(
+        "--out: {} exists and is not a replay folder (one with trajectory.csv) nor an empty "
+        "folder; name a new one",
+        dir.string()));
+
+  // Checked on an instance of its own before the point's models are made, as they
+  // may take time and write caches.
+  if (!drawable(*instantiate<Environment>(point.environment, nullptr, point.seed)))
+    throw InputError(fmt::format(
+        "irl replay draws the cleaning_table environment only; point '{}' uses '{}' (its "
+        "states cannot be drawn as a table)",
+        point.id, point.environment.descriptor().name));
+  const auto start = std::chrono::steady_clock::now();
+  const PointSetup setup = prepare_point(point);
+
+  // The folder is made before training so that an unwritable one costs nothing.
+  const fs::path parent = dir.parent_path();
+  const fs::path tmp = parent / fmt::format(".tmp.{}.{}", dir.filename().string(), temp_suffix());
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (!ec) {
+    fs::remove_all(tmp, ec);
+    fs::create_directory(tmp, ec);
+  }
+  if (ec) throw InputError(fmt::format("--out: cannot create {}: {}", tmp.string(), ec.message()));
+
+  ReplayFiles files;
+  ReplayEpisode replay;
+  double train_seconds = 0;
+  try {
+    replay = train_and_record(point, setup, agent, episode);
+    replay.experiment = experiment.name;
+    train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    files = write_replay(replay, tmp, fps);
+    rename_into_place(tmp, dir);
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const EpisodeRecord& r = replay.record;
+  fmt::print("{}: point '{}', agent {}, episode {} of {}: {} steps, return {:.6g}, {}\n",
+             file.string(), point.id, agent, episode, point.run.episodes, r.steps, r.ret,
+             r.failure   ? "failed"
+             : r.success ? "task done"
+                         : "cut off at max_steps");
+  fmt::print("  advice offered {}, accepted {}, bypasses {}\n", r.advice_offered, r.advice_accepted,
+             r.bypasses);
+  fmt::print("  {} frames at {} fps ({:.1f} s); mp4 codec: {}; strip {} x {}\n", files.frames, fps,
+             static_cast<double>(files.frames) / fps,
+             files.mp4_codec.empty() ? "none opened" : files.mp4_codec, files.strip_width,
+             files.strip_height);
+  fmt::print("  trained in {:.3f} s, drawn in {:.3f} s\n", train_seconds, seconds - train_seconds);
+  fmt::print("replay: {}\n", dir.string());
+  for (const auto& name : files.names) fmt::print("  {}\n", (dir / name).string());
+  return kExitOk;
+}
+
+}  // namespace irl::cli

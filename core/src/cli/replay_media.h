@@ -1,0 +1,58 @@
+// The files of irl replay: one recorded episode of the cleaning table as a video
+// (every step drawn as a motion of the arm, with frames in between), a strip of key
+// frames (the state at the start and after each step) and the trajectory as CSV.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "../interactive_loop.h"
+#include "irl/environment.h"
+
+namespace irl::cli {
+
+/// One agent's episode as recorded while it trained.
+struct ReplayEpisode {
+  std::string experiment, point;
+  int agent = 0;
+  int episode = 1;  ///< 1-based, as in returns.csv
+  int episodes = 1;
+  int max_steps = 100;
+  const Environment* environment = nullptr;  ///< the cleaning table
+  EpisodeRecord record;
+  std::vector<StepRecord> steps;
+};
+
+/// The video's timing in frames: the start held, each step as a motion then held,
+/// the end held.
+inline constexpr int kStartFrames = 8;
+inline constexpr int kMotionFrames = 10;
+inline constexpr int kHoldFrames = 4;
+inline constexpr int kEndFrames = 16;
+/// Key frames per row of the strip.
+inline constexpr int kStripColumns = 6;
+inline constexpr int kStripHeadingHeight = 44;
+
+/// Frames of the video of an episode of `steps` steps.
+constexpr int replay_frame_count(int steps) {
+  return kStartFrames + steps * (kMotionFrames + kHoldFrames) + kEndFrames;
+}
+
+/// What was written.
+struct ReplayFiles {
+  std::vector<std::string> names;  ///< file names inside the folder
+  int frames = 0;
+  std::string mp4_codec;  ///< the fourcc replay.mp4 was written with ("" if none opened)
+  int strip_width = 0, strip_height = 0;
+};
+
+/// True if the environment is the cleaning table this replay can draw: 13 state
+/// components and the actions of SPEC section 1 by name.
+bool drawable(const Environment& env);
+
+/// Writes replay.avi (MJPG), replay.mp4 (H.264 if the encoder is there, else MPEG-4
+/// part 2, else none), replay_strip.png and trajectory.csv into `dir`.
+ReplayFiles write_replay(const ReplayEpisode& episode, const std::filesystem::path& dir, int fps);
+
+}  // namespace irl::cli
