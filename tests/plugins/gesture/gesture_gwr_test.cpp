@@ -1,0 +1,181 @@
+// The gesture recogniser: the mode-and-confidence rule on hand-made prediction
+// sequences, the motion features' refusals, and end to end a small generated bank
+// recognised far above chance, with the trained networks saved and reused.
+#include <chrono>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "bank.h"
+#include "gesture_classifier.h"
+#include "irl/environment.h"
+#include "irl/recognizer.h"
+#include "motion_features.h"
+#include "recording_bank.h"
+#include "test_support.h"
+
+namespace irl::gesture {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+TEST(GestureVote, ModeOfTheLastFiveAndConfidenceNOverFive) {
+  const std::vector<int> all_same{3, 3, 3, 3, 3};
+  EXPECT_EQ(vote_on(all_same, 5).label, 3);
+  EXPECT_DOUBLE_EQ(vote_on(all_same, 5).confidence, 1.0);
+  // Only the last five count: the early 1s are outvoted.
+  const std::vector<int> late{1, 1, 1, 1, 2, 2, 2, 1, 4};
+  EXPECT_EQ(vote_on(late, 5).label, 2);
+  EXPECT_DOUBLE_EQ(vote_on(late, 5).confidence, 0.6);
+  // All different: the most recent label, confidence 1/5 (the minimum, 0.2).
+  const std::vector<int> spread{0, 1, 2, 3, 4};
+  EXPECT_EQ(vote_on(spread, 5).label, 4);
+  EXPECT_DOUBLE_EQ(vote_on(spread, 5).confidence, 0.2);
+  // A tie goes to the label predicted last.
+  const std::vector<int> tie{5, 6, 5, 6, 0};
+  EXPECT_EQ(vote_on(tie, 5).label, 6);
+  EXPECT_DOUBLE_EQ(vote_on(tie, 5).confidence, 0.4);
+  // Predictions without a label do not vote; N is still out of five.
+  const std::vector<int> gaps{kNoLabel, 2, kNoLabel, 2, kNoLabel};
+  EXPECT_EQ(vote_on(gaps, 5).label, 2);
+  EXPECT_DOUBLE_EQ(vote_on(gaps, 5).confidence, 0.4);
+  EXPECT_EQ(vote_on(std::vector<int>{kNoLabel, kNoLabel}, 5).label, kNoLabel);
+  EXPECT_EQ(vote_on(std::vector<int>{}, 5).confidence, 0.0);
+  // Fewer than five predictions: N / 5 all the same.
+  EXPECT_DOUBLE_EQ(vote_on(std::vector<int>{1, 1}, 5).confidence, 0.4);
+}
+
+SkeletonRecording standing(int frames) {
+  SkeletonRecording r;
+  r.frames.resize(static_cast<std::size_t>(frames));
+  for (int i = 0; i < frames; ++i) {
+    auto& f = r.frames[static_cast<std::size_t>(i)];
+    for (auto& j : f.joints) j = {Eigen::Vector3d(0, 1.0, 2.3), 1.0};
+    f[Joint::torso].position = {0, 1.1, 2.3};
+    f[Joint::left_shoulder].position = {0.19, 1.4, 2.3};
+    f[Joint::right_shoulder].position = {-0.19, 1.4, 2.3};
+    f[Joint::left_hand].position = {0.25 + 0.01 * i, 0.9, 2.3};
+    f[Joint::right_hand].position = {-0.25, 0.9, 2.3};
+  }
+  return r;
+}
+
+TEST(MotionFeatures, GesturingHandRelativeToTheTorsoInShoulderWidths) {
+  const auto f = skeleton_features(standing(30), "r.csv");
+  ASSERT_EQ(f.frames.cols(), 30);
+  // The moving (left) hand is chosen; at frame 15 it is at x = 0.40, torso x = 0:
+  // 0.40 / 0.38 shoulder widths; it moves at 0.3 m/s = 0.789 widths/s, weighted 0.2.
+  EXPECT_NEAR(f.frames(0, 15), 0.40 / 0.38, 1e-9);
+  EXPECT_NEAR(f.frames(1, 15), -0.2 / 0.38, 1e-9);
+  EXPECT_NEAR(f.frames(3, 15), 0.2 * 0.3 / 0.38, 1e-9);
+  EXPECT_NEAR(f.frames(4, 15), 0.0, 1e-9);
+}
+
+TEST(MotionFeatures, RefusesRecordingsWithoutAGesture) {
+  auto one = standing(1);
+  EXPECT_THAT([&] { skeleton_features(one, "one.csv"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("one.csv: 1 frame(s)")));
+  auto untracked = standing(20);
+  for (auto& f : untracked.frames) f[Joint::left_hand].confidence = f[Joint::right_hand].confidence = 0;
+  EXPECT_THAT([&] { skeleton_features(untracked, "nohand.csv"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("nohand.csv: no tracked hand")));
+  // A hand tracked in a single frame is not a trajectory either.
+  untracked.frames[3][Joint::right_hand].confidence = 1;
+  EXPECT_THROW(skeleton_features(untracked, "nohand.csv"), std::invalid_argument);
+  // Untracked frames hold the last tracked position.
+  auto gap = standing(30);
+  for (int i = 10; i < 20; ++i) gap.frames[static_cast<std::size_t>(i)][Joint::left_hand].confidence = 0;
+  const auto f = skeleton_features(gap, "gap.csv");
+  EXPECT_NEAR(f.frames(0, 14), f.frames(0, 12), 1e-9);
+}
+
+class GestureRecognizer : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(test::temp_dir("gesture_gwr"));
+    synth::BankOptions o;
+    o.out = *dir_ / "bank";
+    o.subjects = 5;
+    o.train_subjects = 2;
+    o.takes = 2;
+    o.threads = 2;
+    synth::write_bank(o);
+  }
+  static fs::path* dir_;
+  std::unique_ptr<Environment> env = test::make_plugin<Environment>(Kind::environment, "cleaning_table");
+};
+fs::path* GestureRecognizer::dir_ = nullptr;
+
+TEST_F(GestureRecognizer, RecognisesUnseenSubjectsFarAboveChance) {
+  std::vector<std::string> classes;
+  for (int a = 0; a < env->num_actions(); ++a) classes.emplace_back(env->action_name(a));
+  const Bank bank = read_bank(*dir_ / "bank" / "manifest.csv", classes);
+  auto gwr = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr",
+                                           {"model_dir=" + (*dir_ / "models").string()}, env.get());
+  gwr->train(bank.recordings);
+  int right = 0, tests = 0;
+  double confidence_right = 0;
+  for (const auto& r : bank.recordings) {
+    if (!r.test) continue;
+    const Recognition got = gwr->recognize(r.file);
+    ++tests;
+    EXPECT_GE(got.prediction.confidence, 0.2 - 1e-12);
+    EXPECT_LE(got.prediction.confidence, 1.0);
+    if (got.prediction.label == r.label) {
+      ++right;
+      confidence_right += got.prediction.confidence;
+    }
+  }
+  ASSERT_EQ(tests, 3 * 7 * 2);
+  const double accuracy = static_cast<double>(right) / tests;
+  std::cout << "[ small bank ] accuracy " << accuracy << " on " << tests
+            << " test recordings of 3 unseen subjects (chance 1/7)\n";
+  EXPECT_GE(accuracy, 0.6);  // chance is 0.143
+  // The trained networks were saved; a second recogniser loads them and agrees.
+  ASSERT_EQ(std::distance(fs::directory_iterator(*dir_ / "models"), fs::directory_iterator{}), 1);
+  auto again = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr",
+                                             {"model_dir=" + (*dir_ / "models").string()}, env.get());
+  again->train(bank.recordings);
+  for (const auto& r : bank.recordings)
+    if (r.test) {
+      EXPECT_EQ(again->recognize(r.file).prediction.label, gwr->recognize(r.file).prediction.label);
+    }
+}
+
+TEST_F(GestureRecognizer, ADamagedNetworkFileIsRetrainedNotUsed) {
+  std::vector<std::string> classes;
+  for (int a = 0; a < env->num_actions(); ++a) classes.emplace_back(env->action_name(a));
+  const Bank bank = read_bank(*dir_ / "bank" / "manifest.csv", classes);
+  const fs::path models = *dir_ / "models_damaged";
+  auto first = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr",
+                                             {"model_dir=" + models.string()}, env.get());
+  first->train(bank.recordings);
+  const fs::path file = fs::directory_iterator(models)->path();
+  std::string text = test::read_file(file);
+  text[text.size() / 2] = text[text.size() / 2] == '1' ? '2' : '1';
+  test::write_file(file, text);
+  auto second = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr",
+                                              {"model_dir=" + models.string()}, env.get());
+  second->train(bank.recordings);
+  // Rewritten by the retraining: the same bytes the first training wrote.
+  EXPECT_NE(test::read_file(file), text);
+  for (const auto& r : bank.recordings)
+    if (r.test) {
+      EXPECT_EQ(second->recognize(r.file).prediction.label, first->recognize(r.file).prediction.label);
+    }
+}
+
+TEST_F(GestureRecognizer, RefusesAMalformedRecordingNamingIt) {
+  auto gwr = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr", {"model_dir="}, env.get());
+  std::vector<std::string> classes;
+  for (int a = 0; a < env->num_actions(); ++a) classes.emplace_back(env->action_name(a));
+  gwr->train(read_bank(*dir_ / "bank" / "manifest.csv", classes).recordings);
+  test::write_file(*dir_ / "bad.csv", "frame,joint,x,y,z\n");
+  EXPECT_THAT([&] { gwr->recognize(*dir_ / "bad.csv"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("bad.csv:1: header")));
+}
+
+}  // namespace
+}  // namespace irl::gesture
