@@ -1,7 +1,8 @@
 # Affordance availability (SPEC section 5): for eta in {0.3, 0.5, 0.8, 1.0}, RL and
 # IRL without and with contextual affordances (the network of configs/
-# affordance_mlp.yaml). Advice arrives perfectly until the recognisers land;
-# theta_min 0.25 as in the paper. 100 agents x 500 episodes per point.
+# affordance_mlp.yaml). IRL advice is multi-modal (recorded speech and gestures,
+# integrated), accepted above theta_min 0.25 as in the paper. 100 agents x 500
+# episodes per point.
 name: affordances
 description: SARSA on the cleaning table; RL and IRL, with and without contextual affordances
 seed: 2018
@@ -9,6 +10,7 @@ include:
   - configs/cleaning_table.yaml
   - configs/learners/sarsa.yaml
   - configs/affordance_mlp.yaml
+  - configs/feedback/recorded.yaml
 run:
   agents: 100
   episodes: 500
@@ -17,7 +19,6 @@ trainer:
 feedback:
   probability: 0.3
   theta_min: 0.25
-  delivery: perfect
 conditions:
   rl:
     feedback.probability: 0.0
