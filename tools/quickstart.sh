@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
 # The README's first command: installs the Debian packages, builds the release
-# preset, runs the main experiment and draws its figure.
+# preset, makes the speech and gesture banks (unless they exist), runs the paper's
+# three experiments (experiments/paper.yaml: the recognisers and the affordance
+# network are trained on the way, their predictions cached), and writes the figures
+# and a report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 ./tools/install-deps.sh
 cmake --preset release
 cmake --build --preset release
-./build/release/bin/irl run experiments/rl_vs_irl.yaml --results results
-/usr/bin/python3 tools/plot.py results/rl_vs_irl
+[[ -f banks/speech/manifest.csv ]] || ./tools/make_speech_bank
+[[ -f banks/gestures/manifest.csv ]] || ./tools/make_gesture_bank
+./build/release/bin/irl run experiments/paper.yaml --results results
+./tools/report results
 
 echo
-echo "results: $(pwd)/results/rl_vs_irl/  (summary.csv, one folder per point)"
-echo "plot:    $(pwd)/results/rl_vs_irl/rl_vs_irl.png"
+echo "results: $(pwd)/results/{thresholds,modalities,affordances}/  (summary.csv, one folder per point)"
+echo "figures: $(pwd)/results/{thresholds,modalities,affordances}.png"
+echo "report:  $(pwd)/results/report.md"
