@@ -79,6 +79,11 @@ add_test(NAME ReportTool.TablesFiguresAndRefusesBadInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ReportTool.TablesFiguresAndRefusesBadInput PROPERTIES TIMEOUT 180)
 
+add_test(NAME Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures PROPERTIES TIMEOUT 600
+                     DEPENDS irl_make_gesture_bank)
+
 add_test(NAME Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/resume_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun PROPERTIES TIMEOUT 180)

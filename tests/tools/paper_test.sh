@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# experiments/paper.yaml end to end at a reduced size: small speech and gesture banks
+# are generated, the recognisers and the affordance network trained, the three
+# experiments run with recorded multi-modal feedback (3 agents x 30 episodes), and
+# tools/report writes the report and the three figures. Checks that every point's
+# metadata names the recognisers it was advised through, that the advice counts agree
+# with what was offered, and that the report holds a table per experiment.
+# Usage: paper_test.sh IRL_EXECUTABLE SOURCE_DIR
+set -euo pipefail
+irl=$(realpath "$1")
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+
+"$src/tools/make_speech_bank" --out speech --speakers 2 --train-speakers 1 --snr inf > /dev/null 2>&1
+IRL_BUILD_DIR=$(dirname "$(dirname "$irl")") "$src/tools/make_gesture_bank" --out gestures \
+  --subjects 3 --train-subjects 2 --takes 2 > /dev/null 2>&1
+
+overrides=(run.agents=3 run.episodes=30
+           feedback.modalities.speech.bank="$work/speech/manifest.csv"
+           feedback.modalities.gestures.bank="$work/gestures/manifest.csv")
+"$irl" run "$src/experiments/paper.yaml" --results results --quiet "${overrides[@]}" > run.log
+
+for e in thresholds modalities affordances; do
+  [[ -f results/$e/summary.csv ]] || { echo "no summary for $e"; exit 1; }
+done
+points=$(ls -d results/*/*/ | wc -l)
+[[ $points -eq 25 ]] || { echo "expected 25 points, found $points"; exit 1; }
+
+# Every advised point went through both recognisers; RL points through none.
+grep -q 'recognizer: "speech_docks"' results/thresholds/irl_theta_0_25/metadata.yaml
+grep -q 'recognizer: "gesture_gwr"' results/thresholds/irl_theta_0_25/metadata.yaml
+grep -q 'integration: "unimodal"' results/modalities/speech/metadata.yaml
+if grep -q '^feedback:' results/thresholds/rl/metadata.yaml; then
+  echo "the RL point has a feedback channel"; exit 1
+fi
+# theta_min 0 accepts more advice than 0.75; accepted never exceeds offered.
+accepted() {
+  awk -F, -v p="$1" 'NR == 1 {for (i = 1; i <= NF; i++) c[$i] = i} $1 == p {print $c["advice_accepted"] / $c["advice_offered"]}' \
+    results/thresholds/summary.csv
+}
+awk -v a="$(accepted irl_theta_0)" -v b="$(accepted irl_theta_0_75)" 'BEGIN {exit !(a > b && a <= 1)}' ||
+  { echo "accepted shares: theta 0 $(accepted irl_theta_0), theta 0.75 $(accepted irl_theta_0_75)"; exit 1; }
+
+"$src/tools/report" results > /dev/null
+for e in thresholds modalities affordances; do
+  grep -q "^## $e" results/report.md || { echo "no section $e in the report"; exit 1; }
+  [[ $(stat -c %s "results/$e.png") -gt 20000 ]] || { echo "figure $e.png missing or empty"; exit 1; }
+done
+grep -q "gesture_gwr" results/report.md
+echo "paper_test: ok"
