@@ -81,8 +81,7 @@ set_tests_properties(ReportTool.TablesFiguresAndRefusesBadInput PROPERTIES TIMEO
 
 add_test(NAME Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures PROPERTIES TIMEOUT 600
-                     DEPENDS irl_make_gesture_bank)
+set_tests_properties(Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures PROPERTIES TIMEOUT 600)
 
 add_test(NAME Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/resume_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
