@@ -45,9 +45,9 @@ Modality resolve_modality(const ConfigNode::Entry& entry, const Registry& regist
   m.name = entry.key;
   m.origin = entry.value.origin();
   if (!entry.value.is_mapping()) {
-    problems.push_back({entry.value.origin(), key,
-                        "expected a mapping with 'recognizer' and 'bank', got " +
-                            entry.value.type_name()});
+    problems.push_back(
+        {entry.value.origin(), key,
+         "expected a mapping with 'recognizer' and 'bank', got " + entry.value.type_name()});
     return m;
   }
   ConfigNode out = ConfigNode::mapping({});
@@ -55,8 +55,8 @@ Modality resolve_modality(const ConfigNode::Entry& entry, const Registry& regist
     if (e.key != "recognizer" && e.key != "bank")
       problems.push_back({e.key_origin, key + "." + e.key, "unknown key; known: recognizer, bank"});
   std::vector<Diagnostic> mine;
-  m.recognizer =
-      resolve_plugin_section(entry.value, "recognizer", Kind::recognizer, nullptr, registry, mine, out);
+  m.recognizer = resolve_plugin_section(entry.value, "recognizer", Kind::recognizer, nullptr,
+                                        registry, mine, out);
   for (auto& d : mine) {
     d.key = key + "." + d.key;
     problems.push_back(std::move(d));
@@ -88,8 +88,8 @@ FeedbackSettings resolve_feedback(const ConfigNode& tree, const Registry& regist
     section = &empty;
   }
   ConfigNode out = ConfigNode::mapping({});
-  const Params p = check_params(*section, "feedback", feedback_specs(), {"integration", "modalities"},
-                                problems, out);
+  const Params p = check_params(*section, "feedback", feedback_specs(),
+                                {"integration", "modalities"}, problems, out);
   if (p.has("probability") && p.has("theta_min") && p.has("delivery")) {
     settings.probability = p.get_real("probability");
     settings.theta_min = p.get_real("theta_min");

@@ -105,7 +105,8 @@ const ModalityPredictions& predictions_for(const Point& point, const Modality& m
     right += recognitions[k].prediction.label == label;
   }
   out->recordings = test.size();
-  out->accuracy = test.empty() ? 0.0 : static_cast<double>(right) / static_cast<double>(test.size());
+  out->accuracy =
+      test.empty() ? 0.0 : static_cast<double>(right) / static_cast<double>(test.size());
   slot = std::move(out);
   return *slot;
 }

@@ -42,8 +42,8 @@ class RecordedDelivery final : public FeedbackChannel {
 
  private:
   std::size_t modalities_ = 0, classes_ = 0;
-  std::vector<Prediction> predictions_;           // all, modality-major then class
-  std::vector<std::uint32_t> begin_, count_;      // [modality * classes + class]
+  std::vector<Prediction> predictions_;       // all, modality-major then class
+  std::vector<std::uint32_t> begin_, count_;  // [modality * classes + class]
   std::unique_ptr<Integration> integration_;
   std::string metadata_;
 };

@@ -19,8 +19,8 @@ std::vector<fs::path> suite_experiments(const fs::path& file) {
                           "description, experiments"});
   std::vector<fs::path> files;
   if (!list->is_sequence() || list->items().empty()) {
-    problems.push_back(
-        {list->origin(), "experiments", "expected a list of experiment files, got " + list->type_name()});
+    problems.push_back({list->origin(), "experiments",
+                        "expected a list of experiment files, got " + list->type_name()});
   } else {
     for (const auto& item : list->items()) {
       if (!item.is_scalar() || item.text().empty()) {
@@ -39,8 +39,8 @@ std::vector<fs::path> suite_experiments(const fs::path& file) {
       if (found == nullptr) {
         std::string where;
         for (const auto& t : tried) where += (where.empty() ? "" : ", ") + t.string();
-        problems.push_back({item.origin(), "experiments", "no experiment file '" + name.string() +
-                                                               "'; tried: " + where});
+        problems.push_back({item.origin(), "experiments",
+                            "no experiment file '" + name.string() + "'; tried: " + where});
         continue;
       }
       const ConfigNode inner = load_yaml_file(*found, found->string());

@@ -52,7 +52,8 @@ Eigen::VectorXd GestureClassifier::window_input(const std::vector<int>& bmus, in
   for (int k = 0; k < options_.window; ++k) {
     // The oldest first; frames before the recording's start repeat its first frame.
     const int frame = std::max(0, t - (options_.window - 1 - k) * options_.stride);
-    x.segment(k * kFeatureSize, kFeatureSize) = layer1_.weight(bmus[static_cast<std::size_t>(frame)]);
+    x.segment(k * kFeatureSize, kFeatureSize) =
+        layer1_.weight(bmus[static_cast<std::size_t>(frame)]);
   }
   return x;
 }
@@ -82,7 +83,8 @@ void GestureClassifier::train(const std::vector<MotionFeatures>& recordings,
     }
   }
   Eigen::MatrixXd second(kFeatureSize * options_.window, static_cast<Eigen::Index>(inputs.size()));
-  for (std::size_t i = 0; i < inputs.size(); ++i) second.col(static_cast<Eigen::Index>(i)) = inputs[i];
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    second.col(static_cast<Eigen::Index>(i)) = inputs[i];
   layer2_.train(second, input_labels, options_.epochs, rng);
   // Histograms from a final pass without weight changes, so that every node's counts
   // describe the network as it ends up.

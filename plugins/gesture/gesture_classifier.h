@@ -36,7 +36,8 @@ class GestureClassifier final {
   GestureClassifier(int classes, const ClassifierOptions& options);
 
   /// Trains both layers on the recordings' features (labels: their classes).
-  void train(const std::vector<MotionFeatures>& recordings, const std::vector<int>& labels, Rng& rng);
+  void train(const std::vector<MotionFeatures>& recordings, const std::vector<int>& labels,
+             Rng& rng);
 
   /// The label predicted every `stride` frames over the active segment, ending at its
   /// last frame, in time order (kNoLabel where the second layer has no labelled node).
@@ -48,8 +49,8 @@ class GestureClassifier final {
   /// Both layers as one text (gwr_file.h's format for each); from_text throws
   /// std::invalid_argument naming `source` when the text is not such a pair.
   std::string to_text() const;
-  static GestureClassifier from_text(std::string_view text, const std::string& source,
-                                     int classes, const ClassifierOptions& options);
+  static GestureClassifier from_text(std::string_view text, const std::string& source, int classes,
+                                     const ClassifierOptions& options);
 
   const Gwr& layer1() const { return layer1_; }
   const Gwr& layer2() const { return layer2_; }

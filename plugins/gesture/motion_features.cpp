@@ -53,11 +53,10 @@ MotionFeatures features_of(std::vector<Eigen::Vector3d> relative, const FeatureO
   f.frames.resize(kFeatureSize, n);
   for (int i = 0; i < n; ++i) {
     const int a = std::max(0, i - o.velocity_span), b = std::min(n - 1, i + o.velocity_span);
-    const Eigen::Vector3d v =
-        b > a ? Eigen::Vector3d((smooth[static_cast<std::size_t>(b)] -
-                                 smooth[static_cast<std::size_t>(a)]) *
-                                kFramesPerSecond / (b - a))
-              : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d v = b > a ? Eigen::Vector3d((smooth[static_cast<std::size_t>(b)] -
+                                                       smooth[static_cast<std::size_t>(a)]) *
+                                                      kFramesPerSecond / (b - a))
+                                    : Eigen::Vector3d::Zero();
     f.frames.col(i).head<3>() = smooth[static_cast<std::size_t>(i)];
     f.frames.col(i).tail<3>() = o.velocity_weight * v;
   }
@@ -88,12 +87,12 @@ MotionFeatures features_of(std::vector<Eigen::Vector3d> relative, const FeatureO
 
 }  // namespace
 
-MotionFeatures skeleton_features(const SkeletonRecording& recording, const std::filesystem::path& file,
-                                 const FeatureOptions& options) {
+MotionFeatures skeleton_features(const SkeletonRecording& recording,
+                                 const std::filesystem::path& file, const FeatureOptions& options) {
   const std::size_t n = recording.frames.size();
   if (n < 2)
-    throw std::invalid_argument(fmt::format("{}: {} frame(s); a gesture needs at least 2",
-                                            file.string(), n));
+    throw std::invalid_argument(
+        fmt::format("{}: {} frame(s); a gesture needs at least 2", file.string(), n));
   auto track = [&](Joint j, std::vector<Eigen::Vector3d>& p, std::vector<bool>& t) {
     p.resize(n);
     t.resize(n);
@@ -132,8 +131,7 @@ MotionFeatures skeleton_features(const SkeletonRecording& recording, const std::
     if (has_left) rel_left[i] = hand_of(i, left);
     if (has_right) rel_right[i] = hand_of(i, right);
   }
-  const bool use_left =
-      has_left && (!has_right || movement(rel_left) > movement(rel_right));
+  const bool use_left = has_left && (!has_right || movement(rel_left) > movement(rel_right));
   return features_of(use_left ? rel_left : rel_right, options);
 }
 
@@ -141,10 +139,11 @@ MotionFeatures depth_features(const HandTrack& track, const std::filesystem::pat
                               const FeatureOptions& options) {
   const std::size_t n = track.frames.size();
   if (n < 2)
-    throw std::invalid_argument(fmt::format("{}: {} frame(s); a gesture needs at least 2",
-                                            folder.string(), n));
+    throw std::invalid_argument(
+        fmt::format("{}: {} frame(s); a gesture needs at least 2", folder.string(), n));
   if (track.body_scale < 0.05)
-    throw std::invalid_argument(fmt::format("{}: no body width could be measured", folder.string()));
+    throw std::invalid_argument(
+        fmt::format("{}: no body width could be measured", folder.string()));
   std::vector<Eigen::Vector3d> relative(n);
   std::vector<bool> found(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -32,8 +32,8 @@ inline constexpr int kFeatureSize = 6;  ///< relative position (3), weighted vel
 /// A recording's features, one column per frame, and which frames are part of the
 /// gesture proper (the hand away from where it rests at the start and the end).
 struct MotionFeatures {
-  Eigen::MatrixXd frames;    ///< kFeatureSize x frames
-  std::vector<bool> active;  ///< per frame
+  Eigen::MatrixXd frames;                  ///< kFeatureSize x frames
+  std::vector<bool> active;                ///< per frame
   int first_active = 0, last_active = -1;  ///< the active segment, inclusive
 };
 

@@ -13,7 +13,8 @@ namespace {
 
 constexpr std::string_view kHeader = "frame,joint,x,y,z,confidence";
 
-[[noreturn]] void fail(const std::filesystem::path& file, std::size_t line, const std::string& what) {
+[[noreturn]] void fail(const std::filesystem::path& file, std::size_t line,
+                       const std::string& what) {
   throw std::invalid_argument(fmt::format("{}:{}: {}", file.string(), line, what));
 }
 
@@ -24,8 +25,8 @@ std::array<std::string_view, 6> fields_of(std::string_view line, const std::file
   std::size_t count = 0, start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    const std::string_view field =
-        line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    const std::string_view field = line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     if (count == fields.size())
       fail(file, number, fmt::format("more than 6 fields (expected {})", kHeader));
     fields[count++] = field;
@@ -49,16 +50,18 @@ double number_of(std::string_view field, const char* column, const std::filesyst
   }
   if (text.empty() || used != text.size())
     fail(file, line, fmt::format("{} '{}' is not a number", column, text));
-  if (!std::isfinite(value)) fail(file, line, fmt::format("{} is {}, not a finite number", column, text));
+  if (!std::isfinite(value))
+    fail(file, line, fmt::format("{} is {}, not a finite number", column, text));
   return value;
 }
 
 int joint_of(std::string_view name, const std::filesystem::path& file, std::size_t line) {
   for (int j = 0; j < kJoints; ++j)
     if (kJointNames[j] == name) return j;
-  fail(file, line, fmt::format("unknown joint '{}' (joints: head, neck, torso, left_/right_ shoulder, "
-                               "elbow, hand, hip, knee, foot)",
-                               name));
+  fail(file, line,
+       fmt::format("unknown joint '{}' (joints: head, neck, torso, left_/right_ shoulder, "
+                   "elbow, hand, hip, knee, foot)",
+                   name));
 }
 
 }  // namespace
@@ -69,7 +72,8 @@ SkeletonRecording read_skeleton_csv(const std::filesystem::path& file) {
   SkeletonRecording recording;
   std::string line;
   std::size_t number = 0;
-  if (!std::getline(in, line)) throw std::invalid_argument(file.string() + ": empty file (no header)");
+  if (!std::getline(in, line))
+    throw std::invalid_argument(file.string() + ": empty file (no header)");
   ++number;
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != kHeader) fail(file, 1, fmt::format("header is '{}', expected '{}'", line, kHeader));
@@ -117,7 +121,8 @@ SkeletonRecording read_skeleton_csv(const std::filesystem::path& file) {
     if (sample.confidence < 0 || sample.confidence > 1)
       fail(file, number, fmt::format("confidence {} outside [0, 1]", f[5]));
   }
-  if (recording.frames.empty()) throw std::invalid_argument(file.string() + ": no frames (only a header)");
+  if (recording.frames.empty())
+    throw std::invalid_argument(file.string() + ": no frames (only a header)");
   finish_frame();
   return recording;
 }

@@ -38,9 +38,9 @@ inline constexpr double kFramesPerSecond = 30;
 
 /// The joint names of the CSV format, in Joint order.
 inline constexpr std::array<std::string_view, kJoints> kJointNames = {
-    "head",      "neck",       "torso",      "left_shoulder", "left_elbow",
-    "left_hand", "right_shoulder", "right_elbow", "right_hand", "left_hip",
-    "left_knee", "left_foot",  "right_hip",  "right_knee",    "right_foot"};
+    "head",      "neck",           "torso",       "left_shoulder", "left_elbow",
+    "left_hand", "right_shoulder", "right_elbow", "right_hand",    "left_hip",
+    "left_knee", "left_foot",      "right_hip",   "right_knee",    "right_foot"};
 
 struct JointSample {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< metres, sensor coordinates

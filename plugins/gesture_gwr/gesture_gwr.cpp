@@ -72,8 +72,8 @@ class GestureGwr final : public Recognizer {
     features_.velocity_weight = args.params.get_real("velocity_weight");
     features_.smoothing_frames = static_cast<int>(args.params.get_int("smoothing"));
     // Everything that shapes the networks names their file.
-    key_ = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", per_class_, options_.epochs, options_.window,
-                       options_.stride, options_.layer1.activity_threshold,
+    key_ = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", per_class_, options_.epochs,
+                       options_.window, options_.stride, options_.layer1.activity_threshold,
                        options_.layer2.activity_threshold, features_.velocity_weight,
                        features_.smoothing_frames, seed_, classes_);
   }
@@ -87,7 +87,9 @@ class GestureGwr final : public Recognizer {
       hash_file(h, r->file);
     }
     const fs::path file =
-        model_dir_.empty() ? fs::path() : fs::path(model_dir_) / fmt::format("gesture_gwr-{:016x}.txt", h.value());
+        model_dir_.empty()
+            ? fs::path()
+            : fs::path(model_dir_) / fmt::format("gesture_gwr-{:016x}.txt", h.value());
     if (!file.empty() && fs::exists(file)) {
       try {
         std::ifstream in(file, std::ios::binary);
@@ -114,7 +116,8 @@ class GestureGwr final : public Recognizer {
       {
         std::ofstream out(tmp, std::ios::binary);
         out << c.to_text();
-        if (!out.flush()) throw std::runtime_error(tmp.string() + ": cannot write the gesture networks");
+        if (!out.flush())
+          throw std::runtime_error(tmp.string() + ": cannot write the gesture networks");
       }
       fs::rename(tmp, file);
     }
@@ -199,15 +202,25 @@ static const Descriptor& describe_plugin() {
            .at_most(100000),
        text("model_dir", "cache/gestures",
             "where the trained networks are saved and reused (\"\": never saved)"),
-       integer("epochs", 20, "passes over the training samples, per layer").at_least(1).at_most(10000),
-       real("layer1_activity", 0.82, "first layer's insertion threshold a_T (activity exp(-distance))")
+       integer("epochs", 20, "passes over the training samples, per layer")
+           .at_least(1)
+           .at_most(10000),
+       real("layer1_activity", 0.82,
+            "first layer's insertion threshold a_T (activity exp(-distance))")
            .above(0)
            .at_most(1),
        real("layer2_activity", 0.67, "second layer's insertion threshold a_T").above(0).at_most(1),
-       integer("window", 4, "first-layer BMUs concatenated per second-layer input").at_least(1).at_most(64),
-       integer("stride", 3, "frames between them, and between predictions").at_least(1).at_most(300),
-       integer("vote", 5, "predictions whose mode is the label; confidence N / vote").at_least(1).at_most(100),
-       real("velocity_weight", 0.2, "scale of the velocity features (body widths per second)").at_least(0),
+       integer("window", 4, "first-layer BMUs concatenated per second-layer input")
+           .at_least(1)
+           .at_most(64),
+       integer("stride", 3, "frames between them, and between predictions")
+           .at_least(1)
+           .at_most(300),
+       integer("vote", 5, "predictions whose mode is the label; confidence N / vote")
+           .at_least(1)
+           .at_most(100),
+       real("velocity_weight", 0.2, "scale of the velocity features (body widths per second)")
+           .at_least(0),
        integer("smoothing", 5, "frames of the centred moving average of the hand position")
            .at_least(1)
            .at_most(61)},

@@ -27,9 +27,10 @@ class Unimodal final : public Integration {
         index_ = i;
         return;
       }
-    throw std::invalid_argument(fmt::format("modality '{}' has no recogniser (the experiment's "
-                                            "feedback.modalities: {})",
-                                            name_, fmt::join(names, ", ")));
+    throw std::invalid_argument(
+        fmt::format("modality '{}' has no recogniser (the experiment's "
+                    "feedback.modalities: {})",
+                    name_, fmt::join(names, ", ")));
   }
 
  private:

@@ -22,7 +22,8 @@ ModalityPredictions table(int wrong, double shift = 0) {
   p.by_class.resize(kClasses);
   for (int c = 0; c < kClasses; ++c)
     for (int i = 0; i < 10; ++i)
-      p.by_class[c].push_back({i < wrong ? (c + 1) % kClasses : c, std::min(1.0, 0.05 + 0.1 * i + shift)});
+      p.by_class[c].push_back(
+          {i < wrong ? (c + 1) % kClasses : c, std::min(1.0, 0.05 + 0.1 * i + shift)});
   p.recordings = kClasses * 10;
   return p;
 }
@@ -57,7 +58,8 @@ TEST(RecordedFeedback, AcceptedShareEqualsTheBanksShareAboveThetaMin) {
   const RecordedDelivery channel({&speech}, rule("unimodal", {"speech"}), "");
   const int n = 200000;
   for (double theta : {0.0, 0.25, 0.5, 0.75}) {
-    // Confidences 0.05 .. 0.95: the share above theta is (number of i with 0.05 + 0.1 i > theta) / 10.
+    // Confidences 0.05 .. 0.95: the share above theta is (number of i with 0.05 + 0.1 i > theta)
+    // / 10.
     double above = 0;
     for (int i = 0; i < 10; ++i) above += 0.05 + 0.1 * i > theta;
     above /= 10;
@@ -95,7 +97,8 @@ TEST(RecordedFeedback, MultimodalAcceptedShareEqualsTheIntegratedPairsShare) {
 TEST(RecordedFeedback, DrawsOnlyTheAdvisedClassesRecordings) {
   ModalityPredictions p;
   p.by_class.resize(kClasses);
-  for (int c = 0; c < kClasses; ++c) p.by_class[c] = {{c, 0.1 * (c + 1)}, {c, 0.1 * (c + 1) + 0.05}};
+  for (int c = 0; c < kClasses; ++c)
+    p.by_class[c] = {{c, 0.1 * (c + 1)}, {c, 0.1 * (c + 1) + 0.05}};
   p.recordings = 2 * kClasses;
   const RecordedDelivery channel({&p}, rule("unimodal", {"speech"}), "");
   Rng rng(1);

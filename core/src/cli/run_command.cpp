@@ -44,8 +44,8 @@ int validate_command(int argc, char** argv) {
     fmt::print("{}: valid; experiment '{}', {} point(s):\n", experiment.file.string(),
                experiment.name, experiment.points.size());
     for (const auto& p : experiment.points)
-      fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents,
-                 p.run.episodes, p.config_hash);
+      fmt::print("  {}  ({} agents x {} episodes, config {})\n", p.id, p.run.agents, p.run.episodes,
+                 p.config_hash);
   }
   return kExitOk;
 }
@@ -109,9 +109,9 @@ PreparedRun prepare_run(const fs::path& file, const Args& args, const Registry& 
   if (fs::is_regular_file(run.dir / "plan.yaml") &&
       read_plan(run.dir).experiment != experiment.name)
     throw InputError(run.dir.string() + " holds another experiment's results");
-  const std::vector<bool> finished =
-      args.has("resume") ? finished_points(run.dir, experiment, run.selected)
-                         : std::vector<bool>(experiment.points.size(), false);
+  const std::vector<bool> finished = args.has("resume")
+                                         ? finished_points(run.dir, experiment, run.selected)
+                                         : std::vector<bool>(experiment.points.size(), false);
   PredictionOptions options;
   options.cache_dir = args.flag("cache").value_or("cache/predictions");
   options.progress = !args.has("quiet");
@@ -179,9 +179,9 @@ void execute_run(PreparedRun& run, const Args& args,
 }  // namespace
 
 int run_command(int argc, char** argv) {
-  const Args args = parse_args(argc, argv, 2,
-                               {"plugin-path", "results", "threads", "shard", "points", "cache"},
-                               {"quiet", "resume"});
+  const Args args =
+      parse_args(argc, argv, 2, {"plugin-path", "results", "threads", "shard", "points", "cache"},
+                 {"quiet", "resume"});
   const fs::path file = experiment_file(args, "run");
   const auto threads_flag = args.positive("threads", 1024);
   const Registry registry = load_registry(args);

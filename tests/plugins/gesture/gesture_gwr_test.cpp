@@ -78,15 +78,18 @@ TEST(MotionFeatures, RefusesRecordingsWithoutAGesture) {
   EXPECT_THAT([&] { skeleton_features(one, "one.csv"); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("one.csv: 1 frame(s)")));
   auto untracked = standing(20);
-  for (auto& f : untracked.frames) f[Joint::left_hand].confidence = f[Joint::right_hand].confidence = 0;
-  EXPECT_THAT([&] { skeleton_features(untracked, "nohand.csv"); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("nohand.csv: no tracked hand")));
+  for (auto& f : untracked.frames)
+    f[Joint::left_hand].confidence = f[Joint::right_hand].confidence = 0;
+  EXPECT_THAT(
+      [&] { skeleton_features(untracked, "nohand.csv"); },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("nohand.csv: no tracked hand")));
   // A hand tracked in a single frame is not a trajectory either.
   untracked.frames[3][Joint::right_hand].confidence = 1;
   EXPECT_THROW(skeleton_features(untracked, "nohand.csv"), std::invalid_argument);
   // Untracked frames hold the last tracked position.
   auto gap = standing(30);
-  for (int i = 10; i < 20; ++i) gap.frames[static_cast<std::size_t>(i)][Joint::left_hand].confidence = 0;
+  for (int i = 10; i < 20; ++i)
+    gap.frames[static_cast<std::size_t>(i)][Joint::left_hand].confidence = 0;
   const auto f = skeleton_features(gap, "gap.csv");
   EXPECT_NEAR(f.frames(0, 14), f.frames(0, 12), 1e-9);
 }
@@ -104,7 +107,8 @@ class GestureRecognizer : public ::testing::Test {
     synth::write_bank(o);
   }
   static fs::path* dir_;
-  std::unique_ptr<Environment> env = test::make_plugin<Environment>(Kind::environment, "cleaning_table");
+  std::unique_ptr<Environment> env =
+      test::make_plugin<Environment>(Kind::environment, "cleaning_table");
 };
 fs::path* GestureRecognizer::dir_ = nullptr;
 
@@ -135,8 +139,8 @@ TEST_F(GestureRecognizer, RecognisesUnseenSubjectsFarAboveChance) {
   EXPECT_GE(accuracy, 0.6);  // chance is 0.143
   // The trained networks were saved; a second recogniser loads them and agrees.
   ASSERT_EQ(std::distance(fs::directory_iterator(*dir_ / "models"), fs::directory_iterator{}), 1);
-  auto again = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr",
-                                             {"model_dir=" + (*dir_ / "models").string()}, env.get());
+  auto again = test::make_plugin<Recognizer>(
+      Kind::recognizer, "gesture_gwr", {"model_dir=" + (*dir_ / "models").string()}, env.get());
   again->train(bank.recordings);
   for (const auto& r : bank.recordings)
     if (r.test) {
@@ -163,12 +167,14 @@ TEST_F(GestureRecognizer, ADamagedNetworkFileIsRetrainedNotUsed) {
   EXPECT_NE(test::read_file(file), text);
   for (const auto& r : bank.recordings)
     if (r.test) {
-      EXPECT_EQ(second->recognize(r.file).prediction.label, first->recognize(r.file).prediction.label);
+      EXPECT_EQ(second->recognize(r.file).prediction.label,
+                first->recognize(r.file).prediction.label);
     }
 }
 
 TEST_F(GestureRecognizer, RefusesAMalformedRecordingNamingIt) {
-  auto gwr = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr", {"model_dir="}, env.get());
+  auto gwr =
+      test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr", {"model_dir="}, env.get());
   std::vector<std::string> classes;
   for (int a = 0; a < env->num_actions(); ++a) classes.emplace_back(env->action_name(a));
   gwr->train(read_bank(*dir_ / "bank" / "manifest.csv", classes).recordings);

@@ -17,8 +17,8 @@ using ::testing::HasSubstr;
 std::string rows_of_frame(int frame, double dx = 0) {
   std::string s;
   for (int j = 0; j < kJoints; ++j)
-    s += std::to_string(frame) + "," + std::string(kJointNames[j]) + "," + std::to_string(0.1 * j + dx) +
-         ",1.0,2.5,1\n";
+    s += std::to_string(frame) + "," + std::string(kJointNames[j]) + "," +
+         std::to_string(0.1 * j + dx) + ",1.0,2.5,1\n";
   return s;
 }
 
@@ -35,7 +35,8 @@ TEST(SkeletonCsv, ReadsWhatItWrites) {
   r.frames.resize(3);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < kJoints; ++j)
-      r.frames[i].joints[j] = {Eigen::Vector3d(0.01 * i, 0.1 * j, 2.0), j == 5 && i == 1 ? 0.0 : 0.9};
+      r.frames[i].joints[j] = {Eigen::Vector3d(0.01 * i, 0.1 * j, 2.0),
+                               j == 5 && i == 1 ? 0.0 : 0.9};
   write_skeleton_csv(dir / "r.csv", r);
   const SkeletonRecording back = read_skeleton_csv(dir / "r.csv");
   ASSERT_EQ(back.frames.size(), 3u);
