@@ -62,9 +62,12 @@ std::string escape(const std::string& s) {
   return out;
 }
 
+}  // namespace
+
 // Cache file: one line per recording, tab-separated: content hash, label, confidence,
 // detail; a damaged line is dropped (and recomputed).
-std::map<std::string, Recognition> read_cache(const fs::path& file, std::size_t classes) {
+std::map<std::string, Recognition> read_prediction_cache(const fs::path& file,
+                                                         std::size_t classes) {
   std::map<std::string, Recognition> entries;
   std::ifstream in(file);
   std::string line;
@@ -92,8 +95,6 @@ std::map<std::string, Recognition> read_cache(const fs::path& file, std::size_t 
   return entries;
 }
 
-}  // namespace
-
 std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const Environment& env,
                                           const Bank& bank, const std::vector<std::size_t>& which,
                                           int threads, const fs::path& cache_dir, bool progress,
@@ -101,7 +102,7 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
   const fs::path file =
       cache_dir.empty() ? fs::path() : cache_dir / (cache_key(recognizer, bank) + ".tsv");
   std::map<std::string, Recognition> cache =
-      file.empty() ? decltype(cache){} : read_cache(file, bank.classes.size());
+      file.empty() ? decltype(cache){} : read_prediction_cache(file, bank.classes.size());
   std::vector<std::string> hashes;
   std::vector<std::size_t> todo;
   std::vector<Recognition> out(which.size());

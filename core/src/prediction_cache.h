@@ -5,6 +5,8 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "experiment.h"
@@ -18,6 +20,11 @@ struct CacheStats {
   double seconds = 0;         ///< spent computing (creating the recognisers included)
   double create_seconds = 0;  ///< creating one recogniser (model loading), the slowest thread
 };
+
+/// The entries of a cache file by recording content hash; damaged lines are dropped (and
+/// recomputed by bank_predictions), a missing file reads as empty.
+std::map<std::string, Recognition> read_prediction_cache(const std::filesystem::path& file,
+                                                         std::size_t classes);
 
 /// The predictions for bank.recordings[i], i in `which`, in that order.
 std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const Environment& env,
