@@ -61,6 +61,7 @@ irl_add_test(cli_tests SOURCES
 
 
   cli/bad_input_test.cpp
+  cli/feedback_bad_input_test.cpp
   cli/replay_test.cpp
   cli/run_test.cpp
   cli/speech_run_test.cpp
@@ -92,3 +93,15 @@ add_test(NAME Slurm.JobArrayMergedEqualsALocalRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Slurm.JobArrayMergedEqualsALocalRun PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
+
+# Benchmarks (not tests): Google Benchmark executables, run by hand.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(gesture_bench bench/gesture_bench.cpp test_support.cpp)
+  target_include_directories(gesture_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(gesture_bench PRIVATE irl_core benchmark::benchmark)
+  target_compile_definitions(gesture_bench PRIVATE IRL_EXE="$<TARGET_FILE:irl>"
+                                                   IRL_FAULTY_PLUGIN_DIR="")
+  add_dependencies(gesture_bench irl_plugins)
+  irl_set_warnings(gesture_bench)
+endif()

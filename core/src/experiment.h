@@ -47,6 +47,7 @@ struct FeedbackSettings {
   std::string delivery;    ///< "perfect" (the advised class, confidence 1) or "recorded"
   std::vector<Modality> modalities;  ///< recorded: in the order the experiment lists them
   PluginChoice integration;          ///< recorded: fuses the modalities' predictions
+  Origin integration_origin;         ///< where the integration is configured, for messages
 };
 
 /// One point of the experiment: a condition and one value per sweep axis, resolved.

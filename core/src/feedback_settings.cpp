@@ -98,6 +98,10 @@ FeedbackSettings resolve_feedback(const ConfigNode& tree, const Registry& regist
   const ConfigNode* modalities = section->find("modalities");
   const bool recorded = settings.delivery == "recorded";
   if (recorded || section->find("integration") != nullptr) {
+    const ConfigNode* integration = section->find("integration");
+    settings.integration_origin = integration != nullptr ? integration->origin() : section->origin();
+    if (integration != nullptr && integration->is_mapping() && integration->find("modality"))
+      settings.integration_origin = integration->find("modality")->origin();
     std::vector<Diagnostic> mine;
     settings.integration = resolve_plugin_section(*section, "integration", Kind::integration,
                                                   kIntegrationDefault, registry, mine, out);

@@ -136,7 +136,8 @@ std::unique_ptr<FeedbackChannel> make_recorded_delivery(const Point& point, cons
   try {
     integration->bind(names);
   } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("feedback.integration '{}': {}",
+    throw InputError(fmt::format("{}: feedback.integration '{}': {}",
+                                 point.feedback.integration_origin.where(),
                                  point.feedback.integration.descriptor().name, e.what()));
   }
   if (!predict) return nullptr;
