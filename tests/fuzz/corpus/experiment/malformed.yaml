@@ -1,0 +1,2 @@
+environment: {plugin: cleaning_table
+learner: [sarsa

@@ -1,0 +1,2 @@
+description: two experiments
+experiments: [experiments/rl_vs_irl.yaml, experiments/textbook.yaml]
