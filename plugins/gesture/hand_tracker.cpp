@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -17,13 +18,19 @@ namespace irl::gesture {
 
 namespace {
 
-// The body model of the extension measure, in trunk widths s from the torso centre
-// (measured on adults: shoulders about 0.7 s above it, the head's top about 1.4 s).
-constexpr double kHeadBottom = 0.6, kHeadTop = 1.5, kHeadHalfWidth = 0.35;
-constexpr double kLegs = 1.4;           // points lower than this are legs, not a hand
-constexpr double kDepthMargin = 1.5;    // the trunk's depth semi-axis, in half depths
+// The body model of the hand search, in trunk widths s from the torso centre (adults:
+// shoulders about 0.7 s above it and 0.45 s to the side, hips 0.55 s below).
+constexpr double kShoulders = 0.7, kShoulderX = 0.45;
+constexpr double kHips = 0.55, kLegHalfWidth = 0.42;     // below the hips, this narrow: legs
+constexpr double kFeet = 1.4;                            // lower points are legs
+constexpr double kHeadHalfWidth = 0.3, kHeadTop = 1.35;  // the head, when its top is not seen
+constexpr double kDepthMargin = 1.5;  // the trunk's depth semi-axis, in half depths
+// And in metres.
+constexpr double kCrown = 0.06;         // below the head's top: its crown
+constexpr double kAboveHead = 0.03;     // noise on the head's top
+constexpr double kJoin = 0.04;          // neighbouring points this near are one surface
+constexpr double kBucket = 0.002;       // of the surface distances' buckets
 constexpr double kCoreFraction = 0.75;  // the trunk's core: at least this deep inside
-constexpr double kOut = 2;              // a hand this far out is away from the body
 
 /// What the first pass finds in one frame.
 struct Body {
@@ -32,6 +39,8 @@ struct Body {
   cv::Mat mask;  // of roi, 8-bit: the person's pixels with a reading
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double scale = 0;
+  double head_top = std::numeric_limits<double>::quiet_NaN();  // sensor y, metres
+  double head_x = std::numeric_limits<double>::quiet_NaN();    // sensor x, metres
 };
 
 struct Candidate {
@@ -181,79 +190,237 @@ bool segment(const cv::Mat& frame, const Intrinsics& k, const HandTrackerOptions
                 Eigen::Vector3d(0, 0, o.trunk_half_depth_m);
   body.scale = 2 * deepest * z / k.fx;
   body.person = true;
-  return true;
-}
-
-/// Each side's farthest body point from the trunk (index 0: x < 0, 1: x >= 0), and the
-/// palm centre around it.
-std::array<Candidate, 2> candidates(const cv::Mat& frame, const Intrinsics& k, const Body& body,
-                                    double s, const HandTrackerOptions& o) {
-  const cv::Mat depth = frame(body.roi);
-  const int x0 = body.roi.x, y0 = body.roi.y;
-  const double a = s / 2, b = kDepthMargin * o.trunk_half_depth_m;
-  const Eigen::Vector3d& c = body.centre;
-  std::array<double, 2> best{0, 0};
-  std::array<Eigen::Vector3d, 2> tip;
-  std::array<cv::Point, 2> tip_pixel;
-  for (int v = 0; v < depth.rows; ++v) {
+  // The highest body point straight above the torso centre: the head's top, unless a
+  // hand is raised over it; and the middle of the head's crown below it, which is where
+  // the body's axis is, whatever the arms do to the trunk's silhouette.
+  const double half = kHeadHalfWidth / 2 * body.scale;
+  int top_row = -1;
+  for (int v = 0; v < depth.rows && top_row < 0; ++v) {
     const auto* d = depth.ptr<std::uint16_t>(v);
     const auto* p = body.mask.ptr<std::uint8_t>(v);
     for (int u = 0; u < depth.cols; ++u) {
       if (!p[u]) continue;
-      const Eigen::Vector3d point = k.back_project(x0 + u, y0 + v, d[u] / 1000.0);
-      const Eigen::Vector3d r = point - c;
-      if (r.y() < -kLegs * s) continue;
-      const bool head_height = r.y() > kHeadBottom * s && r.y() < kHeadTop * s;
-      if (head_height && std::abs(r.x()) < kHeadHalfWidth * s && r.z() > -2.5 * b) continue;
-      const double above = std::max(0.0, r.y() - kHeadTop * s);
-      const double e2 = (r.x() * r.x() + above * above) / (a * a) + r.z() * r.z() / (b * b);
-      const int side = r.x() < 0 ? 0 : 1;
-      if (e2 > best[side]) best[side] = e2, tip[side] = point, tip_pixel[side] = {u, v};
-    }
-  }
-  std::array<Candidate, 2> out;
-  for (int side = 0; side < 2; ++side) {
-    if (best[side] == 0) continue;
-    const int reach = static_cast<int>(std::ceil(o.hand_radius_m * k.fx / tip[side].z())) + 1;
-    const double r2 = o.hand_radius_m * o.hand_radius_m;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    int n = 0;
-    for (int v = std::max(0, tip_pixel[side].y - reach);
-         v <= std::min(depth.rows - 1, tip_pixel[side].y + reach); ++v) {
-      const auto* d = depth.ptr<std::uint16_t>(v);
-      const auto* p = body.mask.ptr<std::uint8_t>(v);
-      for (int u = std::max(0, tip_pixel[side].x - reach);
-           u <= std::min(depth.cols - 1, tip_pixel[side].x + reach); ++u) {
-        if (!p[u]) continue;
-        const Eigen::Vector3d point = k.back_project(x0 + u, y0 + v, d[u] / 1000.0);
-        if ((point - tip[side]).squaredNorm() <= r2) sum += point, ++n;
+      const Eigen::Vector3d q = k.back_project(body.roi.x + u, body.roi.y + v, d[u] / 1000.0);
+      if (std::abs(q.x() - body.centre.x()) < half) {
+        body.head_top = q.y();
+        top_row = v;
+        break;
       }
     }
-    out[side].ok = true;
-    out[side].extension = std::sqrt(best[side]);
-    out[side].hand = sum / n + Eigen::Vector3d(0, 0, o.hand_depth_m);
   }
+  if (top_row >= 0) {
+    double sx = 0;
+    int crown = 0;
+    for (int v = top_row; v < depth.rows; ++v) {
+      if (body.head_top - k.back_project(0, body.roi.y + v, body.centre.z()).y() > kCrown) break;
+      const auto* d = depth.ptr<std::uint16_t>(v);
+      const auto* p = body.mask.ptr<std::uint8_t>(v);
+      for (int u = 0; u < depth.cols; ++u) {
+        if (!p[u]) continue;
+        const Eigen::Vector3d q = k.back_project(body.roi.x + u, body.roi.y + v, d[u] / 1000.0);
+        if (std::abs(q.x() - body.centre.x()) < 2 * half) sx += q.x(), ++crown;
+      }
+    }
+    if (crown > 0) body.head_x = sx / crown;
+  }
+  return true;
+}
+
+/// The body model of the extension measure around one frame's torso centre.
+struct Trunk {
+  Eigen::Vector3d centre;
+  double s = 0, a = 0, b = 0;  // trunk width; the elliptic cylinder's semi-axes
+  double head_top = 0;         // height of the head's top above the torso centre
+
+  /// Well in front of the trunk, where a hand may cross the body's midline.
+  bool in_front(const Eigen::Vector3d& r) const { return r.z() < -2 * b; }
+  /// How far out of the trunk a point is, squared, in trunk radii (an elliptic cylinder
+  /// as wide as the trunk that ends at the shoulders); -1 for the head and the legs.
+  double extension2(const Eigen::Vector3d& r) const {
+    const bool front = in_front(r);
+    if (r.y() < -kFeet * s) return -1;
+    if (r.y() < -kHips * s && std::abs(r.x()) < kLegHalfWidth * s && !front) return -1;
+    if (std::abs(r.x()) < kHeadHalfWidth * s && r.y() > kShoulders * s &&
+        r.y() < head_top + kAboveHead && !front)
+      return -1;
+    const double above = std::max(0.0, r.y() - kShoulders * s);
+    return (r.x() * r.x() + above * above) / (a * a) + r.z() * r.z() / (b * b);
+  }
+  /// Where the shoulder on `side` (0: x < 0) is, about.
+  Eigen::Vector3d shoulder(int side) const {
+    return centre + Eigen::Vector3d((side == 0 ? -kShoulderX : kShoulderX) * s, kShoulders * s, 0);
+  }
+};
+
+/// One frame's person (its roi pixels with a reading) as points, with what the hand
+/// search asks of each: how far out of the trunk, and how far over the body's surface.
+struct Cloud {
+  int width = 0, height = 0;       // of the roi
+  std::vector<int> index;          // roi pixel -> point, -1 for none
+  std::vector<int> pixel;          // point -> roi pixel
+  std::vector<Eigen::Vector3f> p;  // sensor coordinates, metres
+  std::vector<float> e2;           // Trunk::extension2
+  std::vector<float> along;        // from the torso centre over the surface, metres
+
+  /// Calls visit(j) for each point j on the 8 pixels around point i.
+  template <class Visit>
+  void neighbours(int i, Visit&& visit) const {
+    const int u = pixel[i] % width, v = pixel[i] / width;
+    for (int dv = -1; dv <= 1; ++dv)
+      for (int du = -1; du <= 1; ++du)
+        if ((du || dv) && u + du >= 0 && u + du < width && v + dv >= 0 && v + dv < height) {
+          const int j = index[(v + dv) * width + u + du];
+          if (j >= 0) visit(j);
+        }
+  }
+};
+
+/// The person's points. Their distance over the surface is Dijkstra's over neighbouring
+/// pixels whose points are less than kJoin apart, so that a path never jumps across a
+/// depth edge; a point the surface does not reach (a hand in front of the body whose
+/// forearm points at the sensor) gets its straight distance.
+Cloud cloud_of(const cv::Mat& frame, const Intrinsics& k, const Body& body, const Trunk& trunk) {
+  Cloud c;
+  c.width = body.roi.width, c.height = body.roi.height;
+  c.index.assign(static_cast<std::size_t>(c.width) * c.height, -1);
+  const cv::Mat depth = frame(body.roi);
+  const Eigen::Vector3f centre = trunk.centre.cast<float>();
+  int seed = -1;
+  float nearest = std::numeric_limits<float>::infinity();
+  for (int v = 0; v < depth.rows; ++v) {
+    const auto* d = depth.ptr<std::uint16_t>(v);
+    const auto* m = body.mask.ptr<std::uint8_t>(v);
+    for (int u = 0; u < depth.cols; ++u) {
+      if (!m[u]) continue;
+      const Eigen::Vector3d p = k.back_project(body.roi.x + u, body.roi.y + v, d[u] / 1000.0);
+      const int i = static_cast<int>(c.p.size());
+      c.index[v * c.width + u] = i;
+      c.pixel.push_back(v * c.width + u);
+      c.p.push_back(p.cast<float>());
+      c.e2.push_back(static_cast<float>(trunk.extension2(p - trunk.centre)));
+      const float flat = (c.p.back() - centre).head<2>().squaredNorm();
+      if (flat < nearest) nearest = flat, seed = i;
+    }
+  }
+  c.along.assign(c.p.size(), std::numeric_limits<float>::infinity());
+  if (seed < 0) return c;
+  // Dial's Dijkstra: buckets of kBucket metres, no wider than the step between
+  // neighbouring pixels, so that a point taken from a bucket is final.
+  std::vector<std::vector<int>> buckets(1);
+  auto push = [&](float g, int i) {
+    const auto b = static_cast<std::size_t>(g / static_cast<float>(kBucket));
+    if (b >= buckets.size()) buckets.resize(b + 1);
+    buckets[b].push_back(i);
+  };
+  c.along[seed] = 0;
+  push(0, seed);
+  for (std::size_t b = 0; b < buckets.size(); ++b)
+    for (std::size_t n = 0; n < buckets[b].size(); ++n) {
+      const int i = buckets[b][n];
+      const float g = c.along[i];
+      if (static_cast<std::size_t>(g / static_cast<float>(kBucket)) != b) continue;  // moved
+      c.neighbours(i, [&](int j) {
+        if (c.along[j] <= g) return;
+        const float step = (c.p[j] - c.p[i]).norm();
+        if (step < static_cast<float>(kJoin) && g + step < c.along[j])
+          c.along[j] = g + step, push(g + step, j);
+      });
+    }
+  for (std::size_t i = 0; i < c.p.size(); ++i)
+    if (std::isinf(c.along[i])) c.along[i] = (c.p[i] - centre).norm();
+  return c;
+}
+
+/// The palm centre of a hand whose farthest point is `tip` (at roi pixel `at`): the
+/// centroid of the body points near it, at full resolution, moved behind the visible
+/// surface.
+Eigen::Vector3d palm(const cv::Mat& frame, const Intrinsics& k, const Body& body,
+                     const Eigen::Vector3d& tip, cv::Point at, const HandTrackerOptions& o) {
+  const cv::Mat depth = frame(body.roi);
+  const int reach = static_cast<int>(std::ceil(o.hand_radius_m * k.fx / tip.z())) + 1;
+  const double r2 = o.hand_radius_m * o.hand_radius_m;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (int v = std::max(0, at.y - reach); v <= std::min(depth.rows - 1, at.y + reach); ++v) {
+    const auto* d = depth.ptr<std::uint16_t>(v);
+    const auto* m = body.mask.ptr<std::uint8_t>(v);
+    for (int u = std::max(0, at.x - reach); u <= std::min(depth.cols - 1, at.x + reach); ++u) {
+      if (!m[u]) continue;
+      const Eigen::Vector3d p = k.back_project(body.roi.x + u, body.roi.y + v, d[u] / 1000.0);
+      if ((p - tip).squaredNorm() <= r2) sum += p, ++n;
+    }
+  }
+  return sum / n + Eigen::Vector3d(0, 0, o.hand_depth_m);
+}
+
+/// The hand among the points out of the trunk that `accept` takes: the arm's free end,
+/// scored by how far out of the trunk it is, how far from the shoulder and how far over
+/// the body's surface. Out of the trunk alone would take the elbow of an arm raised
+/// beside the head; straight distances alone the elbow of a hand folded back towards the
+/// chest.
+template <class Accept>
+Candidate arm_end(const Cloud& c, const cv::Mat& frame, const Intrinsics& k, const Body& body,
+                  const Trunk& trunk, const Eigen::Vector3d& shoulder, const HandTrackerOptions& o,
+                  Accept&& accept) {
+  const float out2 = static_cast<float>(o.min_extension * o.min_extension);
+  const Eigen::Vector3f to = shoulder.cast<float>();
+  // Below the hips, how far down a point is says nothing about its being the hand (a hip
+  // is far from the shoulder too).
+  const float hips = static_cast<float>(trunk.centre.y() - kHips * trunk.s);
+  const float a = static_cast<float>(trunk.a);
+  float best = -1;
+  int tip = -1;
+  for (std::size_t i = 0; i < c.p.size(); ++i) {
+    if (c.e2[i] < out2 || !accept((c.p[i].cast<double>() - trunk.centre).eval())) continue;
+    Eigen::Vector3f q = c.p[i];
+    q.y() = std::max(q.y(), hips);
+    const float score = std::sqrt(c.e2[i]) + ((q - to).norm() + c.along[i]) / a;
+    if (score > best) best = score, tip = static_cast<int>(i);
+  }
+  Candidate out;
+  if (tip < 0) return out;
+  out.ok = true;
+  out.extension = std::sqrt(c.e2[tip]);
+  const cv::Point at(c.pixel[tip] % c.width, c.pixel[tip] / c.width);
+  out.hand = palm(frame, k, body, c.p[tip].cast<double>(), at, o);
   return out;
 }
 
-/// How much a side's candidate moves over the recording: the root of the summed
-/// variances of its position relative to the body, metres. Only frames where it is well
-/// out of the trunk count: at rest, a side's farthest point flickers between the hand
-/// and the elbow, which is no motion.
+/// Each side's arm end beside the body (index 0: x < 0, 1: x >= 0), which tells which arm
+/// moves: in front of the body, a hand may have crossed over from the other side.
+std::array<Candidate, 2> beside(const Cloud& c, const cv::Mat& frame, const Intrinsics& k,
+                                const Body& body, const Trunk& trunk, const HandTrackerOptions& o) {
+  std::array<Candidate, 2> out;
+  for (int side = 0; side < 2; ++side)
+    out[side] = arm_end(
+        c, frame, k, body, trunk, trunk.shoulder(side), o,
+        [&](const Eigen::Vector3d& r) { return (r.x() < 0) == (side == 0) && !trunk.in_front(r); });
+  return out;
+}
+
+/// How much a side's candidate moves over the recording: the median distance of its
+/// position relative to the body from its per-axis median, metres. A median, because a
+/// hand crossing over to the idle hand's side now and then moves that side's candidate
+/// for a few frames, while the gesturing hand is away from its rest most of the time.
 double spread(const std::vector<std::array<Candidate, 2>>& all, const std::vector<Body>& bodies,
               int side) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  Eigen::Vector3d square = Eigen::Vector3d::Zero();
-  int n = 0;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const Candidate& c = all[i][side];
-    if (!c.ok || c.extension < kOut) continue;
-    const Eigen::Vector3d r = c.hand - bodies[i].centre;
-    mean += r, square += r.cwiseProduct(r), ++n;
+  std::vector<Eigen::Vector3d> r;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i][side].ok) r.push_back(all[i][side].hand - bodies[i].centre);
+  if (r.size() < 2) return 0;
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  Eigen::Vector3d centre;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<double> values;
+    for (const auto& p : r) values.push_back(p[axis]);
+    centre[axis] = median(values);
   }
-  if (n < 2) return 0;
-  mean /= n;
-  return std::sqrt(std::max(0.0, (square / n - mean.cwiseProduct(mean)).sum()));
+  std::vector<double> distances;
+  for (const auto& p : r) distances.push_back((p - centre).norm());
+  return median(distances);
 }
 
 }  // namespace
@@ -283,10 +450,43 @@ HandTrack track_hand(const DepthRecording& recording, const std::filesystem::pat
   std::nth_element(scales.begin(), scales.begin() + scales.size() / 2, scales.end());
   track.body_scale = scales[scales.size() / 2];
 
+  // A hand raised over the head hides its top in some frames, not in most. In sensor
+  // coordinates, because the head keeps still while the torso centre found moves a
+  // little with the arms.
+  std::vector<double> tops;
+  for (const Body& b : bodies)
+    if (b.person && !std::isnan(b.head_top)) tops.push_back(b.head_top);
+  std::nth_element(tops.begin(), tops.begin() + tops.size() / 10, tops.end());
+  const double head_top =
+      tops.empty() ? std::numeric_limits<double>::quiet_NaN() : tops[tops.size() / 10];
+  // The silhouette's trunk shifts with the arms (an arm held against it widens it), the
+  // head does not: where the head's top is seen, the torso centre is below its crown's
+  // middle, by the recording's median height of the trunk's centre under the head's top.
+  auto head_seen = [&](const Body& b) {
+    return b.person && !std::isnan(b.head_top) && !std::isnan(b.head_x) &&
+           std::abs(b.head_top - head_top) < kAboveHead + 0.02 &&
+           std::abs(b.head_x - b.centre.x()) < 0.1;
+  };
+  std::vector<double> below;
+  for (const Body& b : bodies)
+    if (head_seen(b)) below.push_back(b.head_top - b.centre.y());
+  if (!below.empty()) {
+    std::nth_element(below.begin(), below.begin() + below.size() / 2, below.end());
+    for (Body& b : bodies)
+      if (head_seen(b))
+        b.centre.x() = b.head_x, b.centre.y() = b.head_top - below[below.size() / 2];
+  }
+  std::vector<Trunk> trunks(n);
+  std::vector<Cloud> clouds(n);
   std::vector<std::array<Candidate, 2>> all(n);
   for (std::size_t i = 0; i < n; ++i)
-    if (bodies[i].person)
-      all[i] = candidates(recording.frames[i], k, bodies[i], track.body_scale, o);
+    if (bodies[i].person) {
+      const double s = track.body_scale;
+      const double top = std::isnan(head_top) ? kHeadTop * s : head_top - bodies[i].centre.y();
+      trunks[i] = {bodies[i].centre, s, s / 2, kDepthMargin * o.trunk_half_depth_m, top};
+      clouds[i] = cloud_of(recording.frames[i], k, bodies[i], trunks[i]);
+      all[i] = beside(clouds[i], recording.frames[i], k, bodies[i], trunks[i], o);
+    }
 
   // The gesturing side moves more; with both still (a held pose), it is the one further out.
   const double left = spread(all, bodies, 0), right = spread(all, bodies, 1);
@@ -308,17 +508,12 @@ HandTrack track_hand(const DepthRecording& recording, const std::filesystem::pat
     f.body_centre = bodies[i].centre;
     f.body_scale = bodies[i].scale;
     auto usable = [&](const Candidate& c) { return c.ok && c.extension >= o.min_extension; };
-    auto near_last = [&](const Candidate& c) {
-      return !have_last || (c.hand - last).norm() <= o.max_jump_m;
-    };
-    const Candidate& mine = all[i][side];
-    const Candidate& other = all[i][1 - side];
-    // A hand crossing the body's midline shows up as the other side's candidate: near
-    // where the hand was last, while this side's is gone or far from it.
-    const Candidate* chosen = usable(mine) ? &mine : nullptr;
-    if (have_last && usable(other) && near_last(other) &&
-        (chosen == nullptr || !near_last(*chosen)))
-      chosen = &other;
+    // The gesturing arm's end on its side of the body or anywhere in front of it.
+    const Candidate hand = arm_end(clouds[i], recording.frames[i], k, bodies[i], trunks[i],
+                                   trunks[i].shoulder(side), o, [&](const Eigen::Vector3d& r) {
+                                     return (r.x() < 0) == (side == 0) || trunks[i].in_front(r);
+                                   });
+    const Candidate* chosen = usable(hand) ? &hand : nullptr;
     if (chosen == nullptr) continue;
     f.found = any = true;
     f.hand = have_last ? Eigen::Vector3d(o.smoothing * last + (1 - o.smoothing) * chosen->hand)

@@ -32,8 +32,7 @@ struct HandTrackerOptions {
   double trunk_half_depth_m = 0.1;  ///< the torso centre lies this far behind the trunk's surface
   double hand_radius_m = 0.08;      ///< body points this near the hand's tip make the hand
   double hand_depth_m = 0.03;       ///< the palm centre lies this far behind the hand's surface
-  double min_extension = 1.15;      ///< a hand is found this many trunk radii from the trunk axis
-  double max_jump_m = 0.35;         ///< farther from the last hand in one frame: the other side's
+  double min_extension = 1.0;       ///< a hand is found this many trunk radii from the trunk axis
   double smoothing = 0;             ///< weight of the previous hand position (exponential), [0, 1)
 };
 
