@@ -51,6 +51,7 @@ add_executable(irl
   src/cli/replay_media.cpp
   src/cli/run_command.cpp
   src/cli/slurm_command.cpp
+  src/cli/table_captions.cpp
   src/cli/table_renderer.cpp)
 target_link_libraries(irl PRIVATE irl_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 set_target_properties(irl PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")

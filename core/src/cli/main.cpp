@@ -38,6 +38,7 @@ commands:
         --out DIR --fps F          results/<name>/replay/<point>/agent<N>_episode<E>/ by
                                    default: replay.avi, replay.mp4, replay_strip.png,
                                    trajectory.csv (cleaning_table only)
+        --cache DIR                recorded feedback's prediction cache, as for run
 
   validate FILE [key.path=value]   check an experiment without running it
   plugins                          list the plugins found, with their parameters

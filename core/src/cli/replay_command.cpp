@@ -107,12 +107,12 @@ void rename_into_place(const fs::path& tmp, const fs::path& dir) {
 }  // namespace
 
 int replay_command(int argc, char** argv) {
-  const Args args =
-      parse_args(argc, argv, 2, {"plugin-path", "point", "agent", "episode", "out", "fps"}, {});
+  const Args args = parse_args(
+      argc, argv, 2, {"plugin-path", "point", "agent", "episode", "out", "fps", "cache"}, {});
   if (args.positional.size() != 1)
     throw InputError(
         "usage: irl replay FILE [key.path=value ...] [--point ID] [--agent N] [--episode E] "
-        "[--out DIR] [--fps F]");
+        "[--out DIR] [--fps F] [--cache DIR]");
   const fs::path file = experiment_file(args, "replay");
   const Registry registry = load_registry(args);
   const Experiment experiment = load_experiment(file, args.overrides, registry);
@@ -144,7 +144,10 @@ int replay_command(int argc, char** argv) {
         "states cannot be drawn as a table)",
         point.id, point.environment.descriptor().name));
   const auto start = std::chrono::steady_clock::now();
-  const PointSetup setup = prepare_point(point);
+  // As irl run prepares it: recorded feedback's predictions come from the same cache.
+  PredictionOptions options;
+  options.cache_dir = args.flag("cache").value_or("cache/predictions");
+  const PointSetup setup = prepare_point(point, true, options);
 
   // The folder is made before training so that an unwritable one costs nothing.
   const fs::path parent = dir.parent_path();

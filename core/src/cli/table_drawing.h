@@ -1,0 +1,48 @@
+// Drawing helpers the table's pictures share (table_renderer.cpp draws the scene,
+// table_captions.cpp the captions around it): text, label boxes and the colours
+// that mark a verdict.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "table_renderer.h"
+
+namespace irl::cli::drawing {
+
+inline const cv::Scalar kRed{40, 40, 220}, kGreen{60, 170, 40}, kAmber{20, 160, 235};
+inline const cv::Scalar kInk{40, 36, 34};
+
+/// The nearest pixel.
+inline cv::Point px(cv::Point2d p) {
+  return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
+}
+
+/// Anti-aliased text, baseline at `at`.
+inline void put(cv::Mat& img, const std::string& text, cv::Point at, double scale, cv::Scalar color,
+                int thick = 1, int font = cv::FONT_HERSHEY_SIMPLEX) {
+  cv::putText(img, text, at, font, scale, color, thick, cv::LINE_AA);
+}
+
+/// `text` on a filled box whose baseline starts at `at`; returns the box width.
+inline int label(cv::Mat& img, const std::string& text, cv::Point at, double scale, cv::Scalar fill,
+                 cv::Scalar ink) {
+  int base = 0;
+  const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &base);
+  const cv::Rect box(at.x, at.y - size.height - 6, size.width + 12, size.height + base + 8);
+  cv::rectangle(img, box, fill, cv::FILLED, cv::LINE_AA);
+  put(img, text, {at.x + 6, at.y}, scale, ink);
+  return box.width;
+}
+
+/// Red for failed, green for final, amber for cut off, ink otherwise.
+inline cv::Scalar verdict_colour(Verdict v) {
+  return v == Verdict::failed      ? kRed
+         : v == Verdict::final     ? kGreen
+         : v == Verdict::truncated ? kAmber
+                                   : kInk;
+}
+
+}  // namespace irl::cli::drawing
