@@ -1,5 +1,8 @@
 #include "registry.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -78,6 +81,27 @@ static const Descriptor& load_descriptor(const fs::path& file) {
   return descriptor;
 }
 
+// Plugins are code that runs with the user's rights, so whoever can write a plugin
+// directory or file can run code as the user: one writable by group or others, or
+// owned by someone other than the user or root, is refused (stat follows symlinks,
+// so a link is judged by what it points to).
+static void check_trusted(const fs::path& path, const char* what) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return;  // gone: nothing is loaded from it
+  const unsigned mode = st.st_mode & 07777;
+  if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0)
+    throw PluginError(fmt::format(
+        "{}: plugin {} writable by {} (mode {:04o}): other users could put code in it that "
+        "would run as you; refused. Fix: chmod go-w {}",
+        path.string(), what, (st.st_mode & S_IWOTH) != 0 ? "all users" : "its group", mode,
+        path.string()));
+  if (st.st_uid != 0 && st.st_uid != ::geteuid())
+    throw PluginError(fmt::format(
+        "{}: plugin {} owned by user id {}, not by you ({}) or root (mode {:04o}): refused. "
+        "Fix: chown it, or use a plugin directory of your own",
+        path.string(), what, st.st_uid, ::geteuid(), mode));
+}
+
 Registry Registry::load(const std::vector<fs::path>& dirs) {
   Registry registry;
   std::vector<fs::path> seen;
@@ -85,6 +109,7 @@ Registry Registry::load(const std::vector<fs::path>& dirs) {
     registry.searched_.push_back(dir);
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
+    check_trusted(dir, "directory is");
     std::vector<fs::path> files;
     for (const auto& item : fs::directory_iterator(dir, ec))
       if (item.is_regular_file() && is_plugin_file_name(item.path())) files.push_back(item.path());
@@ -93,6 +118,7 @@ Registry Registry::load(const std::vector<fs::path>& dirs) {
       const fs::path canonical = fs::weakly_canonical(file);
       if (std::find(seen.begin(), seen.end(), canonical) != seen.end()) continue;
       seen.push_back(canonical);
+      check_trusted(file, "file is");
       const Descriptor& d = load_descriptor(file);
       if (const PluginEntry* other = registry.find(d.kind, d.name)) {
         throw PluginError(fmt::format("two {} plugins named '{}': {} and {}", kind_name(d.kind),
@@ -130,6 +156,9 @@ std::string Registry::unknown_message(Kind kind, const std::string& name) const 
   return message;
 }
 
+// An empty entry ("a::b", a trailing ':') adds nothing: unlike PATH, it never means
+// the current directory. A relative directory written out ("." or "lib") is the user's
+// choice and is kept.
 static void append_paths(std::vector<fs::path>& out, const std::string& list) {
   std::size_t start = 0;
   while (start <= list.size()) {

@@ -18,7 +18,9 @@ struct PluginEntry {
 class Registry final {
  public:
   /// Loads every plugin file in `dirs`, in order. Any file that is not a usable
-  /// plugin, or two plugins of one kind with one name, is a PluginError.
+  /// plugin, two plugins of one kind with one name, or a directory or plugin file
+  /// that is writable by group or others or owned by another user than the current
+  /// one or root, is a PluginError.
   static Registry load(const std::vector<std::filesystem::path>& dirs);
 
   /// The plugin of `kind` named `name`, or nullptr.
