@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -33,6 +34,7 @@ bool valid(const Prediction& p, std::size_t classes) {
 // What a file contributes to a cache key: the content of a regular file, or of every
 // file under a folder (model files), or nothing when the text names no file.
 void hash_named_files(Fnv1a& h, const std::string& value) {
+  if (value.empty()) return;  // names no file (else: the whole source tree, below)
   std::error_code ec;
   fs::path p(value);
   if (!p.is_absolute() && !fs::exists(p, ec)) p = fs::path(IRL_SOURCE_DIR) / p;
@@ -64,33 +66,60 @@ std::string escape(const std::string& s) {
 
 }  // namespace
 
-// Cache file: one line per recording, tab-separated: content hash, label, confidence,
-// detail; a damaged line is dropped (and recomputed).
+// Cache file: a header line "# irl prediction cache v2 checksum <FNV-1a 64 of the rest,
+// hex>", then one line per recording, tab-separated: content hash, label, confidence,
+// detail. A file that fails its checksum or holds any malformed line is damaged as a
+// whole: none of its entries is used (all are recomputed and the file rewritten).
+constexpr std::string_view kCacheHeader = "# irl prediction cache v2 checksum ";
+
 std::map<std::string, Recognition> read_prediction_cache(const fs::path& file,
-                                                         std::size_t classes) {
+                                                         std::size_t classes,
+                                                         std::string* problem) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  auto damaged = [&](const std::string& what) {
+    if (problem != nullptr) *problem = what;
+    return std::map<std::string, Recognition>{};
+  };
+  const std::size_t eol = text.find('\n');
+  if (!text.starts_with(kCacheHeader) || eol == std::string::npos)
+    return damaged("no '# irl prediction cache v2' header: an older or damaged cache");
+  const std::string_view stored =
+      std::string_view(text).substr(kCacheHeader.size(), eol - kCacheHeader.size());
+  const std::string_view body = std::string_view(text).substr(eol + 1);
+  if (stored != fmt::format("{:016x}", fnv1a(body)))
+    return damaged("checksum mismatch: the file was altered, damaged or truncated");
   std::map<std::string, Recognition> entries;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
+  std::size_t start = 0;
+  for (int number = 2; start < body.size(); ++number) {
+    const std::size_t end = body.find('\n', start);
+    if (end == std::string_view::npos) return damaged(fmt::format("line {}: no line end", number));
+    const std::string line(body.substr(start, end - start));
+    start = end + 1;
     std::vector<std::string> f;
-    std::size_t start = 0;
+    std::size_t from = 0;
     for (int i = 0; i < 3; ++i) {
-      const std::size_t tab = line.find('\t', start);
+      const std::size_t tab = line.find('\t', from);
       if (tab == std::string::npos) break;
-      f.push_back(line.substr(start, tab - start));
-      start = tab + 1;
+      f.push_back(line.substr(from, tab - from));
+      from = tab + 1;
     }
-    if (f.size() != 3) continue;
     Recognition r;
-    r.detail = line.substr(start);
+    if (f.size() == 3) r.detail = line.substr(from);
+    if (f.size() != 3 || f[0].empty() || r.detail.find_first_of("\t\r") != std::string::npos)
+      return damaged(fmt::format("line {}: expected hash, label, confidence and detail", number));
     auto [p1, e1] = std::from_chars(f[1].data(), f[1].data() + f[1].size(), r.prediction.label);
     auto [p2, e2] =
         std::from_chars(f[2].data(), f[2].data() + f[2].size(), r.prediction.confidence);
     if (e1 != std::errc() || e2 != std::errc() || p1 != f[1].data() + f[1].size() ||
         p2 != f[2].data() + f[2].size() || !valid(r.prediction, classes))
-      continue;
-
-    entries[f[0]] = r;
+      return damaged(fmt::format("line {}: '{}' '{}' is no label with a confidence in [0, 1]",
+                                 number, f[1], f[2]));
+    if (!entries.emplace(f[0], r).second)
+      return damaged(fmt::format("line {}: recording {} listed twice", number, f[0]));
   }
   return entries;
 }
@@ -101,8 +130,15 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
                                           CacheStats* stats) {
   const fs::path file =
       cache_dir.empty() ? fs::path() : cache_dir / (cache_key(recognizer, bank) + ".tsv");
+  std::string problem;
   std::map<std::string, Recognition> cache =
-      file.empty() ? decltype(cache){} : read_prediction_cache(file, bank.classes.size());
+      file.empty() ? decltype(cache){}
+                   : read_prediction_cache(file, bank.classes.size(), &problem);
+  if (!problem.empty())
+    fmt::print(stderr,
+               "[irl] warning: {}: damaged prediction cache ({}); none of it is used: every "
+               "prediction is recomputed and the file rewritten\n",
+               file.string(), problem);
   std::vector<std::string> hashes;
   std::vector<std::size_t> todo;
   std::vector<Recognition> out(which.size());
@@ -183,11 +219,11 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
     s.create_seconds = slowest_create;
     if (!file.empty()) {
       for (std::size_t k : todo) cache[hashes[k]] = out[k];
-      std::string text;
+      std::string body;
       for (const auto& [hash, r] : cache)
-        text += fmt::format("{}\t{}\t{}\t{}\n", hash, r.prediction.label, r.prediction.confidence,
+        body += fmt::format("{}\t{}\t{}\t{}\n", hash, r.prediction.label, r.prediction.confidence,
                             escape(r.detail));
-      write_text_atomically(file, text);
+      write_text_atomically(file, fmt::format("{}{:016x}\n", kCacheHeader, fnv1a(body)) + body);
     }
   }
   if (stats != nullptr) *stats = s;

@@ -21,10 +21,12 @@ struct CacheStats {
   double create_seconds = 0;  ///< creating one recogniser (model loading), the slowest thread
 };
 
-/// The entries of a cache file by recording content hash; damaged lines are dropped (and
-/// recomputed by bank_predictions), a missing file reads as empty.
+/// The entries of a cache file by recording content hash; never throws. A missing file
+/// reads as empty; so does a damaged one (failed checksum, no v2 header, any malformed
+/// line), whose entries are never used: `problem`, if given, then says what is wrong.
 std::map<std::string, Recognition> read_prediction_cache(const std::filesystem::path& file,
-                                                         std::size_t classes);
+                                                         std::size_t classes,
+                                                         std::string* problem = nullptr);
 
 /// The predictions for bank.recordings[i], i in `which`, in that order.
 std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const Environment& env,

@@ -97,8 +97,9 @@ class GestureGwr final : public Recognizer {
         text << in.rdbuf();
         classifier_ = GestureClassifier::from_text(text.str(), file.string(), classes_, options_);
         return;
-      } catch (const std::invalid_argument&) {
+      } catch (const std::invalid_argument& e) {
         // A damaged file (bad checksum, truncated) is never used: retrain and replace it.
+        fmt::print(stderr, "gesture_gwr: unusable saved networks ({}); retraining\n", e.what());
       }
     }
     std::vector<MotionFeatures> features;

@@ -61,7 +61,8 @@ TEST(SpeechRun, DocksLabelsMostUtterancesAndCachesItsPredictions) {
                           {"recognizer.sentences=" + (cwd / "fewer.yaml").string()});
   ASSERT_EQ(other.status, 0) << other.err;
   EXPECT_NE(other.out.find("15 recognised now"), std::string::npos) << other.out;
-  // A damaged cache line (a confidence that is no number in [0, 1]) is recomputed.
+  // A damaged cache line (a confidence that is no number in [0, 1]) makes the whole file
+  // damaged: none of it is used, everything is recomputed.
   fs::path cache_file;
   for (const auto& f : fs::directory_iterator(cwd / "cache" / "predictions"))  // the newest
     if (cache_file.empty() || f.last_write_time() > fs::last_write_time(cache_file))
@@ -74,8 +75,9 @@ TEST(SpeechRun, DocksLabelsMostUtterancesAndCachesItsPredictions) {
   const auto damaged = eval(cwd, "speech_docks", small_bank() / "manifest.csv",
                             {"recognizer.sentences=" + (cwd / "fewer.yaml").string()});
   ASSERT_EQ(damaged.status, 0) << damaged.err;
-  EXPECT_NE(damaged.out.find("1 recognised now, 14 from the cache"), std::string::npos)
+  EXPECT_NE(damaged.out.find("15 recognised now, 0 from the cache"), std::string::npos)
       << damaged.out;
+  EXPECT_NE(damaged.err.find("damaged prediction cache"), std::string::npos) << damaged.err;
 }
 
 TEST(SpeechRun, GrammarDecodingLabelsCleanUtterances) {
