@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 namespace irl {
@@ -191,14 +192,62 @@ static ConfigNode convert(const YAML::Node& node, const std::string& file) {
   return {};
 }
 
+namespace {
+
+// Where each document starts and where its root node is; nothing else is kept.
+struct DocumentMarks final : YAML::EventHandler {
+  std::vector<YAML::Mark> starts, roots;
+  bool root_seen = false;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    roots.push_back(mark);
+    root_seen = false;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+  void node(const YAML::Mark& mark) {
+    if (!root_seen) roots.back() = mark;
+    root_seen = true;
+  }
+};
+
+}  // namespace
+
 ConfigNode parse_yaml(const std::string& text, const std::string& display_name) {
   try {
-    const auto documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
+    // Not YAML::LoadAll: yaml-cpp 0.7 returns empty documents forever, all at one
+    // position, from text it cannot start a node with ("- a\n, b"; fixed upstream by
+    // jbeder/yaml-cpp#1319), so look at three at most.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentMarks starts;
+    for (int i = 0; i < 3 && parser.HandleNextDocument(starts); ++i) {
+    }
+    const auto& m = starts.starts;
+    for (std::size_t i = 1; i < m.size(); ++i)
+      if (m[i].pos == m[i - 1].pos)
+        throw ConfigError(Diagnostic{origin_of(m[i], display_name), "",
+                                     "malformed YAML: no value can start here"});
+    if (m.size() > 1)
       throw ConfigError(
-          Diagnostic{origin_of(documents[1].Mark(), display_name), "",
+          Diagnostic{origin_of(starts.roots[1], display_name), "",
                      "more than one YAML document ('---'); a config is one document"});
-    return convert(documents.empty() ? YAML::Node() : documents[0], display_name);
+    return convert(YAML::Load(text), display_name);
 
   } catch (const YAML::ParserException& e) {
     throw ConfigError(Diagnostic{origin_of(e.mark, display_name), "", "malformed YAML: " + e.msg});
