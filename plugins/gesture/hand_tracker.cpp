@@ -1,7 +1,7 @@
-// The depth hand tracker (hand_tracker.h). Two passes: the first finds the person, the
-// torso centre and the trunk width in every frame; the second, with the recording's
-// median trunk width (one pose's arms against the trunk would otherwise change how far
-// out a hand has to be), finds each side's hand candidate, and then the gesturing side.
+// The depth hand tracker (hand_tracker.h). Three passes over the frames: the person, the
+// torso centre, the trunk width and the head's top in each; then, with the recording's
+// median trunk width and head top (a pose's arms or a raised hand would otherwise move
+// the body model), each side's arm end; then the gesturing side and its hand.
 #include "hand_tracker.h"
 
 #include <algorithm>
@@ -28,6 +28,7 @@ constexpr double kDepthMargin = 1.5;  // the trunk's depth semi-axis, in half de
 // And in metres.
 constexpr double kCrown = 0.06;         // below the head's top: its crown
 constexpr double kAboveHead = 0.03;     // noise on the head's top
+constexpr double kHeadSeen = 0.05;      // a head's top this near the recording's is the head
 constexpr double kJoin = 0.04;          // neighbouring points this near are one surface
 constexpr double kBucket = 0.002;       // of the surface distances' buckets
 constexpr double kCoreFraction = 0.75;  // the trunk's core: at least this deep inside
@@ -386,18 +387,6 @@ Candidate arm_end(const Cloud& c, const cv::Mat& frame, const Intrinsics& k, con
   return out;
 }
 
-/// Each side's arm end beside the body (index 0: x < 0, 1: x >= 0), which tells which arm
-/// moves: in front of the body, a hand may have crossed over from the other side.
-std::array<Candidate, 2> beside(const Cloud& c, const cv::Mat& frame, const Intrinsics& k,
-                                const Body& body, const Trunk& trunk, const HandTrackerOptions& o) {
-  std::array<Candidate, 2> out;
-  for (int side = 0; side < 2; ++side)
-    out[side] = arm_end(
-        c, frame, k, body, trunk, trunk.shoulder(side), o,
-        [&](const Eigen::Vector3d& r) { return (r.x() < 0) == (side == 0) && !trunk.in_front(r); });
-  return out;
-}
-
 /// How much a side's candidate moves over the recording: the median distance of its
 /// position relative to the body from its per-axis median, metres. A median, because a
 /// hand crossing over to the idle hand's side now and then moves that side's candidate
@@ -421,6 +410,32 @@ double spread(const std::vector<std::array<Candidate, 2>>& all, const std::vecto
   std::vector<double> distances;
   for (const auto& p : r) distances.push_back((p - centre).norm());
   return median(distances);
+}
+
+/// The head's top, in sensor coordinates: the lowest tenth of the frames' highest points
+/// above the torso centre, because a hand raised over the head hides it in some frames,
+/// not in most. Where a frame sees it, the torso centre is moved under the head's crown
+/// (the silhouette's trunk shifts with the arms, an arm held against it widens it; the
+/// head does not), by the recording's median height of the trunk's centre under the top.
+double centre_under_head(std::vector<Body>& bodies) {
+  std::vector<double> tops;
+  for (const Body& b : bodies)
+    if (b.person && !std::isnan(b.head_top)) tops.push_back(b.head_top);
+  if (tops.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::nth_element(tops.begin(), tops.begin() + tops.size() / 10, tops.end());
+  const double head_top = tops[tops.size() / 10];
+  auto seen = [&](const Body& b) {
+    return b.person && !std::isnan(b.head_x) && std::abs(b.head_top - head_top) < kHeadSeen &&
+           std::abs(b.head_x - b.centre.x()) < kHeadSeen * 2;
+  };
+  std::vector<double> below;
+  for (const Body& b : bodies)
+    if (seen(b)) below.push_back(b.head_top - b.centre.y());
+  if (below.empty()) return head_top;
+  std::nth_element(below.begin(), below.begin() + below.size() / 2, below.end());
+  for (Body& b : bodies)
+    if (seen(b)) b.centre.x() = b.head_x, b.centre.y() = b.head_top - below[below.size() / 2];
+  return head_top;
 }
 
 }  // namespace
@@ -450,50 +465,34 @@ HandTrack track_hand(const DepthRecording& recording, const std::filesystem::pat
   std::nth_element(scales.begin(), scales.begin() + scales.size() / 2, scales.end());
   track.body_scale = scales[scales.size() / 2];
 
-  // A hand raised over the head hides its top in some frames, not in most. In sensor
-  // coordinates, because the head keeps still while the torso centre found moves a
-  // little with the arms.
-  std::vector<double> tops;
-  for (const Body& b : bodies)
-    if (b.person && !std::isnan(b.head_top)) tops.push_back(b.head_top);
-  std::nth_element(tops.begin(), tops.begin() + tops.size() / 10, tops.end());
-  const double head_top =
-      tops.empty() ? std::numeric_limits<double>::quiet_NaN() : tops[tops.size() / 10];
-  // The silhouette's trunk shifts with the arms (an arm held against it widens it), the
-  // head does not: where the head's top is seen, the torso centre is below its crown's
-  // middle, by the recording's median height of the trunk's centre under the head's top.
-  auto head_seen = [&](const Body& b) {
-    return b.person && !std::isnan(b.head_top) && !std::isnan(b.head_x) &&
-           std::abs(b.head_top - head_top) < kAboveHead + 0.02 &&
-           std::abs(b.head_x - b.centre.x()) < 0.1;
-  };
-  std::vector<double> below;
-  for (const Body& b : bodies)
-    if (head_seen(b)) below.push_back(b.head_top - b.centre.y());
-  if (!below.empty()) {
-    std::nth_element(below.begin(), below.begin() + below.size() / 2, below.end());
-    for (Body& b : bodies)
-      if (head_seen(b))
-        b.centre.x() = b.head_x, b.centre.y() = b.head_top - below[below.size() / 2];
-  }
-  std::vector<Trunk> trunks(n);
-  std::vector<Cloud> clouds(n);
-  std::vector<std::array<Candidate, 2>> all(n);
-  for (std::size_t i = 0; i < n; ++i)
-    if (bodies[i].person) {
-      const double s = track.body_scale;
-      const double top = std::isnan(head_top) ? kHeadTop * s : head_top - bodies[i].centre.y();
-      trunks[i] = {bodies[i].centre, s, s / 2, kDepthMargin * o.trunk_half_depth_m, top};
-      clouds[i] = cloud_of(recording.frames[i], k, bodies[i], trunks[i]);
-      all[i] = beside(clouds[i], recording.frames[i], k, bodies[i], trunks[i], o);
+  const double head_top = centre_under_head(bodies);
+  // Per frame, each side's arm end beside the body (which arm moves) and the arm's end
+  // on that side or anywhere in front of the body (where that arm's hand is), for either
+  // side's arm being the gesturing one.
+  std::vector<std::array<Candidate, 2>> beside(n), hands(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!bodies[i].person) continue;
+    const double s = track.body_scale;
+    const double top = std::isnan(head_top) ? kHeadTop * s : head_top - bodies[i].centre.y();
+    const Trunk t{bodies[i].centre, s, s / 2, kDepthMargin * o.trunk_half_depth_m, top};
+    const Cloud cloud = cloud_of(recording.frames[i], k, bodies[i], t);
+    for (int side = 0; side < 2; ++side) {
+      auto end = [&](auto&& accept) {
+        return arm_end(cloud, recording.frames[i], k, bodies[i], t, t.shoulder(side), o, accept);
+      };
+      beside[i][side] = end(
+          [&](const Eigen::Vector3d& r) { return (r.x() < 0) == (side == 0) && !t.in_front(r); });
+      hands[i][side] = end(
+          [&](const Eigen::Vector3d& r) { return (r.x() < 0) == (side == 0) || t.in_front(r); });
     }
+  }
 
   // The gesturing side moves more; with both still (a held pose), it is the one further out.
-  const double left = spread(all, bodies, 0), right = spread(all, bodies, 1);
+  const double left = spread(beside, bodies, 0), right = spread(beside, bodies, 1);
   int side = right > left ? 1 : 0;
   if (std::abs(right - left) < 0.03) {
     double out[2] = {0, 0};
-    for (const auto& c : all)
+    for (const auto& c : beside)
       for (int s = 0; s < 2; ++s) out[s] += c[s].ok ? c[s].extension : 0;
     side = out[1] > out[0] ? 1 : 0;
   }
@@ -507,17 +506,11 @@ HandTrack track_hand(const DepthRecording& recording, const std::filesystem::pat
     if (!f.person) continue;
     f.body_centre = bodies[i].centre;
     f.body_scale = bodies[i].scale;
-    auto usable = [&](const Candidate& c) { return c.ok && c.extension >= o.min_extension; };
-    // The gesturing arm's end on its side of the body or anywhere in front of it.
-    const Candidate hand = arm_end(clouds[i], recording.frames[i], k, bodies[i], trunks[i],
-                                   trunks[i].shoulder(side), o, [&](const Eigen::Vector3d& r) {
-                                     return (r.x() < 0) == (side == 0) || trunks[i].in_front(r);
-                                   });
-    const Candidate* chosen = usable(hand) ? &hand : nullptr;
-    if (chosen == nullptr) continue;
+    const Candidate& hand = hands[i][side];
+    if (!hand.ok || hand.extension < o.min_extension) continue;
     f.found = any = true;
-    f.hand = have_last ? Eigen::Vector3d(o.smoothing * last + (1 - o.smoothing) * chosen->hand)
-                       : chosen->hand;
+    f.hand =
+        have_last ? Eigen::Vector3d(o.smoothing * last + (1 - o.smoothing) * hand.hand) : hand.hand;
     f.relative = f.hand - f.body_centre;
     last = f.hand, have_last = true;
   }

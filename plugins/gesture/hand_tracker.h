@@ -3,16 +3,25 @@
 // need (after Parisi et al., HandSOM 2014, who tracked the hand in depth video the same
 // way: segment the person, find the torso, take the hand as the body's extremity).
 //
-// Per frame: the person is the largest edge-free region of human size (so a wall or a
-// floor behind is left out), grown to every pixel in a depth band around it; the torso
-// centre is the centroid of the silhouette's thickest part (distance transform), moved
-// half a trunk depth behind the trunk's surface; every body point gets its distance
-// from the trunk (an elliptic cylinder, as wide as the silhouette's trunk, head and
-// legs left out), and the farthest point on each side of the body is that side's hand
-// candidate. That point may be the extremity in the image (a hand out to the side or
-// raised) or the point nearest the sensor (a hand reaching forwards in front of the
-// torso): the same distance covers both. Over the whole recording the side whose
-// candidate moves more is the gesturing hand.
+// Per frame: the person is the largest edge-free region of human size (so a wall
+// behind is left out), grown to every pixel in a depth band around it; the torso centre
+// is the centroid of the silhouette's thickest part (distance transform) moved half a
+// trunk depth behind its surface, and, where the head's top is seen, under the head's
+// crown (an arm held against the trunk shifts the trunk's silhouette, not the head). The
+// hand is the gesturing arm's free end among the body points out of the trunk (an
+// elliptic cylinder as wide as the trunk; head and legs left out): the point that is
+// farthest out of the trunk, from the shoulder and from the torso centre over the body's
+// surface together. That covers a hand out to the side or raised, a hand reaching
+// towards the sensor in front of the torso (the nearest point, far out of the trunk's
+// depth), an arm raised beside the head and a hand folded back in front of the chest;
+// the hand may cross the body's midline in front of it. Over the whole recording, the
+// side whose arm end moves more is the gesturing hand's.
+//
+// Limits: a hand held against the body (not 20 cm in front of it) is not told from the
+// body, and the elbow is taken for it; a person turned more than about 20 degrees away
+// from the sensor has an outstretched arm behind the depth band; parts outside the image
+// are not seen (at 320x240 and fx = 285, the view is +-22.8 degrees vertically: a hand
+// raised over the head leaves it nearer than about 2.3 m).
 #pragma once
 
 #include <filesystem>
@@ -24,7 +33,7 @@
 
 namespace irl::gesture {
 
-/// The tracker's parameters; the defaults suit a person 1 to 4 m from the sensor.
+/// The tracker's parameters; the defaults suit a person 2 to 3.6 m from the sensor (tested).
 struct HandTrackerOptions {
   double band_front_m = 1.2;        ///< the person: pixels up to this far in front of the trunk ...
   double band_back_m = 0.35;        ///< ... and this far behind it
@@ -32,7 +41,7 @@ struct HandTrackerOptions {
   double trunk_half_depth_m = 0.1;  ///< the torso centre lies this far behind the trunk's surface
   double hand_radius_m = 0.08;      ///< body points this near the hand's tip make the hand
   double hand_depth_m = 0.03;       ///< the palm centre lies this far behind the hand's surface
-  double min_extension = 1.0;       ///< a hand is found this many trunk radii from the trunk axis
+  double min_extension = 1.0;       ///< out of the trunk: this many trunk radii from its axis
   double smoothing = 0;             ///< weight of the previous hand position (exponential), [0, 1)
 };
 
@@ -43,7 +52,9 @@ struct HandFrame {
   Eigen::Vector3d hand = Eigen::Vector3d::Zero();         ///< palm centre, sensor coordinates, m
   Eigen::Vector3d relative = Eigen::Vector3d::Zero();     ///< hand - body_centre, metres
   Eigen::Vector3d body_centre = Eigen::Vector3d::Zero();  ///< the torso centre, sensor coordinates
-  double body_scale = 0;  ///< width of the silhouette's trunk (about the shoulder width), m
+  /// The silhouette's trunk width, metres: about the shoulder width, more with arms held
+  /// at the trunk's sides.
+  double body_scale = 0;
 };
 
 struct HandTrack {

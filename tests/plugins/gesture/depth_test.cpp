@@ -17,6 +17,7 @@
 #include "depth.h"
 #include "depth_renderer.h"
 #include "hand_tracker.h"
+#include "synthetic_trainer.h"
 #include "test_support.h"
 
 namespace irl::gesture {
@@ -328,9 +329,9 @@ DepthRecording render_pose(double z0, const ArmPose& arm, bool left_hand, double
   return synth::render_depth_recording(truth, o);
 }
 
-// Tolerances: the hand within 5 cm in every frame (measured: under 2.5 cm); the hand
-// relative to the torso within 7 cm (measured: under 6 cm; the torso centre moves towards
-// an arm held against the trunk by about 3 cm).
+// Tolerances: the hand within 5 cm in every frame, the hand relative to the torso within
+// 7 cm (measured: at most 2 cm and 5 cm; the torso centre's height moves with the arms by
+// a few centimetres).
 constexpr double kHandTolerance = 0.05, kRelativeTolerance = 0.07;
 
 TEST(HandTracker, RecoversARenderedHandInEveryPose) {
@@ -383,6 +384,35 @@ TEST(HandTracker, FollowsTheHandThatMoves) {
               kHandTolerance)
         << "frame " << i;
   }
+}
+
+// The synthetic trainer's gestures, rendered as its bank does: the hand within 5 cm in
+// at least 60% of each take's frames and 85% of all, and the gesturing hand's side found
+// (measured on 84 takes, 12 subjects: 87% to 99% of the frames per gesture, 95% in all;
+// the misses are hands folded back against the body in go_home and grasp, where the
+// elbow is the arm's end).
+TEST(HandTracker, TracksTheSyntheticTrainersGestures) {
+  int within = 0, frames = 0;
+  for (int g = 0; g < synth::kGestures; ++g) {
+    const synth::Subject subject = synth::make_subject(7, g % 3);
+    const synth::Take take = synth::synthesise_take(7, subject, synth::Gesture(g), 0);
+    synth::DepthRenderOptions o;
+    const double k = subject.height / 1.75;
+    for (double* r : {&o.body.head, &o.body.neck, &o.body.trunk, &o.body.upper_arm, &o.body.forearm,
+                      &o.body.hand, &o.body.thigh, &o.body.shin, &o.body.foot})
+      *r *= k;
+    o.seed = 11 + static_cast<std::uint64_t>(g);
+    const HandTrack track = track_hand(synth::render_depth_recording(take.body, o), "take");
+    SCOPED_TRACE(fmt::format("{} by {}", synth::kGestureNames[g], subject.id));
+    EXPECT_EQ(track.image_side, take.hand == Joint::left_hand ? 1 : -1);
+    int good = 0;
+    for (std::size_t i = 0; i < take.body.frames.size(); ++i)
+      good += track.frames[i].found &&
+              (track.frames[i].hand - take.body.frames[i][take.hand].position).norm() < 0.05;
+    EXPECT_GE(good, 0.6 * static_cast<double>(take.body.frames.size()));
+    within += good, frames += static_cast<int>(take.body.frames.size());
+  }
+  EXPECT_GE(within, 0.85 * frames);
 }
 
 TEST(HandTracker, RefusesRecordingsWithoutAHand) {
