@@ -16,6 +16,8 @@ packages=(
   python3 python3-matplotlib python3-numpy
   # the cluster path: a real single-node Slurm for the tests (tools/slurm-local.sh)
   slurm-wlm munge
+  # fuzzing (tools/fuzz.sh): clang and its libFuzzer and sanitizer runtimes
+  clang libclang-rt-14-dev
 
 )
 
