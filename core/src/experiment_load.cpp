@@ -23,8 +23,9 @@ static fs::path find_include(const std::string& name, const fs::path& including,
     tried.push_back(fs::current_path() / p);
     tried.push_back(fs::path(IRL_SOURCE_DIR) / p);
   }
+  std::error_code error;  // a name the system refuses (too long, say) is not found either
   for (const auto& t : tried)
-    if (fs::is_regular_file(t)) return t;
+    if (fs::is_regular_file(t, error)) return t;
   std::vector<std::string> names;
   for (const auto& t : tried) names.push_back(t.lexically_normal().string());
   throw ConfigError(Diagnostic{

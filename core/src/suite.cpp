@@ -31,8 +31,9 @@ std::vector<fs::path> suite_experiments(const fs::path& file) {
       std::vector<fs::path> tried{file.parent_path() / name, name, fs::path(IRL_SOURCE_DIR) / name};
       if (name.is_absolute()) tried = {name};
       const fs::path* found = nullptr;
+      std::error_code error;  // a name the system refuses (too long, say) is not found either
       for (const auto& t : tried)
-        if (fs::is_regular_file(t)) {
+        if (fs::is_regular_file(t, error)) {
           found = &t;
           break;
         }
