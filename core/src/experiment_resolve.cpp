@@ -173,14 +173,16 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
   Params top = check_params(tree, "", top_level_specs(), sections, problems, resolved);
   if (top.has("name") && top.get_text("name").empty())
     resolved.set("name", ConfigNode::scalar(default_name, {}), {});
-  // The name becomes a folder under the results root: one plain path component.
-  const std::string name = resolved.find("name")->text();
+  // The name becomes a folder under the results root: one plain path component. (A name
+  // that is no text, a mapping say, is reported by check_params and left out.)
+  const ConfigNode* resolved_name = resolved.find("name");
+  const std::string name = resolved_name != nullptr ? resolved_name->text() : "";
   const bool plain =
       !name.empty() && name != "." && name != ".." &&
       std::all_of(name.begin(), name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
       });
-  if (!plain) {
+  if (resolved_name != nullptr && !plain) {
     const ConfigNode* node = tree.find("name");
     problems.push_back({node != nullptr ? node->origin() : tree.origin(), "name",
                         "'" + name +

@@ -1,0 +1,3 @@
+name: {a: 1}
+environment: {plugin: cleaning_table}
+learner: {plugin: sarsa}
