@@ -1,7 +1,17 @@
 // Bad input, as a user would make it: each case exits with status 2, names the
 // file, line, column and key with what was expected, and writes no results.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <functional>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "irl/hash.h"
 #include "test_support.h"
 
 namespace irl {
@@ -20,7 +30,25 @@ struct Case {
   std::string experiment;               ///< written to e.yaml; empty: no file
   std::vector<std::string> extra_args;  ///< after the file
   std::vector<std::string> expected;    ///< substrings of stderr
+  std::function<void(const fs::path&)> prepare = nullptr;  ///< run in the case's folder first
 };
+
+/// Makes `plugins/` in the case's folder with `dir_mode`, holding a copy of a faulty
+/// plugin with `file_mode` if given (were it loaded, the message would say "not an irl
+/// plugin": the refusal comes before any code is loaded).
+std::function<void(const fs::path&)> plugin_dir(fs::perms dir_mode,
+                                                std::optional<fs::perms> file_mode = {}) {
+  return [=](const fs::path& cwd) {
+    const fs::path dir = cwd / "plugins";
+    fs::create_directories(dir);
+    if (file_mode) {
+      const fs::path file = dir / "irl_fault_no_symbol.so";
+      fs::copy_file(fs::path(IRL_FAULTY_PLUGIN_DIR) / "no_symbol" / "irl_fault_no_symbol.so", file);
+      fs::permissions(file, *file_mode, fs::perm_options::replace);
+    }
+    fs::permissions(dir, dir_mode, fs::perm_options::replace);
+  };
+}
 
 std::vector<Case> cases() {
   const std::string good = kGood;
@@ -172,6 +200,52 @@ std::vector<Case> cases() {
        good,
        {"--plugin-path", faulty + "/duplicate"},
        {"two learner plugins named 'sarsa'"}},
+
+      // The plugin trust boundary: plugins are code that runs as the user, so nobody else
+      // may write where they load from, an experiment names plugins and never points at
+      // their files, and no point folder lands outside the results root.
+      {"plugin_dir_world_writable",
+       good,
+       {"--plugin-path", "plugins"},
+       {"/plugins: plugin directory is writable by all users (mode 0777)",
+        "refused. Fix: chmod go-w "},
+       plugin_dir(fs::perms::all)},
+      {"plugin_dir_group_writable",
+       good,
+       {"--plugin-path", "plugins"},
+       {"/plugins: plugin directory is writable by its group (mode 0775)"},
+       plugin_dir(fs::perms::all & ~fs::perms::others_write)},
+      {"plugin_file_world_writable",
+       good,
+       {"--plugin-path", "plugins"},
+       {"/plugins/irl_fault_no_symbol.so: plugin file is writable by all users (mode 0666)"},
+       plugin_dir(fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                      fs::perms::others_read | fs::perms::others_exec,
+                  fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                      fs::perms::group_write | fs::perms::others_read | fs::perms::others_write)},
+      {"plugin_named_by_path",
+       good + "trainer: {plugin: ../plugins/irl_oracle}\n",
+       {},
+       {"e.yaml:5:19: trainer.plugin: no trainer named '../plugins/irl_oracle'; known: oracle",
+        "a plugin is given by its name, not by a file: plugins load only from the search path"}},
+      {"plugin_named_by_file",
+       good,
+       {"learner.plugin=/tmp/irl_sarsa.so"},
+       {"command line: learner.plugin: no learner named '/tmp/irl_sarsa.so'; known: q_learning, "
+        "sarsa",
+        "plugins load only from the search path"}},
+      {"condition_escapes_results",
+       good + "conditions: {\"../x\": {}}\n",
+       {},
+       {"e.yaml:5:14: conditions.../x: a condition name uses letters, digits, '_' and '-'"}},
+      {"condition_with_slash",
+       good + "conditions: {a/b: {}}\n",
+       {},
+       {"e.yaml:5:14: conditions.a/b: a condition name uses letters, digits, '_' and '-'"}},
+      {"sweep_key_escapes_results",
+       good + "sweep: {\"learner/../../x\": [1]}\n",
+       {},
+       {"e.yaml:5:9: learner/: unknown key"}},
   };
 }
 
@@ -182,6 +256,7 @@ class BadInput : public ::testing::TestWithParam<Case> {};
 TEST_P(BadInput, ExitsWithStatus2AndAClearMessageAndWritesNothing) {
   const Case& c = GetParam();
   const fs::path cwd = test::temp_dir(c.name);
+  if (c.prepare) c.prepare(cwd);
   std::vector<std::string> args{"run"};
   if (c.experiment.empty()) {
     args.push_back("nothing.yaml");
@@ -217,6 +292,151 @@ TEST(BadInput, UnknownCommandSuggests) {
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("unknown command 'rnu' (did you mean 'run'?)"), std::string::npos)
       << run.err;
+}
+
+// Only root can give a folder away; as anyone else the case cannot be made.
+TEST(TrustBoundary, APluginDirectoryOwnedByAnotherUserIsRefused) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to chown a folder to another user";
+  const fs::path cwd = test::temp_dir("foreign-plugins");
+  test::write_file(cwd / "e.yaml", kGood);
+  fs::create_directories(cwd / "plugins");
+  ASSERT_EQ(::chown((cwd / "plugins").c_str(), 65534, 65534), 0);
+  const auto run = test::run_irl({"run", "e.yaml", "--plugin-path", "plugins", "--results", "out"},
+                                 cwd);
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("/plugins: plugin directory is owned by user id 65534, not by you (0) or "
+                         "root (mode 0755): refused"),
+            std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(cwd / "out"));
+}
+
+// An empty entry of the search path ("::", a trailing ':') is nothing, not the current
+// directory; "." written out is the user's choice and is searched.
+TEST(TrustBoundary, EmptySearchPathEntriesAreNotTheCurrentDirectory) {
+  const fs::path cwd = test::temp_dir("empty-entries");
+  test::write_file(cwd / "e.yaml", kGood);
+  test::write_file(cwd / "irl_planted.so", "not a library: loading it is an error\n");
+  for (const char* path : {":", "::", "/nonexistent::"}) {
+    const auto run = test::run_irl({"validate", "e.yaml", "--plugin-path", path}, cwd);
+    EXPECT_EQ(run.status, 0) << path << "\n" << run.err;
+  }
+  const auto dot = test::run_irl({"validate", "e.yaml", "--plugin-path", "."}, cwd);
+  EXPECT_EQ(dot.status, 2);
+  EXPECT_NE(dot.err.find("irl_planted.so: cannot load as a plugin library"), std::string::npos)
+      << dot.err;
+}
+
+// A sweep value becomes part of a folder name: its '/' are replaced, so no value leads
+// out of results/<experiment>/.
+TEST(TrustBoundary, SweepValuesStayInsideTheResultsRoot) {
+  const fs::path cwd = test::temp_dir("sweep-escape");
+  test::write_file(cwd / "e.yaml", std::string(kGood) +
+                                       "sweep: {description: [../../x, /abs, .., a/../../b]}\n");
+  const auto run = test::run_irl({"run", "e.yaml", "--results", "out", "--quiet"}, cwd);
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::set<std::string> top, points;
+  for (const auto& f : fs::directory_iterator(cwd)) top.insert(f.path().filename().string());
+  for (const auto& f : fs::directory_iterator(cwd / "out" / "bad"))
+    if (f.is_directory()) points.insert(f.path().filename().string());
+  EXPECT_EQ(top, (std::set<std::string>{"e.yaml", "out"}));
+  EXPECT_EQ(points, (std::set<std::string>{"description=.._.._x", "description=_abs",
+                                           "description=..", "description=a_.._.._b"}));
+  EXPECT_FALSE(fs::exists("/abs"));
+}
+
+/// The line of `out` that starts with `prefix`.
+std::string line_with(const std::string& out, const std::string& prefix) {
+  const auto at = out.find(prefix);
+  return at == std::string::npos ? "" : out.substr(at, out.find('\n', at) - at);
+}
+
+// A damaged prediction cache is not an error: it is reported, none of it is used, and
+// it is rebuilt to what an undamaged run computes.
+TEST(DamagedCache, APredictionCacheIsRebuiltNotUsed) {
+  const fs::path cwd = test::temp_dir("damaged-prediction-cache");
+  const fs::path tool = fs::path(IRL_EXE).parent_path() / "irl_make_gesture_bank";
+  const std::string make = tool.string() + " --out " + (cwd / "bank").string() +
+                           " --subjects 3 --train-subjects 2 --takes 1 > /dev/null 2>&1";
+  ASSERT_EQ(std::system(make.c_str()), 0);
+  test::write_file(cwd / "eval.yaml",
+                   "environment: {plugin: cleaning_table}\n"
+                   "recognizer: {plugin: gesture_gwr, model_dir: ''}\nbank: bank/manifest.csv\n");
+  const std::vector<std::string> eval{"recognizer", "eval", "eval.yaml", "--quiet", "--out", "out"};
+  const auto first = test::run_irl(eval, cwd);
+  ASSERT_EQ(first.status, 0) << first.err;
+  const std::string computed = line_with(first.out, "gesture_gwr on ");
+  ASSERT_NE(computed.find(" recognised now, 0 from the cache"), std::string::npos) << first.out;
+  const std::string n = computed.substr(computed.find("split): ") + 8,
+                                        computed.find(" recognised") - computed.find("split): ") - 8);
+  const fs::path cache = fs::directory_iterator(cwd / "cache" / "predictions")->path();
+  const std::string good = test::read_file(cache);
+  const std::string predictions = test::read_file(cwd / "out" / "predictions.csv");
+  ASSERT_EQ(good.rfind("# irl prediction cache v2 checksum ", 0), 0u) << good;
+
+  const std::string body = good.substr(good.find('\n') + 1);
+  const auto label = body.find('\t') + 1;  // the first line's label
+  std::string flipped = good;
+  flipped[good.find('\n') + 1 + label] = body[label] == '3' ? '4' : '3';
+  std::string malformed = body;  // with a checksum that matches it
+  malformed.replace(label, 1, "x");
+  malformed = fmt::format("# irl prediction cache v2 checksum {:016x}\n", fnv1a(malformed)) +
+              malformed;
+  const std::vector<std::pair<std::string, std::string>> damages{
+      {flipped, "checksum mismatch"},
+      {malformed, "line 2: "},
+      {body, "no '# irl prediction cache v2' header"},  // a cache from before the checksum
+      {good.substr(0, good.size() / 2), "checksum mismatch"}};
+  for (const auto& [text, why] : damages) {
+    test::write_file(cache, text);
+    const auto rerun = test::run_irl(eval, cwd);
+    ASSERT_EQ(rerun.status, 0) << rerun.err;
+    EXPECT_NE(rerun.err.find(cache.filename().string() + ": damaged prediction cache"),
+              std::string::npos)
+        << rerun.err;
+    EXPECT_NE(rerun.err.find(why), std::string::npos) << why << "\n" << rerun.err;
+    EXPECT_NE(rerun.out.find(n + " recognised now, 0 from the cache"), std::string::npos)
+        << rerun.out;
+    EXPECT_EQ(test::read_file(cwd / "out" / "predictions.csv"), predictions) << why;
+    EXPECT_EQ(test::read_file(cache), good) << why;
+  }
+  const auto again = test::run_irl(eval, cwd);  // valid again: used, no warning
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.out.find("0 recognised now, " + n + " from the cache"), std::string::npos)
+      << again.out;
+  EXPECT_EQ(again.err.find("damaged"), std::string::npos) << again.err;
+}
+
+// A damaged saved affordance network in the cache is retrained and replaced (a
+// warning, not an error); the run equals one with an undamaged cache.
+TEST(DamagedCache, AnAffordanceNetworkIsRetrainedNotUsed) {
+  const fs::path cwd = test::temp_dir("damaged-network-cache");
+  test::write_file(cwd / "e.yaml",
+                   std::string(kGood) +
+                       "affordance: {plugin: affordance_mlp, hidden: 4, epochs: 3, "
+                       "cache_dir: cache, eta: 1.0}\n");
+  const auto first = test::run_irl({"run", "e.yaml", "--results", "first", "--quiet"}, cwd);
+  ASSERT_EQ(first.status, 0) << first.err;
+  ASSERT_NE(first.err.find("affordance_mlp: trained 3 epochs"), std::string::npos) << first.err;
+  const fs::path net = fs::directory_iterator(cwd / "cache")->path();
+  const std::string good = test::read_file(net);
+  std::string damaged = good;
+  const auto w2 = damaged.find("w2 ") + 3;
+  damaged[w2] = damaged[w2] == '1' ? '2' : '1';
+  test::write_file(net, damaged);
+  const auto second = test::run_irl({"run", "e.yaml", "--results", "second", "--quiet"}, cwd);
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_NE(second.err.find("affordance_mlp: unusable cache (cache/" + net.filename().string() +
+                            ": checksum mismatch"),
+            std::string::npos)
+      << second.err;
+  EXPECT_NE(second.err.find("retraining"), std::string::npos) << second.err;
+  EXPECT_EQ(test::read_file(net), good);
+  EXPECT_EQ(test::read_file(cwd / "second" / "bad" / "default" / "returns.csv"),
+            test::read_file(cwd / "first" / "bad" / "default" / "returns.csv"));
+  const auto third = test::run_irl({"run", "e.yaml", "--results", "third", "--quiet"}, cwd);
+  ASSERT_EQ(third.status, 0) << third.err;
+  EXPECT_EQ(third.err.find("affordance_mlp: "), std::string::npos) << third.err;  // reused
 }
 
 }  // namespace
