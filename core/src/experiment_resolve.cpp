@@ -117,9 +117,10 @@ static PluginChoice resolve_role(const ConfigNode& tree, const Role& role, const
       // Plugins are code: an experiment names one, and it is loaded from the search
       // path only, never from a file an experiment points at.
       if (name.find('/') != std::string::npos || name.ends_with(".so"))
-        message += "; a plugin is given by its name, not by a file: plugins load only from "
-                   "the search path (--plugin-path, IRL_PLUGIN_PATH, the build and install "
-                   "directories)";
+        message +=
+            "; a plugin is given by its name, not by a file: plugins load only from "
+            "the search path (--plugin-path, IRL_PLUGIN_PATH, the build and install "
+            "directories)";
       problems.push_back({origin, std::string(role.key) + ".plugin", message});
       return choice;
     }

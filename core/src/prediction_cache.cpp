@@ -72,8 +72,7 @@ std::string escape(const std::string& s) {
 // whole: none of its entries is used (all are recomputed and the file rewritten).
 constexpr std::string_view kCacheHeader = "# irl prediction cache v2 checksum ";
 
-std::map<std::string, Recognition> read_prediction_cache(const fs::path& file,
-                                                         std::size_t classes,
+std::map<std::string, Recognition> read_prediction_cache(const fs::path& file, std::size_t classes,
                                                          std::string* problem) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return {};
@@ -132,8 +131,7 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
       cache_dir.empty() ? fs::path() : cache_dir / (cache_key(recognizer, bank) + ".tsv");
   std::string problem;
   std::map<std::string, Recognition> cache =
-      file.empty() ? decltype(cache){}
-                   : read_prediction_cache(file, bank.classes.size(), &problem);
+      file.empty() ? decltype(cache){} : read_prediction_cache(file, bank.classes.size(), &problem);
   if (!problem.empty())
     fmt::print(stderr,
                "[irl] warning: {}: damaged prediction cache ({}); none of it is used: every "

@@ -27,9 +27,9 @@ run: {agents: 2, episodes: 3}
 
 struct Case {
   const char* name;
-  std::string experiment;               ///< written to e.yaml; empty: no file
-  std::vector<std::string> extra_args;  ///< after the file
-  std::vector<std::string> expected;    ///< substrings of stderr
+  std::string experiment;                                  ///< written to e.yaml; empty: no file
+  std::vector<std::string> extra_args;                     ///< after the file
+  std::vector<std::string> expected;                       ///< substrings of stderr
   std::function<void(const fs::path&)> prepare = nullptr;  ///< run in the case's folder first
 };
 
@@ -301,8 +301,8 @@ TEST(TrustBoundary, APluginDirectoryOwnedByAnotherUserIsRefused) {
   test::write_file(cwd / "e.yaml", kGood);
   fs::create_directories(cwd / "plugins");
   ASSERT_EQ(::chown((cwd / "plugins").c_str(), 65534, 65534), 0);
-  const auto run = test::run_irl({"run", "e.yaml", "--plugin-path", "plugins", "--results", "out"},
-                                 cwd);
+  const auto run =
+      test::run_irl({"run", "e.yaml", "--plugin-path", "plugins", "--results", "out"}, cwd);
   EXPECT_EQ(run.status, 2) << run.err;
   EXPECT_NE(run.err.find("/plugins: plugin directory is owned by user id 65534, not by you (0) or "
                          "root (mode 0755): refused"),
@@ -331,8 +331,8 @@ TEST(TrustBoundary, EmptySearchPathEntriesAreNotTheCurrentDirectory) {
 // out of results/<experiment>/.
 TEST(TrustBoundary, SweepValuesStayInsideTheResultsRoot) {
   const fs::path cwd = test::temp_dir("sweep-escape");
-  test::write_file(cwd / "e.yaml", std::string(kGood) +
-                                       "sweep: {description: [../../x, /abs, .., a/../../b]}\n");
+  test::write_file(cwd / "e.yaml",
+                   std::string(kGood) + "sweep: {description: [../../x, /abs, .., a/../../b]}\n");
   const auto run = test::run_irl({"run", "e.yaml", "--results", "out", "--quiet"}, cwd);
   ASSERT_EQ(run.status, 0) << run.err;
   std::set<std::string> top, points;
@@ -367,8 +367,8 @@ TEST(DamagedCache, APredictionCacheIsRebuiltNotUsed) {
   ASSERT_EQ(first.status, 0) << first.err;
   const std::string computed = line_with(first.out, "gesture_gwr on ");
   ASSERT_NE(computed.find(" recognised now, 0 from the cache"), std::string::npos) << first.out;
-  const std::string n = computed.substr(computed.find("split): ") + 8,
-                                        computed.find(" recognised") - computed.find("split): ") - 8);
+  const std::string n = computed.substr(
+      computed.find("split): ") + 8, computed.find(" recognised") - computed.find("split): ") - 8);
   const fs::path cache = fs::directory_iterator(cwd / "cache" / "predictions")->path();
   const std::string good = test::read_file(cache);
   const std::string predictions = test::read_file(cwd / "out" / "predictions.csv");
@@ -380,8 +380,8 @@ TEST(DamagedCache, APredictionCacheIsRebuiltNotUsed) {
   flipped[good.find('\n') + 1 + label] = body[label] == '3' ? '4' : '3';
   std::string malformed = body;  // with a checksum that matches it
   malformed.replace(label, 1, "x");
-  malformed = fmt::format("# irl prediction cache v2 checksum {:016x}\n", fnv1a(malformed)) +
-              malformed;
+  malformed =
+      fmt::format("# irl prediction cache v2 checksum {:016x}\n", fnv1a(malformed)) + malformed;
   const std::vector<std::pair<std::string, std::string>> damages{
       {flipped, "checksum mismatch"},
       {malformed, "line 2: "},
@@ -411,10 +411,9 @@ TEST(DamagedCache, APredictionCacheIsRebuiltNotUsed) {
 // warning, not an error); the run equals one with an undamaged cache.
 TEST(DamagedCache, AnAffordanceNetworkIsRetrainedNotUsed) {
   const fs::path cwd = test::temp_dir("damaged-network-cache");
-  test::write_file(cwd / "e.yaml",
-                   std::string(kGood) +
-                       "affordance: {plugin: affordance_mlp, hidden: 4, epochs: 3, "
-                       "cache_dir: cache, eta: 1.0}\n");
+  test::write_file(cwd / "e.yaml", std::string(kGood) +
+                                       "affordance: {plugin: affordance_mlp, hidden: 4, epochs: 3, "
+                                       "cache_dir: cache, eta: 1.0}\n");
   const auto first = test::run_irl({"run", "e.yaml", "--results", "first", "--quiet"}, cwd);
   ASSERT_EQ(first.status, 0) << first.err;
   ASSERT_NE(first.err.find("affordance_mlp: trained 3 epochs"), std::string::npos) << first.err;
