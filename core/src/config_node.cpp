@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -163,8 +164,17 @@ static Origin origin_of(const YAML::Mark& mark, const std::string& file) {
   return Origin{file, mark.line + 1, mark.column + 1};
 }
 
-static ConfigNode convert(const YAML::Node& node, const std::string& file) {
+// Aliases (*name) repeat what their anchor holds, so a short text can stand for an
+// exponentially large tree: `left` bounds the values one text may expand to.
+constexpr std::size_t kMaxValues = 100000;
+
+static ConfigNode convert(const YAML::Node& node, const std::string& file, std::size_t& left) {
   const Origin origin = origin_of(node.Mark(), file);
+  if (left-- == 0)
+    throw ConfigError(Diagnostic{origin, "",
+                                 fmt::format("more than {} values (aliases expanded); a config "
+                                             "is not this large",
+                                             kMaxValues)});
   switch (node.Type()) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
@@ -173,7 +183,7 @@ static ConfigNode convert(const YAML::Node& node, const std::string& file) {
       return ConfigNode::scalar(node.Scalar(), origin);
     case YAML::NodeType::Sequence: {
       ConfigNode n = ConfigNode::sequence(origin);
-      for (const auto& item : node) n.items().push_back(convert(item, file));
+      for (const auto& item : node) n.items().push_back(convert(item, file, left));
       return n;
     }
     case YAML::NodeType::Map: {
@@ -184,7 +194,7 @@ static ConfigNode convert(const YAML::Node& node, const std::string& file) {
           throw ConfigError(Diagnostic{key_origin, "", "a key must be a plain name"});
         const std::string key = kv.first.Scalar();
         if (n.find(key) != nullptr) throw ConfigError(Diagnostic{key_origin, key, "duplicate key"});
-        n.set(key, convert(kv.second, file), key_origin);
+        n.set(key, convert(kv.second, file, left), key_origin);
       }
       return n;
     }
@@ -247,7 +257,8 @@ ConfigNode parse_yaml(const std::string& text, const std::string& display_name) 
       throw ConfigError(
           Diagnostic{origin_of(starts.roots[1], display_name), "",
                      "more than one YAML document ('---'); a config is one document"});
-    return convert(YAML::Load(text), display_name);
+    std::size_t left = kMaxValues;
+    return convert(YAML::Load(text), display_name, left);
 
   } catch (const YAML::ParserException& e) {
     throw ConfigError(Diagnostic{origin_of(e.mark, display_name), "", "malformed YAML: " + e.msg});

@@ -88,6 +88,14 @@ void apply_overrides(ConfigNode& tree, const std::vector<std::string>& overrides
   }
 }
 
+// Every scalar, list and mapping of a tree.
+static std::size_t values_in(const ConfigNode& n) {
+  std::size_t count = 1;
+  for (const auto& item : n.items()) count += values_in(item);
+  for (const auto& e : n.entries()) count += values_in(e.value);
+  return count;
+}
+
 static bool valid_condition_name(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
@@ -144,6 +152,21 @@ std::vector<RawPoint> expand_points(const ConfigNode& tree) {
           throw ConfigError(Diagnostic{v.origin(), "sweep." + e.key, "expected a scalar value"});
       axes.push_back({e.key, e.key_origin, e.value.items()});
     }
+  }
+
+  // Each point is a copy of the tree, checked on its own: a few lines of sweep could
+  // otherwise ask for more points than memory holds. (Counted in doubles: no overflow.)
+  constexpr double kMaxExpandedValues = 1e6;
+  double expanded = static_cast<double>(conditions.size());
+  for (const auto& a : axes) expanded *= static_cast<double>(a.values.size());
+  const std::size_t values = values_in(tree);  // a point holds at most the whole tree
+  if (expanded * static_cast<double>(values) > kMaxExpandedValues) {
+    const ConfigNode* sweep = tree.find("sweep");
+    throw ConfigError(Diagnostic{
+        sweep != nullptr ? sweep->origin() : tree.origin(), "sweep",
+        fmt::format("{:.0f} points (conditions x sweep values) of up to {} values each are "
+                    "more than {:.0f} values to check: split the experiment into several files",
+                    expanded, values, kMaxExpandedValues)});
   }
 
   std::vector<RawPoint> points;

@@ -20,6 +20,24 @@ const irl::Registry& registry() {
   return r;
 }
 
+// The values (scalars, lists, mappings) of the points an experiment expands to.
+std::size_t expanded_values(const irl::ConfigNode& tree) {
+  const auto count = [](const irl::ConfigNode& n, const auto& self) -> std::size_t {
+    std::size_t c = 1;
+    for (const auto& item : n.items()) c += self(item, self);
+    for (const auto& e : n.entries()) c += self(e.value, self);
+    return c;
+  };
+  std::size_t total = 0;
+  for (const auto& p : irl::expand_points(tree)) total += count(p.tree, count);
+  return total;
+}
+
+// Validation costs about 0.1 ms a value under ASan: experiments beyond this (the loader
+// takes up to 1,000,000 values) would pass libFuzzer's 10 s timeout, and are only
+// expanded, not validated.
+constexpr std::size_t kMaxValidatedValues = 20000;
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -32,7 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                           irl::fuzz::as_text(data, size));
   try {
     const auto files = irl::suite_experiments(file);
-    if (files.size() == 1 && files.front() == file) {
+    if (files.size() == 1 && files.front() == file &&
+        expanded_values(irl::load_with_includes(file)) <= kMaxValidatedValues) {
       const irl::Experiment e = irl::load_experiment(file, {}, registry());
       if (e.points.empty() || e.name.empty()) std::abort();  // a loaded experiment runs something
     }
