@@ -183,6 +183,11 @@ Gwr gwr_from_text(std::string_view text, const std::string& source) {
   }
   Gwr net(dimension, labels, params);
   const auto nodes = static_cast<std::size_t>(r.integers("nodes", 1, 0, params.max_nodes)[0]);
+  // Every node has a histogram line of `labels` counts, two bytes each at least: refuse
+  // counts the text cannot hold before setting memory aside for them (a 4 kB file took
+  // more than 2 GB).
+  if (labels > 0 && nodes * (2 * static_cast<std::size_t>(labels) + 10) > mark)
+    r.fail(fmt::format("{} nodes of {} label counts each cannot fit in this file", nodes, labels));
   for (std::size_t i = 0; i < nodes; ++i) {
     const std::vector<double> v = r.reals("node", static_cast<std::size_t>(dimension) + 1);
     r.checked(
