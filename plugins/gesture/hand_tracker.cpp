@@ -128,6 +128,7 @@ bool find_seed(const cv::Mat& depth, const Intrinsics& k, const HandTrackerOptio
 /// connects to it, within the reach of a hand (1 m) around the seed. Then the torso centre
 /// and the trunk width.
 bool segment(const cv::Mat& frame, const Intrinsics& k, const HandTrackerOptions& o, Body& body) {
+  if (frame.rows < 8 || frame.cols < 8) return false;  // no room for anyone
   Seed seed;
   if (!find_seed(frame, k, o, seed)) return false;
   const int reach = static_cast<int>(std::ceil(1.0 * k.fx / seed.z));

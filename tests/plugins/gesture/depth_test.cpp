@@ -432,6 +432,9 @@ TEST(HandTracker, RefusesRecordingsWithoutAHand) {
   refused(nobody, "bank/depth/take: no person found in any of the 3 frames");
   nobody.frames[1] = cv::Mat(240, 320, CV_16UC1, cv::Scalar(4000));  // a wall alone
   refused(nobody, "bank/depth/take: no person found in any of the 3 frames");
+  DepthRecording tiny = empty;
+  tiny.frames.assign(2, cv::Mat(2, 3, CV_16UC1, cv::Scalar(2000)));
+  refused(tiny, "bank/depth/take: no person found in any of the 2 frames");
   nobody.frames[2] = cv::Mat(240, 320, CV_8UC1, cv::Scalar(0));
   refused(nobody, "bank/depth/take (frame 2): not a CV_16UC1 image");
 }
