@@ -18,31 +18,36 @@ constexpr std::uint64_t kAvailabilityStream = 4;
 
 void run_agent(const Point& point, const PointSetup& setup, int agent,
                std::vector<EpisodeRecord>& out, std::atomic<std::int64_t>& episodes_done) {
+  Agent a(point, setup, agent);
+  out.resize(static_cast<std::size_t>(point.run.episodes));
+  for (auto& record : out) {
+    record = a.loop().run_episode();
+    episodes_done.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+}  // namespace
+
+Agent::Agent(const Point& point, const PointSetup& setup, int agent) {
   const std::uint64_t key = point.seed_key();
   const Environment& env = *setup.environment;
-  auto learner = instantiate<Learner>(point.learner, &env,
-                                      derive_seed(point.seed, key, agent, kLearnerStream));
-  auto trainer = instantiate<Trainer>(point.trainer, &env,
-                                      derive_seed(point.seed, key, agent, kTrainerStream));
+  learner_ = instantiate<Learner>(point.learner, &env,
+                                  derive_seed(point.seed, key, agent, kLearnerStream));
+  trainer_ = instantiate<Trainer>(point.trainer, &env,
+                                  derive_seed(point.seed, key, agent, kTrainerStream));
   const LoopParts parts{env,
-                        *learner,
-                        *trainer,
+                        *learner_,
+                        *trainer_,
                         *setup.channel,
                         point.feedback.probability,
                         point.feedback.theta_min,
                         point.run.max_steps,
                         setup.affordance.get(),
                         point.eta};
-  InteractiveLoop loop(parts, derive_seed(point.seed, key, agent, kLoopStream),
-                       derive_seed(point.seed, key, agent, kAvailabilityStream));
-  out.resize(static_cast<std::size_t>(point.run.episodes));
-  for (auto& record : out) {
-    record = loop.run_episode();
-    episodes_done.fetch_add(1, std::memory_order_relaxed);
-  }
+  loop_ =
+      std::make_unique<InteractiveLoop>(parts, derive_seed(point.seed, key, agent, kLoopStream),
+                                        derive_seed(point.seed, key, agent, kAvailabilityStream));
 }
-
-}  // namespace
 
 void run_on_threads(int threads, const std::function<void()>& work) {
   std::vector<std::thread> pool;

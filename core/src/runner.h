@@ -30,6 +30,20 @@ struct PointSetup {
   std::unique_ptr<Affordance> affordance;  ///< null without contextual affordances
 };
 
+/// One agent of a point as the runner makes it: its learner, its trainer and its loop,
+/// seeded from (experiment seed, point, agent), so that `irl replay` replays the very
+/// agent of the results. Refers to `setup`, which must outlive it.
+class Agent final {
+ public:
+  Agent(const Point& point, const PointSetup& setup, int agent);
+  InteractiveLoop& loop() { return *loop_; }
+
+ private:
+  std::unique_ptr<Learner> learner_;
+  std::unique_ptr<Trainer> trainer_;
+  std::unique_ptr<InteractiveLoop> loop_;
+};
+
 /// Creates the environment and channel and checks that the per-agent plugins can
 /// be created; plugin complaints about their parameters are InputErrors. With
 /// `models`, also creates the models a point trains or loads (the affordance model);

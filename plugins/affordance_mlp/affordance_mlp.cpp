@@ -168,7 +168,8 @@ static const Descriptor& describe_plugin() {
           real("mu_max", 1e10, "training stops when mu exceeds this").above(0),
           choice("output", {"linear", "sigmoid"}, "linear", "activation of the output layer"),
           real("holdout", 0.0, "share of the pairs kept out of training").at_least(0).below(1),
-          text("cache_dir", "cache/affordance_mlp", "where trained networks are kept; '' for none"),
+          text("cache_dir", "cache/affordance_mlp", "where trained networks are kept; '' for none")
+              .names_output(),
           text("load", "", "a saved network to use instead of training"),
           boolean("retrain", false, "train even when the cache holds this network"),
       },

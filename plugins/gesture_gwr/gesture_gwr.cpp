@@ -202,7 +202,8 @@ static const Descriptor& describe_plugin() {
            .at_least(0)
            .at_most(100000),
        text("model_dir", "cache/gestures",
-            "where the trained networks are saved and reused (\"\": never saved)"),
+            "where the trained networks are saved and reused (\"\": never saved)")
+           .names_output(),
        integer("epochs", 20, "passes over the training samples, per layer")
            .at_least(1)
            .at_most(10000),

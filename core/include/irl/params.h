@@ -28,6 +28,7 @@ struct IRL_API ParamSpec {
   bool min_open = false, max_open = false;
   std::vector<std::string> choices;  ///< for ParamType::choice
   std::string doc;
+  bool output = false;  ///< names where the plugin writes (a cache folder), not an input
 
   ParamSpec& at_least(double v) { return min = v, min_open = false, *this; }
   ParamSpec& above(double v) { return min = v, min_open = true, *this; }
@@ -35,6 +36,9 @@ struct IRL_API ParamSpec {
   ParamSpec& below(double v) { return max = v, max_open = true, *this; }
   /// [0, 1]
   ParamSpec& probability() { return at_least(0).at_most(1); }
+  /// The value names where the plugin writes (a cache folder): it takes no part in the
+  /// keys of the prediction cache, whose answers do not depend on it.
+  ParamSpec& names_output() { return output = true, *this; }
 
   /// "real in (0, 1]", "integer >= 1", "one of: left, right, random".
   std::string expected() const;

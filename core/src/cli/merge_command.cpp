@@ -46,7 +46,8 @@ int merge_command(int argc, char** argv) {
   }
   for (const auto& item : fs::directory_iterator(dir)) {
     const std::string name = item.path().filename().string();
-    if (item.is_directory() && name[0] != '.' && name != "slurm" && plan.find(name) == nullptr) {
+    if (item.is_directory() && name[0] != '.' && name != "slurm" && name != "replay" &&
+        plan.find(name) == nullptr) {
       const std::string experiment = experiment_of(item.path());
       if (!experiment.empty() && experiment != plan.experiment)
         throw InputError(fmt::format("{}: folder '{}' belongs to experiment '{}', not '{}'",

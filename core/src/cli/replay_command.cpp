@@ -23,33 +23,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The streams of runner.cpp's run_agent: a replayed agent must draw what the run's did.
-constexpr std::uint64_t kLearnerStream = 1;
-constexpr std::uint64_t kTrainerStream = 2;
-constexpr std::uint64_t kLoopStream = 3;
-constexpr std::uint64_t kAvailabilityStream = 4;
-
 /// Agent `agent` of `point`, trained for its episodes as run_point trains it, with
 /// episode `episode` (1-based) recorded.
 ReplayEpisode train_and_record(const Point& point, const PointSetup& setup, int agent,
                                int episode) {
-  const std::uint64_t key = point.seed_key();
   const Environment& env = *setup.environment;
-  auto learner = instantiate<Learner>(point.learner, &env,
-                                      derive_seed(point.seed, key, agent, kLearnerStream));
-  auto trainer = instantiate<Trainer>(point.trainer, &env,
-                                      derive_seed(point.seed, key, agent, kTrainerStream));
-  const LoopParts parts{env,
-                        *learner,
-                        *trainer,
-                        *setup.channel,
-                        point.feedback.probability,
-                        point.feedback.theta_min,
-                        point.run.max_steps,
-                        setup.affordance.get(),
-                        point.eta};
-  InteractiveLoop loop(parts, derive_seed(point.seed, key, agent, kLoopStream),
-                       derive_seed(point.seed, key, agent, kAvailabilityStream));
+  Agent trained(point, setup, agent);
+  InteractiveLoop& loop = trained.loop();
   ReplayEpisode replay;
   replay.point = point.id;
   replay.agent = agent;
