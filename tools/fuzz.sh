@@ -2,9 +2,10 @@
 # Builds the libFuzzer targets (the fuzz preset, build/fuzz), replays every file that
 # once crashed one (tests/fuzz/regressions/<target>/), then fuzzes each target for
 # SECONDS (default 30) from a copy of its seed corpus (tests/fuzz/corpus/<target>/;
-# new inputs go to a temporary folder, never into the tree). Prints executions per
-# second and runs per target; exits non-zero on any crash, leak, timeout or
-# out-of-memory, naming the input that caused it (kept in build/fuzz/artifacts/).
+# new inputs go to a temporary folder, never into the tree), IRL_FUZZ_JOBS (default 2)
+# targets at a time. Prints executions per second and runs per target; exits non-zero
+# on any crash, leak, timeout or out-of-memory, naming the input that caused it (kept
+# in build/fuzz/artifacts/).
 #
 #   tools/fuzz.sh [SECONDS]
 #
@@ -39,6 +40,7 @@ export TMPDIR=$work/tmp  # the targets' scratch folders
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 artifacts=$build/artifacts
+rm -rf "$artifacts"
 failed=()
 
 # Regressions: plain inputs, each must run clean.
@@ -55,17 +57,31 @@ for t in "${targets[@]}"; do
   fi
 done
 
-printf '%-18s %10s %12s %8s  %s\n' target seconds runs exec/s result
-for t in "${targets[@]}"; do
+# One target: fuzz it from a copy of its corpus; its status goes to $work/$t.status.
+fuzz_one() {
+  local t=$1 status=0 t0 t1
   mkdir -p "$work/corpus/$t" "$artifacts/$t"
   cp "$root/tests/fuzz/corpus/$t"/* "$work/corpus/$t/"
-  log=$work/$t.log
-  status=0
   t0=$(date +%s)
   (cd "$work" && "$build/bin/${t}_fuzz" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/$t/" \
-    "$work/corpus/$t") >"$log" 2>&1 || status=$?
+    "$work/corpus/$t") >"$work/$t.log" 2>&1 || status=$?
   t1=$(date +%s)
+  echo "$status $((t1 - t0))" >"$work/$t.status"
+}
+
+# As many targets at a time as build jobs (each fuzzer uses one core).
+parallel=${IRL_FUZZ_JOBS:-2}
+for t in "${targets[@]}"; do
+  while (($(jobs -rp | wc -l) >= parallel)); do wait -n || true; done
+  fuzz_one "$t" &
+done
+wait
+
+printf '%-18s %10s %12s %8s  %s\n' target seconds runs exec/s result
+for t in "${targets[@]}"; do
+  log=$work/$t.log
+  read -r status took <"$work/$t.status"
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n 1)
   result=ok
@@ -73,9 +89,9 @@ for t in "${targets[@]}"; do
     result="FAILED (status $status)"
     failed+=("$t")
   fi
-  printf '%-18s %10s %12s %8s  %s\n' "$t" "$((t1 - t0))" "${runs:-?}" "${rate:-?}" "$result"
+  printf '%-18s %10s %12s %8s  %s\n' "$t" "$took" "${runs:-?}" "${rate:-?}" "$result"
   if ((status != 0)); then
-    grep -E '^(==[0-9]+==ERROR|SUMMARY|.*runtime error|terminate called|  what\(\))' "$log" |
+    grep -aE '^(==[0-9]+==ERROR|SUMMARY|.*runtime error|terminate called|  what\(\))' "$log" |
       head -n 8 >&2 || true
     sed -n 's/^.*Test unit written to //p' "$log" | while read -r f; do
       echo "fuzz: $t: crash input: $f (add it to tests/fuzz/regressions/$t/ once fixed)" >&2
