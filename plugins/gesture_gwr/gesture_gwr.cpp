@@ -12,6 +12,8 @@
 //
 // Parameters: train_per_class, model_dir, epochs, layer1_activity, layer2_activity
 // (the insertion thresholds a_T), window, stride, vote, velocity_weight, smoothing.
+#include <dlfcn.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -55,6 +57,15 @@ void hash_file(Fnv1a& h, const fs::path& file) {
     h.update(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
 }
 
+/// This plugin's own file, so that saved networks are named by the code that made them
+/// (the features and the tracker are linked into it): a rebuilt plugin retrains.
+fs::path plugin_file() {
+  Dl_info info{};
+  static const int anchor = 0;
+  if (dladdr(&anchor, &info) == 0 || info.dli_fname == nullptr) return {};
+  return info.dli_fname;
+}
+
 class GestureGwr final : public Recognizer {
  public:
   GestureGwr(const CreateArgs& args)
@@ -82,6 +93,7 @@ class GestureGwr final : public Recognizer {
     const auto chosen = choose(recordings);
     Fnv1a h;
     h.update(key_);
+    if (const fs::path self = plugin_file(); !self.empty()) hash_file(h, self);
     for (const Recording* r : chosen) {
       h.update(fmt::format("|{}|", r->label));
       hash_file(h, r->file);
