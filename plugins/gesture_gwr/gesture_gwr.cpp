@@ -93,11 +93,14 @@ class GestureGwr final : public Recognizer {
     const auto chosen = choose(recordings);
     Fnv1a h;
     h.update(key_);
-    if (const fs::path self = plugin_file(); !self.empty()) hash_file(h, self);
     for (const Recording* r : chosen) {
       h.update(fmt::format("|{}|", r->label));
       hash_file(h, r->file);
     }
+    // The training draws depend on the data and parameters only; the file name also on
+    // the code.
+    const std::uint64_t data_hash = h.value();
+    if (const fs::path self = plugin_file(); !self.empty()) hash_file(h, self);
     const fs::path file =
         model_dir_.empty()
             ? fs::path()
@@ -121,7 +124,7 @@ class GestureGwr final : public Recognizer {
       labels.push_back(r->label);
     }
     GestureClassifier c(classes_, options_);
-    Rng rng(derive_seed(seed_, h.value()));
+    Rng rng(derive_seed(seed_, data_hash));
     c.train(features, labels, rng);
     if (!file.empty()) {
       fs::create_directories(file.parent_path());
