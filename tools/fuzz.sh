@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (the fuzz preset, build/fuzz), replays every file that
 # once crashed one (tests/fuzz/regressions/<target>/), then fuzzes each target for
-# SECONDS (default 30) from a copy of its seed corpus (tests/fuzz/corpus/<target>/;
-# new inputs go to a temporary folder, never into the tree), IRL_FUZZ_JOBS (default 2)
-# targets at a time. Prints executions per second and runs per target; exits non-zero
-# on any crash, leak, timeout or out-of-memory, naming the input that caused it (kept
-# in build/fuzz/artifacts/).
+# SECONDS (default 30) from a copy of its seed corpus (tests/fuzz/corpus/<target>/, with
+# tests/fuzz/<target>.dict if there is one; new inputs go to a temporary folder, never
+# into the tree), IRL_FUZZ_JOBS (default 2) targets at a time. Prints executions per
+# second and runs per target; exits non-zero on any crash, leak, timeout or
+# out-of-memory, naming the input that caused it (kept in build/fuzz/artifacts/).
 #
 #   tools/fuzz.sh [SECONDS]
 #
@@ -59,12 +59,13 @@ done
 
 # One target: fuzz it from a copy of its corpus; its status goes to $work/$t.status.
 fuzz_one() {
-  local t=$1 status=0 t0 t1
+  local t=$1 status=0 t0 t1 dict=()
   mkdir -p "$work/corpus/$t" "$artifacts/$t"
   cp "$root/tests/fuzz/corpus/$t"/* "$work/corpus/$t/"
+  [[ -f $root/tests/fuzz/$t.dict ]] && dict=(-dict="$root/tests/fuzz/$t.dict")
   t0=$(date +%s)
   (cd "$work" && "$build/bin/${t}_fuzz" -max_total_time="$seconds" -timeout=10 \
-    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/$t/" \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/$t/" "${dict[@]}" \
     "$work/corpus/$t") >"$work/$t.log" 2>&1 || status=$?
   t1=$(date +%s)
   echo "$status $((t1 - t0))" >"$work/$t.status"
