@@ -2,6 +2,8 @@
 // them with Boost.DLL, checks API version, kind and name, and never unloads them.
 #pragma once
 
+#include "irl/hash.h"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -43,9 +45,5 @@ std::vector<std::filesystem::path> plugin_search_path(const std::string& cli_pat
 
 /// True for file names the registry loads: irl_<name>.so.
 bool is_plugin_file_name(const std::filesystem::path& file);
-
-/// A short content hash of a file, or of a folder's files and their names (FNV-1a 64,
-/// hex), for result metadata and cache keys.
-std::string file_hash(const std::filesystem::path& file);
 
 }  // namespace irl

@@ -38,24 +38,8 @@ using namespace irl::gesture;
 
 namespace {
 
-void hash_file(Fnv1a& h, const fs::path& file) {
-  std::error_code ec;
-  if (fs::is_directory(file, ec)) {
-    std::vector<fs::path> files;
-    for (const auto& f : fs::directory_iterator(file, ec))
-      if (f.is_regular_file()) files.push_back(f.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
-      h.update(f.filename().string());
-      hash_file(h, f);
-    }
-    return;
-  }
-  std::ifstream in(file, std::ios::binary);
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
-    h.update(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
-}
+/// Folds a file's (or a folder's files') content hash into `h`.
+void hash_file(Fnv1a& h, const fs::path& file) { h.update(file_hash(file) + "|"); }
 
 /// This plugin's own file, so that saved networks are named by the code that made them
 /// (the features and the tracker are linked into it): a rebuilt plugin retrains.

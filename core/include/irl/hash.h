@@ -2,8 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <span>
+#include <string>
 #include <string_view>
+
+#include "irl/export.h"
 
 namespace irl {
 
@@ -33,5 +37,9 @@ constexpr std::uint64_t fnv1a(std::string_view text) {
   h.update(text);
   return h.value();
 }
+
+/// A short content hash of a file, or of a folder's files and their names (FNV-1a 64,
+/// hex), for result metadata and cache keys.
+IRL_API std::string file_hash(const std::filesystem::path& file);
 
 }  // namespace irl
