@@ -36,6 +36,8 @@ target_compile_definitions(irl_core PUBLIC
 set_target_properties(irl_core PROPERTIES INSTALL_RPATH "$ORIGIN")
 irl_set_warnings(irl_core)
 
+add_subdirectory(src/live)
+
 add_executable(irl
   src/cli/affordance_command.cpp
   src/cli/args.cpp

@@ -94,6 +94,8 @@ add_test(NAME Slurm.JobArrayMergedEqualsALocalRun
 set_tests_properties(Slurm.JobArrayMergedEqualsALocalRun PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
 
+add_subdirectory(live)
+
 # Benchmarks (not tests): Google Benchmark executables, run by hand.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

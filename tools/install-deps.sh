@@ -9,6 +9,8 @@ packages=(
   # core libraries
   libyaml-cpp-dev libeigen3-dev libopencv-dev libboost-dev libboost-filesystem-dev
   libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # irl live: the web server's messages (Boost.Beast comes with libboost-dev)
+  nlohmann-json3-dev
   # speech (recogniser plugins and the speech bank)
   pocketsphinx pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev
   espeak-ng libespeak-ng-dev sox
@@ -18,7 +20,8 @@ packages=(
   slurm-wlm munge
   # fuzzing (tools/fuzz.sh): clang and its libFuzzer and sanitizer runtimes
   clang libclang-rt-14-dev
-
+  # irl live's browser tests: Debian's Chromium, driven by puppeteer-core (npm, below)
+  chromium nodejs
 )
 
 missing=()
@@ -28,8 +31,22 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# The web page's browser tests: npm packages pinned in web/package-lock.json, into
+# web/node_modules (npm ci downloads no browser: puppeteer-core uses Debian's chromium).
+install_npm() {
+  local web
+  web="$(cd "$(dirname "$0")/.." && pwd)/web"
+  if [[ -f "$web/package-lock.json" ]] &&
+     { [[ ! -f "$web/node_modules/.package-lock.json" ]] ||
+       [[ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]]; }; then
+    echo "install-deps: npm ci in web/"
+    (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
+
 if ((${#missing[@]} == 0)); then
   echo "install-deps: all ${#packages[@]} packages present"
+  install_npm
   exit 0
 fi
 
@@ -39,4 +56,5 @@ if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_npm
 echo "install-deps: done"
