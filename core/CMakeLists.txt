@@ -23,7 +23,8 @@ add_library(irl_core SHARED
   src/runner.cpp
   src/shell.cpp
   src/stats.cpp
-  src/suite.cpp)
+  src/suite.cpp
+  src/wav.cpp)
 target_include_directories(irl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>

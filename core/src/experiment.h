@@ -35,7 +35,8 @@ struct PluginChoice {
 /// recordings the trainer's advice is drawn from.
 struct Modality {
   std::string name;  ///< its key under feedback.modalities ("speech", "gestures")
-  PluginChoice recognizer;
+  PluginChoice recognizer;  ///< entry nullptr: none (a live modality of source keys)
+  std::string source;       ///< live delivery: "keys" or "microphone" (docs/live.md)
   std::filesystem::path bank;  ///< the manifest, as found (see feedback_settings.h)
   Origin origin;               ///< where the bank is named, for messages
 };
@@ -44,10 +45,19 @@ struct Modality {
 struct FeedbackSettings {
   double probability = 0;  ///< chance per decision that the trainer advises
   double theta_min = 0;    ///< advice is accepted when its confidence exceeds this
-  std::string delivery;    ///< "perfect" (the advised class, confidence 1) or "recorded"
+  std::string delivery;    ///< "perfect" (the advised class, confidence 1), "recorded", "live"
   std::vector<Modality> modalities;  ///< recorded: in the order the experiment lists them
   PluginChoice integration;          ///< recorded: fuses the modalities' predictions
   Origin integration_origin;         ///< where the integration is configured, for messages
+};
+
+/// How a live session paces and asks (docs/live.md); used by `irl live` only.
+struct LiveSettings {
+  bool ask_always = false;     ///< ask on every decision instead of with feedback.probability
+  double advice_window = 3;    ///< seconds the agent waits for advice when it asks
+  double fusion_window = 1;    ///< seconds the fusion waits for a modality in progress
+  double pace = 2;             ///< steps per second at start; 0: as fast as possible
+  bool paused = false;         ///< start paused
 };
 
 /// One point of the experiment: a condition and one value per sweep axis, resolved.
@@ -58,6 +68,7 @@ struct Point {
   std::uint64_t seed = 1;                                       ///< the experiment seed
   RunSize run;
   FeedbackSettings feedback;
+  LiveSettings live;
   PluginChoice environment, learner, trainer;
   PluginChoice affordance;  ///< entry nullptr: no contextual affordances
   double eta = 1;           ///< availability of the affordance model per decision

@@ -41,6 +41,26 @@ const std::vector<ParamSpec>& affordance_specs() {
   return specs;
 }
 
+const std::vector<ParamSpec>& live_specs() {
+  static const std::vector<ParamSpec> specs = {
+      choice("ask", {"probability", "always"}, "probability",
+             "when the agent asks the person: with feedback.probability per decision, or always"),
+      real("advice_window", 3.0, "seconds the agent waits for advice when it asks")
+          .at_least(0)
+          .at_most(600),
+      real("fusion_window", 1.0,
+           "seconds the fusion waits, after the first modality's advice, for a modality "
+           "still in progress")
+          .at_least(0)
+          .at_most(60),
+      real("pace", 2.0, "steps per second at start, 0.5 to 50; 0: as fast as possible")
+          .at_least(0)
+          .at_most(50),
+      boolean("paused", false, "start paused"),
+  };
+  return specs;
+}
+
 // The name of no plugin, for an optional role that is switched off.
 constexpr const char* kNone = "none";
 
@@ -65,7 +85,10 @@ const char* const kStructuralKeys[] = {"conditions", "sweep", "include"};
 /// The host's own sections and their specifications, for `irl plugins` and docs.
 std::vector<std::pair<std::string, const std::vector<ParamSpec>*>> host_sections() {
   return {
-      {"(top level)", &top_level_specs()}, {"run", &run_specs()}, {"feedback", &feedback_specs()}};
+      {"(top level)", &top_level_specs()},
+      {"run", &run_specs()},
+      {"feedback", &feedback_specs()},
+      {"live", &live_specs()}};
 }
 
 static PluginChoice resolve_role(const ConfigNode& tree, const Role& role, const Registry& registry,
@@ -167,7 +190,7 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
   point.condition = raw.condition;
   point.assignment = raw.assignment;
 
-  std::set<std::string> sections{"run", "feedback"};
+  std::set<std::string> sections{"run", "feedback", "live"};
   for (const auto& role : kRoles) sections.insert(role.key);
   for (const char* k : kStructuralKeys) sections.insert(k);
   ConfigNode resolved = ConfigNode::mapping({});
@@ -205,6 +228,24 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
   point.affordance = resolve_role(tree, kRoles[3], registry, problems, resolved);
   if (point.affordance.params.has("eta")) point.eta = point.affordance.params.get_real("eta");
   point.feedback = resolve_feedback(tree, registry, problems, resolved);
+  // Only live sessions read the live section, so other points' configs (and hashes)
+  // stay as they were.
+  if (point.feedback.delivery == "live" || tree.find("live") != nullptr) {
+    const Params live = check_section(tree, "live", live_specs(), problems, resolved);
+    if (live.has("ask") && live.has("advice_window") && live.has("fusion_window") &&
+        live.has("pace") && live.has("paused")) {
+      point.live = {live.get_text("ask") == "always", live.get_real("advice_window"),
+                    live.get_real("fusion_window"), live.get_real("pace"),
+                    live.get_bool("paused")};
+      if (point.live.pace > 0 && point.live.pace < 0.5) {
+        const ConfigNode* pace = tree.find("live") ? tree.find("live")->find("pace") : nullptr;
+        problems.push_back({pace != nullptr ? pace->origin() : tree.origin(), "live.pace",
+                            fmt::format("{} steps per second: expected 0 (as fast as possible) "
+                                        "or 0.5 to 50",
+                                        point.live.pace)});
+      }
+    }
+  }
   point.resolved = std::move(resolved);
   point.config_hash = fmt::format("{:016x}", fnv1a(point.resolved.to_yaml()));
   return point;

@@ -18,6 +18,13 @@ class FeedbackChannel {
   /// The (label, confidence) the agent perceives when the trainer advises `advised`.
   /// Called concurrently by every agent: implementations keep no mutable state.
   virtual Prediction deliver(int advised, Rng& rng) const = 0;
+  /// Advice given without being asked, for the decision now being made (live
+  /// delivery: a person may advise before the agent asks). Called only when the
+  /// loop's parts say the channel volunteers; true and `advice` set if there is some.
+  virtual bool volunteered(Prediction& advice) const {
+    (void)advice;
+    return false;
+  }
   /// A YAML block for the point's metadata.yaml describing the channel ("" for none).
   virtual std::string metadata_yaml() const { return ""; }
 };

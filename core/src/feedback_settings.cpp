@@ -13,9 +13,10 @@ const std::vector<ParamSpec>& feedback_specs() {
       real("probability", 0.3, "chance per decision that the trainer advises").probability(),
       real("theta_min", 0.0, "advice is accepted when its confidence exceeds theta_min")
           .probability(),
-      choice("delivery", {"perfect", "recorded"}, "perfect",
+      choice("delivery", {"perfect", "recorded", "live"}, "perfect",
              "how advice reaches the agent; perfect: the advised class, confidence 1; "
-             "recorded: a recording per modality, recognised and integrated"),
+             "recorded: a recording per modality, recognised and integrated; live: a "
+             "person's keys and voice through irl live (docs/live.md)"),
   };
   return specs;
 }
@@ -38,31 +39,64 @@ fs::path find_bank(const std::string& text, const Origin& origin) {
   return given;
 }
 
-Modality resolve_modality(const ConfigNode::Entry& entry, const Registry& registry,
-                          std::vector<Diagnostic>& problems, ConfigNode& resolved) {
+Modality resolve_modality(const ConfigNode::Entry& entry, const std::string& delivery,
+                          const Registry& registry, std::vector<Diagnostic>& problems,
+                          ConfigNode& resolved) {
   const std::string key = "feedback.modalities." + entry.key;
+  const bool live = delivery == "live";
+  const bool recorded = delivery == "recorded";
   Modality m;
   m.name = entry.key;
   m.origin = entry.value.origin();
   if (!entry.value.is_mapping()) {
-    problems.push_back(
-        {entry.value.origin(), key,
-         "expected a mapping with 'recognizer' and 'bank', got " + entry.value.type_name()});
+    problems.push_back({entry.value.origin(), key,
+                        "expected a mapping with 'recognizer' and 'bank' (live: 'source'), got " +
+                            entry.value.type_name()});
     return m;
   }
   ConfigNode out = ConfigNode::mapping({});
   for (const auto& e : entry.value.entries())
-    if (e.key != "recognizer" && e.key != "bank")
-      problems.push_back({e.key_origin, key + "." + e.key, "unknown key; known: recognizer, bank"});
-  std::vector<Diagnostic> mine;
-  m.recognizer = resolve_plugin_section(entry.value, "recognizer", Kind::recognizer, nullptr,
-                                        registry, mine, out);
-  for (auto& d : mine) {
-    d.key = key + "." + d.key;
-    problems.push_back(std::move(d));
+    if (e.key != "recognizer" && e.key != "bank" && e.key != "source")
+      problems.push_back(
+          {e.key_origin, key + "." + e.key, "unknown key; known: recognizer, bank, source"});
+  // A live modality says where its advice comes from (docs/live.md): keys need no
+  // recogniser and no bank; a microphone needs a recogniser, and a bank only to train it.
+  const ConfigNode* source = entry.value.find("source");
+  if (source != nullptr) {
+    if (!source->is_scalar() || (source->text() != "keys" && source->text() != "microphone")) {
+      problems.push_back({source->origin(), key + ".source",
+                          "expected one of: keys, microphone, got '" +
+                              (source->is_scalar() ? source->text() : source->type_name()) + "'"});
+    } else {
+      m.source = source->text();
+      out.set("source", *source, {});
+    }
+  } else if (live) {
+    problems.push_back({entry.value.origin(), key + ".source",
+                        "missing; a live modality names its source: keys or microphone"});
+  }
+  if (recorded && m.source == "keys")
+    problems.push_back({source->origin(), key + ".source",
+                        "source 'keys' is for live delivery only (irl live): recorded "
+                        "delivery draws recordings from a bank"});
+  if (m.source == "keys") {
+    if (const ConfigNode* r = entry.value.find("recognizer"))
+      problems.push_back({r->origin(), key + ".recognizer",
+                          "keys give the class itself (confidence 1): no recognizer"});
+  } else {
+    std::vector<Diagnostic> mine;
+    m.recognizer = resolve_plugin_section(entry.value, "recognizer", Kind::recognizer, nullptr,
+                                          registry, mine, out);
+    for (auto& d : mine) {
+      d.key = key + "." + d.key;
+      problems.push_back(std::move(d));
+    }
   }
   const ConfigNode* bank = entry.value.find("bank");
-  if (bank == nullptr || !bank->is_scalar() || bank->text().empty()) {
+  if (bank == nullptr && !recorded) {
+    // Only recorded advice is drawn from a bank; a live recogniser that trains is
+    // trained on its train split when one is given.
+  } else if (bank == nullptr || !bank->is_scalar() || bank->text().empty()) {
     problems.push_back({bank != nullptr ? bank->origin() : entry.value.origin(), key + ".bank",
                         "expected the path of a bank manifest (manifest.csv)"});
   } else {
@@ -97,7 +131,8 @@ FeedbackSettings resolve_feedback(const ConfigNode& tree, const Registry& regist
   }
   const ConfigNode* modalities = section->find("modalities");
   const bool recorded = settings.delivery == "recorded";
-  if (recorded || section->find("integration") != nullptr) {
+  const bool live = settings.delivery == "live";
+  if (recorded || live || section->find("integration") != nullptr) {
     const ConfigNode* integration = section->find("integration");
     settings.integration_origin = integration != nullptr ? integration->origin() : section->origin();
     if (integration != nullptr && integration->is_mapping() && integration->find("modality"))
@@ -118,7 +153,8 @@ FeedbackSettings resolve_feedback(const ConfigNode& tree, const Registry& regist
     } else {
       ConfigNode list = ConfigNode::mapping({});
       for (const auto& e : modalities->entries())
-        settings.modalities.push_back(resolve_modality(e, registry, problems, list));
+        settings.modalities.push_back(
+            resolve_modality(e, settings.delivery, registry, problems, list));
       out.set("modalities", std::move(list), {});
     }
   }
@@ -126,6 +162,10 @@ FeedbackSettings resolve_feedback(const ConfigNode& tree, const Registry& regist
     problems.push_back({section->origin(), "feedback.modalities",
                         "delivery 'recorded' needs at least one modality: feedback.modalities."
                         "NAME: {recognizer: {plugin: ...}, bank: MANIFEST}"});
+  if (live && settings.modalities.empty())
+    problems.push_back({section->origin(), "feedback.modalities",
+                        "delivery 'live' needs at least one modality: feedback.modalities."
+                        "NAME: {source: keys} or {source: microphone, recognizer: {plugin: ...}}"});
   resolved.set("feedback", std::move(out), {});
   return settings;
 }

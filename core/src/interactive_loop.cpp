@@ -31,6 +31,18 @@ int InteractiveLoop::decide(int state, EpisodeRecord& record) {
       record.advice_correct += p.label == advised ? 1 : 0;
       candidate = p.label;
     }
+  } else if (parts_.volunteered_advice) {
+    Prediction p;
+    if (parts_.channel.volunteered(p)) {
+      // Correct or not is judged against what the trainer would have advised.
+      ++record.advice_offered;
+      const int advised = parts_.trainer.advise(state, rng_);
+      if (p.confidence > parts_.theta_min) {
+        ++record.advice_accepted;
+        record.advice_correct += p.label == advised ? 1 : 0;
+        candidate = p.label;
+      }
+    }
   }
   if (candidate < 0) candidate = parts_.learner.choose(state, all_actions_, rng_);
   if (parts_.affordance != nullptr && parts_.eta > 0 && availability_.bernoulli(parts_.eta))
@@ -53,10 +65,21 @@ StepRecord step_record(const EpisodeRecord& before, const EpisodeRecord& after, 
           after.bypasses - before.bypasses};
 }
 
+/// Records every executed step of an episode (irl replay).
+class TrajectoryRecorder final : public StepObserver {
+ public:
+  explicit TrajectoryRecorder(std::vector<StepRecord>& steps) : steps_(steps) {}
+  void before_step(const StepRecord&) override {}
+  void after_step(const StepRecord& step) override { steps_.push_back(step); }
+
+ private:
+  std::vector<StepRecord>& steps_;
+};
+
 }  // namespace
 
-template <bool kRecord>
-EpisodeRecord InteractiveLoop::run(std::vector<StepRecord>* trajectory) {
+template <bool kObserve>
+EpisodeRecord InteractiveLoop::run(StepObserver* observer) {
   EpisodeRecord record;
   // The counters before the decision of the action executed next, so that a
   // recorded step tells what its decision did without a hook inside decide().
@@ -65,10 +88,11 @@ EpisodeRecord InteractiveLoop::run(std::vector<StepRecord>* trajectory) {
   int state = env.initial_state(rng_);
   int action = decide(state, record);
   for (int t = 0; t < parts_.max_steps; ++t) {
+    if constexpr (kObserve) observer->before_step(step_record(before, record, state, action, {}));
     const Outcome o = env.step(state, action);
     record.ret += o.reward;
     ++record.steps;
-    if constexpr (kRecord) trajectory->push_back(step_record(before, record, state, action, o));
+    if constexpr (kObserve) observer->after_step(step_record(before, record, state, action, o));
     if (o.terminal) {
       parts_.learner.learn({state, action, o.reward, 0, 0, true});
       record.failure = o.failed();
@@ -79,7 +103,7 @@ EpisodeRecord InteractiveLoop::run(std::vector<StepRecord>* trajectory) {
     // SARSA bootstraps on it as on every other step; as it is never executed, its
     // advice and bypasses are not counted.
     EpisodeRecord unexecuted;
-    if constexpr (kRecord) before = record;
+    if constexpr (kObserve) before = record;
     const int next_action = decide(o.next, t + 1 < parts_.max_steps ? record : unexecuted);
 
     parts_.learner.learn({state, action, o.reward, o.next, next_action, false});
@@ -93,7 +117,10 @@ EpisodeRecord InteractiveLoop::run_episode() { return run<false>(nullptr); }
 
 EpisodeRecord InteractiveLoop::run_episode(std::vector<StepRecord>& trajectory) {
   trajectory.clear();
-  return run<true>(&trajectory);
+  TrajectoryRecorder recorder(trajectory);
+  return run<true>(&recorder);
 }
+
+EpisodeRecord InteractiveLoop::run_episode(StepObserver& observer) { return run<true>(&observer); }
 
 }  // namespace irl

@@ -7,6 +7,7 @@
 // This is the hot path: no allocation, no I/O, no lookups by name.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,18 @@ struct StepRecord {
   std::int32_t bypasses = 0;    ///< candidates the affordance model bypassed
 };
 
+/// Watches an episode step by step (irl replay records it, irl live paces and shows
+/// it). Called on the agent's thread; may block (a paused live session).
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  /// Before `decided.action` is executed: its decision is known, its outcome fields
+  /// (next, reward, terminal) are not yet.
+  virtual void before_step(const StepRecord& decided) = 0;
+  /// After it was executed, with its outcome.
+  virtual void after_step(const StepRecord& step) = 0;
+};
+
 /// The parts one agent's loop calls; the loop owns none of them.
 struct LoopParts {
   const Environment& environment;
@@ -53,6 +66,14 @@ struct LoopParts {
   int max_steps = 100;
   const Affordance* affordance = nullptr;  ///< none: no affordance step
   double eta = 0;                          ///< chance per decision that it is available
+  /// The channel may hold advice nobody asked for (FeedbackChannel::volunteered);
+  /// only live delivery does, so other runs never make the call.
+  bool volunteered_advice = false;
+};
+
+/// The loop's random streams, to checkpoint and continue an agent (irl live).
+struct LoopRandomState {
+  std::array<std::uint64_t, 4> decisions{}, availability{};
 };
 
 class InteractiveLoop final {
@@ -67,12 +88,21 @@ class InteractiveLoop final {
   /// (cleared first). The random draws are the same as run_episode()'s, so a
   /// recorded episode is the episode the agent would have run anyway.
   EpisodeRecord run_episode(std::vector<StepRecord>& trajectory);
+  /// The same episode, with `observer` told of every step before and after it is
+  /// executed (same random draws again).
+  EpisodeRecord run_episode(StepObserver& observer);
+
+  LoopRandomState random_state() const { return {rng_.state(), availability_.state()}; }
+  void set_random_state(const LoopRandomState& s) {
+    rng_.set_state(s.decisions);
+    availability_.set_state(s.availability);
+  }
 
  private:
-  /// The episode; `kRecord` is a template argument so that the unrecorded loop,
-  /// the hot path, compiles to exactly what it would be without recording.
-  template <bool kRecord>
-  EpisodeRecord run(std::vector<StepRecord>* trajectory);
+  /// The episode; `kObserve` is a template argument so that the unobserved loop,
+  /// the hot path, compiles to exactly what it would be without observing.
+  template <bool kObserve>
+  EpisodeRecord run(StepObserver* observer);
   /// The action for `state`: accepted advice, else the learner's choice; then the
   /// affordance step.
   int decide(int state, EpisodeRecord& record);

@@ -120,16 +120,7 @@ double share_above(const ModalityPredictions& p, double theta_min) {
 
 }  // namespace
 
-std::unique_ptr<FeedbackChannel> make_recorded_delivery(const Point& point, const Environment& env,
-                                                        bool predict,
-                                                        const PredictionOptions& options) {
-  const auto classes = class_names(env);
-  std::vector<Bank> banks;
-  std::vector<std::vector<std::size_t>> tests;
-  for (const auto& m : point.feedback.modalities) {
-    tests.emplace_back();
-    banks.push_back(checked_bank(m, classes, tests.back()));
-  }
+std::unique_ptr<Integration> make_bound_integration(const Point& point, const Environment& env) {
   std::vector<std::string> names;
   for (const auto& m : point.feedback.modalities) names.push_back(m.name);
   auto integration = instantiate<Integration>(point.feedback.integration, &env, point.seed);
@@ -140,6 +131,20 @@ std::unique_ptr<FeedbackChannel> make_recorded_delivery(const Point& point, cons
                                  point.feedback.integration_origin.where(),
                                  point.feedback.integration.descriptor().name, e.what()));
   }
+  return integration;
+}
+
+std::unique_ptr<FeedbackChannel> make_recorded_delivery(const Point& point, const Environment& env,
+                                                        bool predict,
+                                                        const PredictionOptions& options) {
+  const auto classes = class_names(env);
+  std::vector<Bank> banks;
+  std::vector<std::vector<std::size_t>> tests;
+  for (const auto& m : point.feedback.modalities) {
+    tests.emplace_back();
+    banks.push_back(checked_bank(m, classes, tests.back()));
+  }
+  auto integration = make_bound_integration(point, env);
   if (!predict) return nullptr;
 
   std::vector<const ModalityPredictions*> tables;

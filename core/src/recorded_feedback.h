@@ -48,6 +48,10 @@ class RecordedDelivery final : public FeedbackChannel {
   std::string metadata_;
 };
 
+/// The experiment's integration rule, created and bound to its modalities' names (an
+/// InputError naming the rule's configuration if it refuses them).
+std::unique_ptr<Integration> make_bound_integration(const Point& point, const Environment& env);
+
 /// The recorded channel of `point`: reads every modality's bank and checks that it
 /// holds test recordings of every advice class (InputError naming the manifest
 /// otherwise), then, with `predict`, gets the predictions (memoised for the process,

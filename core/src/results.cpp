@@ -290,8 +290,8 @@ static std::string git_commit() {
   return commit.empty() ? "unknown" : commit;
 }
 
-static std::string metadata_yaml(const Experiment& experiment, const Point& point,
-                                 const PointResult& result) {
+std::string metadata_yaml(const Experiment& experiment, const Point& point,
+                          const PointResult& result) {
   char host[256] = {};
   gethostname(host, sizeof host - 1);
   std::string y;

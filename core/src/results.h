@@ -50,6 +50,11 @@ std::string temp_suffix();
 /// for it: other shards may be writing theirs at the same time).
 void remove_leftovers(const std::filesystem::path& experiment_dir, const std::string& id);
 
+/// A point folder's metadata.yaml: experiment, point, seed, config hash, git commit,
+/// plugins with their file hashes, host, timings, and the feedback channel's block.
+std::string metadata_yaml(const Experiment& experiment, const Point& point,
+                          const PointResult& result);
+
 /// Writes results/<experiment>/<point>/ atomically (replacing an older one).
 void write_point(const std::filesystem::path& experiment_dir, const Experiment& experiment,
                  const Point& point, const PointResult& result);

@@ -28,13 +28,20 @@ void run_agent(const Point& point, const PointSetup& setup, int agent,
 
 }  // namespace
 
-Agent::Agent(const Point& point, const PointSetup& setup, int agent) {
+AgentSeeds agent_seeds(const Point& point, int agent) {
   const std::uint64_t key = point.seed_key();
+  const auto a = static_cast<std::uint64_t>(agent);
+  return {derive_seed(point.seed, key, a, kLearnerStream),
+          derive_seed(point.seed, key, a, kTrainerStream),
+          derive_seed(point.seed, key, a, kLoopStream),
+          derive_seed(point.seed, key, a, kAvailabilityStream)};
+}
+
+Agent::Agent(const Point& point, const PointSetup& setup, int agent) {
+  const AgentSeeds seeds = agent_seeds(point, agent);
   const Environment& env = *setup.environment;
-  learner_ = instantiate<Learner>(point.learner, &env,
-                                  derive_seed(point.seed, key, agent, kLearnerStream));
-  trainer_ = instantiate<Trainer>(point.trainer, &env,
-                                  derive_seed(point.seed, key, agent, kTrainerStream));
+  learner_ = instantiate<Learner>(point.learner, &env, seeds.learner);
+  trainer_ = instantiate<Trainer>(point.trainer, &env, seeds.trainer);
   const LoopParts parts{env,
                         *learner_,
                         *trainer_,
@@ -44,9 +51,7 @@ Agent::Agent(const Point& point, const PointSetup& setup, int agent) {
                         point.run.max_steps,
                         setup.affordance.get(),
                         point.eta};
-  loop_ =
-      std::make_unique<InteractiveLoop>(parts, derive_seed(point.seed, key, agent, kLoopStream),
-                                        derive_seed(point.seed, key, agent, kAvailabilityStream));
+  loop_ = std::make_unique<InteractiveLoop>(parts, seeds.loop, seeds.availability);
 }
 
 void run_on_threads(int threads, const std::function<void()>& work) {

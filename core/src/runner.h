@@ -30,6 +30,12 @@ struct PointSetup {
   std::unique_ptr<Affordance> affordance;  ///< null without contextual affordances
 };
 
+/// The seeds of one agent's parts, derived from (experiment seed, point, agent).
+struct AgentSeeds {
+  std::uint64_t learner, trainer, loop, availability;
+};
+AgentSeeds agent_seeds(const Point& point, int agent);
+
 /// One agent of a point as the runner makes it: its learner, its trainer and its loop,
 /// seeded from (experiment seed, point, agent), so that `irl replay` replays the very
 /// agent of the results. Refers to `setup`, which must outlive it.

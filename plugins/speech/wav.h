@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <vector>
 
+#include "irl/wav.h"
+
 namespace irl::speech {
 
-inline constexpr int kSampleRate = 16000;
+inline constexpr int kSampleRate = kWavSampleRate;
 
 /// The samples of a 16 kHz mono 16-bit PCM WAV file; std::invalid_argument names the
 /// file and the problem (missing, not a WAV, wrong rate, channels or format, truncated).

@@ -3,6 +3,7 @@
 // threads and jobs.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 namespace irl {
@@ -33,6 +34,13 @@ class Rng final {
  public:
   explicit constexpr Rng(std::uint64_t seed) {
     for (auto& word : s_) word = splitmix64(seed);
+  }
+
+  /// The generator's state, to checkpoint it (irl live) and continue later.
+  constexpr std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  /// Continues from a state that state() returned.
+  constexpr void set_state(const std::array<std::uint64_t, 4>& s) {
+    for (int i = 0; i < 4; ++i) s_[i] = s[static_cast<std::size_t>(i)];
   }
 
   /// 64 random bits.

@@ -8,3 +8,15 @@ target_include_directories(irl_live_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
 target_link_libraries(irl_live_server PUBLIC Boost::boost Threads::Threads)
 set_target_properties(irl_live_server PROPERTIES POSITION_INDEPENDENT_CODE ON)
 irl_set_warnings(irl_live_server)
+
+# The session: the live delivery, the page's messages, the log, the session's bank and
+# the agent's real-time run. Linked into the irl executable and the tests.
+add_library(irl_live STATIC
+  live_delivery.cpp
+  live_session.cpp
+  page_message.cpp
+  session_bank.cpp
+  session_log.cpp)
+target_include_directories(irl_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(irl_live PUBLIC irl_core nlohmann_json::nlohmann_json)
+irl_set_warnings(irl_live)

@@ -1,0 +1,560 @@
+#include "live/live_session.h"
+
+#include <fmt/format.h>
+
+#include "errors.h"
+#include "instantiate.h"
+#include "live/page_message.h"
+#include "recorded_feedback.h"
+#include "recording_bank.h"
+#include "results.h"
+#include "runner.h"
+
+namespace irl::live {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+/// Thrown from the observer to end an episode early when the session stops.
+struct Stopped {};
+
+json label_json(int label, const std::vector<std::string>& classes) {
+  if (label < 0 || label >= static_cast<int>(classes.size())) return nullptr;
+  return classes[static_cast<std::size_t>(label)];
+}
+
+/// The parts of a resolved config that decide what the agent learns (not the live
+/// section's pace and windows), to refuse resuming a session with another config.
+std::string learning_config(const Point& point) {
+  std::string text;
+  for (const char* key : {"seed", "run", "environment", "learner", "trainer", "affordance",
+                          "feedback"})
+    if (const ConfigNode* n = point.resolved.find(key)) text += std::string(key) + n->to_yaml();
+  return fmt::format("{:016x}", fnv1a(text));
+}
+
+}  // namespace
+
+/// Paces and shows every step, and remembers it for the learner's log line.
+class LiveSession::Observer final : public StepObserver {
+ public:
+  explicit Observer(LiveSession& s) : s_(s) {}
+
+  void before_step(const StepRecord& decided) override {
+    advice_ = decided.advice_offered ? s_.channel_->last() : AdviceRecord{};
+    ++step_;
+    s_.send(0, {{"type", "decision"},
+                {"episode", episode_},
+                {"step", step_},
+                {"state", s_.environment_->describe(decided.state)},
+                {"action", s_.classes_[static_cast<std::size_t>(decided.action)]},
+                {"advised", decided.advised},
+                {"asked", decided.advice_offered && advice_.asked},
+                {"bypasses", decided.bypasses}});
+    s_.show(decided, false, ret_, episode_, step_);
+    s_.pace_step();
+  }
+
+  void after_step(const StepRecord& step) override {
+    ret_ += step.reward;
+    executed_ = step;
+    json m = {{"type", "step"},         {"episode", episode_},     {"step", step_},
+              {"action", s_.classes_[static_cast<std::size_t>(step.action)]},
+              {"reward", step.reward},  {"return", ret_},          {"terminal", step.terminal},
+              {"failed", step.next == kFailedState}};
+    if (step.next != kFailedState) m["state"] = s_.environment_->describe(step.next);
+    s_.send(0, m);
+    s_.show(step, true, ret_, episode_, step_);
+  }
+
+  /// The log line of the step just executed, now that the action it bootstraps on is known.
+  json line(const Experience& e) const {
+    json modalities = json::array();
+    for (std::size_t m = 0; m < advice_.modalities.size(); ++m) {
+      const auto& a = advice_.modalities[m];
+      json j = {{"name", s_.point_.feedback.modalities[m].name},
+                {"label", label_json(a.prediction.label, s_.classes_)},
+                {"confidence", a.prediction.confidence}};
+      if (a.recording > 0) j["utterance"] = a.recording;
+      modalities.push_back(std::move(j));
+    }
+    const bool offered = executed_.advice_offered;
+    json out = {{"type", "step"},
+                {"episode", episode_},
+                {"step", step_},
+                {"state", e.state},
+                {"action", e.action},
+                {"action_name", s_.classes_[static_cast<std::size_t>(e.action)]},
+                {"asked", offered && advice_.asked},
+                {"unprompted", offered && !advice_.asked},
+                {"modalities", std::move(modalities)},
+                {"fused",
+                 offered && !advice_.modalities.empty() &&
+                         (advice_.fused.label >= 0 || advice_.fused.confidence > 0)
+                     ? json{{"label", label_json(advice_.fused.label, s_.classes_)},
+                            {"confidence", advice_.fused.confidence}}
+                     : json(nullptr)},
+                {"accepted", executed_.advised},
+                {"bypasses", executed_.bypasses},
+                {"reward", e.reward},
+                {"next", executed_.next == kFailedState ? -1 : executed_.next},
+                {"terminal", e.terminal},
+                {"return", ret_}};
+    if (!e.terminal) out["next_action"] = e.next_action;
+    if (offered) {
+      out["waited"] = advice_.waited;
+      out["latency"] = advice_.latency;
+    }
+    return out;
+  }
+
+  void start_episode(int episode) {
+    episode_ = episode;
+    step_ = 0;
+    ret_ = 0;
+  }
+  int episode() const { return episode_; }
+  int step() const { return step_; }
+
+ private:
+  LiveSession& s_;
+  AdviceRecord advice_;
+  StepRecord executed_;
+  int episode_ = 0, step_ = 0;
+  double ret_ = 0;
+};
+
+/// The experiment's learner, with every transition it learns from written to the log.
+class LiveSession::LoggingLearner final : public Learner {
+ public:
+  LoggingLearner(Learner& inner, LiveSession& s) : inner_(inner), s_(s) {}
+  int choose(int state, ActionSet allowed, Rng& rng) override {
+    return inner_.choose(state, allowed, rng);
+  }
+  void learn(const Experience& e) override {
+    inner_.learn(e);
+    s_.log_->write(s_.observer_->line(e));
+  }
+  double value(int state, int action) const override { return inner_.value(state, action); }
+
+ private:
+  Learner& inner_;
+  LiveSession& s_;
+};
+
+LiveSession::LiveSession(const Experiment& experiment, const Point& point, SessionOptions options,
+                         Outbox outbox)
+    : experiment_(experiment), point_(point), options_(std::move(options)),
+      outbox_(std::move(outbox)) {
+  PointSetup setup = prepare_point(point, false);
+  environment_ = std::move(setup.environment);
+  const Environment& env = *environment_;
+  for (int a = 0; a < env.num_actions(); ++a) classes_.emplace_back(env.action_name(a));
+  if (point.affordance.entry != nullptr)
+    affordance_ = instantiate<Affordance>(point.affordance, &env, point.seed);
+  const AgentSeeds seeds = agent_seeds(point, 0);
+  learner_ = instantiate<Learner>(point.learner, &env, seeds.learner);
+  trainer_ = instantiate<Trainer>(point.trainer, &env, seeds.trainer);
+
+  std::vector<std::string> names;
+  for (std::size_t m = 0; m < point.feedback.modalities.size(); ++m) {
+    const Modality& modality = point.feedback.modalities[m];
+    names.push_back(modality.name);
+    if (modality.source == "keys" && !keys_) keys_ = m;
+    if (modality.source == "microphone" && !microphone_) {
+      microphone_ = m;
+      recognizer_ = instantiate<Recognizer>(modality.recognizer, &env, point.seed);
+      if (!modality.bank.empty()) {
+        std::vector<Recording> training;
+        for (const auto& r : read_bank(modality.bank, classes_).recordings)
+          if (!r.test) training.push_back(r);
+        try {
+          recognizer_->train(training);
+        } catch (const std::invalid_argument& e) {
+          throw InputError(e.what());
+        }
+      }
+    }
+  }
+  LiveDelivery::Listener listener;
+  listener.asking = [this](double window) {
+    send(0, {{"type", "ask"},
+             {"episode", observer_->episode()},
+             {"step", observer_->step() + 1},
+             {"window", window}});
+  };
+  listener.fused = [this](const AdviceRecord& r) {
+    json modalities = json::array();
+    for (std::size_t m = 0; m < r.modalities.size(); ++m)
+      modalities.push_back({{"name", point_.feedback.modalities[m].name},
+                            {"label", label_json(r.modalities[m].prediction.label, classes_)},
+                            {"confidence", r.modalities[m].prediction.confidence}});
+    send(0, {{"type", "fused"},
+             {"label", label_json(r.fused.label, classes_)},
+             {"confidence", r.fused.confidence},
+             {"accepted", r.accepted},
+             {"asked", r.asked},
+             {"theta_min", point_.feedback.theta_min},
+             {"latency", r.latency},
+             {"modalities", std::move(modalities)}});
+  };
+  channel_ = std::make_unique<LiveDelivery>(
+      names, make_bound_integration(point, env), point.feedback.theta_min,
+      LiveTiming{point.live.advice_window, point.live.fusion_window}, std::move(listener));
+  logging_learner_ = std::make_unique<LoggingLearner>(*learner_, *this);
+  observer_ = std::make_unique<Observer>(*this);
+  const LoopParts parts{env,
+                        *logging_learner_,
+                        *trainer_,
+                        *channel_,
+                        point.live.ask_always ? 1.0 : point.feedback.probability,
+                        point.feedback.theta_min,
+                        point.run.max_steps,
+                        affordance_.get(),
+                        point.eta,
+                        true};
+  loop_ = std::make_unique<InteractiveLoop>(parts, seeds.loop, seeds.availability);
+  pace_ = point.live.pace;
+  paused_ = point.live.paused;
+
+  const fs::path log_file = options_.dir / "log.jsonl";
+  if (options_.resume) resume_from_log();
+  log_ = std::make_unique<SessionLog>(log_file);
+  if (!options_.resume) {
+    write_text_atomically(options_.dir / "config.yaml", point.resolved.to_yaml());
+    log_->write({{"type", "session"},
+                 {"experiment", experiment_.name},
+                 {"point", point.id},
+                 {"learning_config", learning_config(point)}});
+  } else {
+    log_->write({{"type", "resume"}, {"episode", episodes_done_.load() + 1}});
+  }
+  write_metadata(0);
+  bank_ = std::make_unique<SessionBank>(options_.dir, options_.name, classes_);
+  if (microphone_) speech_worker_ = std::thread([this] { recognise_utterances(); });
+}
+
+LiveSession::~LiveSession() {
+  stop();
+  if (speech_worker_.joinable()) speech_worker_.join();
+}
+
+void LiveSession::resume_from_log() {
+  const fs::path file = options_.dir / "log.jsonl";
+  const SessionHistory history = read_session_log(file);
+  if (history.partial_line) fs::resize_file(file, history.complete_bytes);
+  if (history.learning_config != learning_config(point_))
+    throw InputError(fmt::format(
+        "--resume: {} was run with another configuration (learning config {}, now {}): resume "
+        "it with the same experiment and overrides",
+        options_.dir.string(), history.learning_config, learning_config(point_)));
+  for (const auto& episode : history.episodes)
+    for (const auto& e : episode.experiences) learner_->learn(e);
+  const int done = static_cast<int>(history.episodes.size());
+  if (done > 0) loop_->set_random_state(history.episodes.back().random);
+  for (const auto& episode : history.episodes)
+    curve_.push_back(episode.summary.value("return", 0.0));
+  if (fs::exists(options_.dir / "checkpoint.yaml")) {
+    const Checkpoint c = read_checkpoint(options_.dir, *environment_);
+    if (c.episodes == done) {
+      const int actions = environment_->num_actions();
+      for (std::size_t i = 0; i < c.q.size(); ++i) {
+        const int s = static_cast<int>(i) / actions, a = static_cast<int>(i) % actions;
+        if (c.q[i] != learner_->value(s, a))
+          throw InputError(fmt::format(
+              "--resume: {}: the Q table replayed from the log differs from the checkpoint at "
+              "state {}, action {} ({:.17g} against {:.17g}): the session is damaged",
+              options_.dir.string(), s, a, learner_->value(s, a), c.q[i]));
+      }
+    }
+  }
+  episodes_done_ = done;
+  if (done >= point_.run.episodes)
+    throw InputError(fmt::format("--resume: {} has run all its {} episodes",
+                                 options_.dir.string(), point_.run.episodes));
+  fmt::print(stderr,
+             "[irl] resuming {}: {} episodes replayed into the learner{}\n",
+             options_.dir.string(), done,
+             history.unfinished_steps > 0
+                 ? fmt::format(", {} steps of an unfinished episode dropped",
+                               history.unfinished_steps)
+                 : "");
+}
+
+void LiveSession::write_metadata(double seconds) const {
+  PointResult r;
+  r.threads = 1;
+  r.seconds = seconds;
+  r.feedback_metadata = fmt::format(
+      "live:\n  session: {}\n  episodes_done: {}\n  ask: {}\n  advice_window: {}\n"
+      "  fusion_window: {}\n",
+      yaml_quote(options_.name), episodes_done_.load(),
+      point_.live.ask_always ? "always" : "probability", point_.live.advice_window,
+      point_.live.fusion_window);
+  write_text_atomically(options_.dir / "metadata.yaml", metadata_yaml(experiment_, point_, r));
+}
+
+void LiveSession::run() {
+  const auto start = Clock::now();
+  {
+    std::lock_guard lock(control_mutex_);
+    last_step_ = Clock::now();
+  }
+  for (int e = episodes_done_ + 1; e <= point_.run.episodes; ++e) {
+    observer_->start_episode(e);
+    EpisodeRecord r;
+    try {
+      r = loop_->run_episode(*observer_);
+    } catch (const Stopped&) {
+      return;
+    }
+    log_->write({{"type", "episode"},
+                 {"episode", e},
+                 {"return", r.ret},
+                 {"steps", r.steps},
+                 {"success", r.success},
+                 {"failure", r.failure},
+                 {"advice_offered", r.advice_offered},
+                 {"advice_accepted", r.advice_accepted},
+                 {"advice_correct", r.advice_correct},
+                 {"bypasses", r.bypasses},
+                 {"random", random_state_json(loop_->random_state())}});
+    write_checkpoint(options_.dir, *environment_, point_.environment.descriptor().name, *learner_,
+                     e);
+    {
+      std::lock_guard lock(view_mutex_);
+      curve_.push_back(r.ret);
+    }
+    episodes_done_ = e;
+    write_metadata(std::chrono::duration<double>(Clock::now() - start).count());
+    send(0, {{"type", "episode"},
+             {"episode", e},
+             {"return", r.ret},
+             {"steps", r.steps},
+             {"success", r.success},
+             {"failure", r.failure}});
+    std::lock_guard lock(control_mutex_);
+    if (finishing_) {
+      finishing_ = false;
+      channel_->set_waiting(true);
+    }
+    if (stopping_) return;
+  }
+  send(0, {{"type", "done"}, {"episodes", episodes_done_.load()}});
+}
+
+void LiveSession::stop() {
+  {
+    std::lock_guard lock(control_mutex_);
+    stopping_ = true;
+  }
+  control_changed_.notify_all();
+  channel_->set_waiting(false);
+  speech_ready_.notify_all();
+}
+
+void LiveSession::pace_step() {
+  std::unique_lock lock(control_mutex_);
+  for (;;) {
+    if (stopping_) throw Stopped{};
+    if (finishing_) break;
+    if (paused_) {
+      if (single_steps_ > 0) {
+        --single_steps_;
+        break;
+      }
+      control_changed_.wait(lock);
+      continue;
+    }
+    if (pace_ <= 0) break;
+    const auto due = last_step_ + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(1.0 / pace_));
+    if (Clock::now() >= due) break;
+    control_changed_.wait_until(lock, due);
+  }
+  last_step_ = Clock::now();
+}
+
+void LiveSession::show(const StepRecord& step, bool executed, double ret, int episode, int n) {
+  const Environment& env = *environment_;
+  std::lock_guard lock(view_mutex_);
+  view_.from.assign(static_cast<std::size_t>(env.encoding_size()), 0.f);
+  env.encode(step.state, view_.from);
+  view_.to.clear();
+  if (executed && step.next != kFailedState) {
+    view_.to.assign(static_cast<std::size_t>(env.encoding_size()), 0.f);
+    env.encode(step.next, view_.to);
+  }
+  view_.action = step.action;
+  view_.executed = executed;
+  view_.failed = executed && step.next == kFailedState;
+  view_.final = executed && step.terminal && step.next != kFailedState;
+  view_.advised = step.advised;
+  view_.asked = step.advice_offered;
+  view_.bypasses = step.bypasses;
+  view_.episode = episode;
+  view_.step = n;
+  view_.ret = ret;
+  view_.since = Clock::now();
+  {
+    std::lock_guard control(control_mutex_);
+    view_.seconds = finishing_ || pace_ <= 0 ? 0.0 : 1.0 / pace_;
+  }
+  ++view_.version;
+}
+
+TableView LiveSession::view() const {
+  std::lock_guard lock(view_mutex_);
+  return view_;
+}
+
+void LiveSession::send(int client, const json& message) const {
+  if (outbox_.text) outbox_.text(client, message.dump());
+}
+
+void LiveSession::error(int client, const std::string& message) const {
+  send(client, {{"type", "error"}, {"message", message}});
+}
+
+json LiveSession::hello() const {
+  json modalities = json::array();
+  for (const auto& m : point_.feedback.modalities)
+    modalities.push_back({{"name", m.name}, {"source", m.source}});
+  json out = {{"type", "hello"},
+              {"experiment", experiment_.name},
+              {"point", point_.id},
+              {"session", options_.name},
+              {"actions", classes_},
+              {"modalities", std::move(modalities)},
+              {"theta_min", point_.feedback.theta_min},
+              {"episodes", point_.run.episodes},
+              {"max_steps", point_.run.max_steps},
+              {"episodes_done", episodes_done_.load()}};
+  {
+    std::lock_guard lock(control_mutex_);
+    out["pace"] = pace_;
+    out["paused"] = paused_;
+  }
+  std::lock_guard lock(view_mutex_);
+  out["curve"] = curve_;
+  return out;
+}
+
+void LiveSession::on_open(int client) { send(client, hello()); }
+
+void LiveSession::on_message(int client, bool binary, std::string_view data) {
+  if (binary) {
+    if (!microphone_) return error(client, "refused audio: this experiment has no microphone modality");
+    fs::path file;
+    int id = 0;
+    try {
+      id = bank_->add({reinterpret_cast<const unsigned char*>(data.data()), data.size()}, file);
+    } catch (const std::invalid_argument& e) {
+      channel_->cancel(*microphone_);
+      return error(client, fmt::format("refused audio: {}", e.what()));
+    }
+    channel_->begin(*microphone_);
+    {
+      std::lock_guard lock(speech_mutex_);
+      utterances_.push_back({id, file});
+    }
+    speech_ready_.notify_one();
+    return;
+  }
+  auto parsed = parse_page_message(data, classes_);
+  if (const auto* refusal = std::get_if<std::string>(&parsed)) return error(client, *refusal);
+  const PageMessage& message = std::get<PageMessage>(parsed);
+  if (const auto* key = std::get_if<KeyAdvice>(&message)) {
+    if (!keys_) return error(client, "refused a key: this experiment has no modality of source keys");
+    channel_->deliver_modality(*keys_, {{key->label, 1.0}, -1, "key"});
+    send(0, {{"type", "prediction"},
+             {"modality", point_.feedback.modalities[*keys_].name},
+             {"label", classes_[static_cast<std::size_t>(key->label)]},
+             {"confidence", 1.0}});
+    return;
+  }
+  if (std::holds_alternative<SpeechBegin>(message) || std::holds_alternative<SpeechCancel>(message)) {
+    if (!microphone_) return error(client, "refused: this experiment has no microphone modality");
+    if (std::holds_alternative<SpeechBegin>(message))
+      channel_->begin(*microphone_);
+    else
+      channel_->cancel(*microphone_);
+    return;
+  }
+  if (const auto* c = std::get_if<Correction>(&message)) {
+    if (!bank_->correct(c->utterance, c->label))
+      return error(client, fmt::format("refused a correction: no utterance {}", c->utterance));
+    send(0, {{"type", "corrected"},
+             {"utterance", c->utterance},
+             {"label", classes_[static_cast<std::size_t>(c->label)]}});
+    return;
+  }
+  control(client, message);
+}
+
+void LiveSession::control(int, const PageMessage& message) {
+  {
+    std::lock_guard lock(control_mutex_);
+    if (const auto* pace = std::get_if<SetPace>(&message)) {
+      pace_ = pace->steps_per_second;
+    } else {
+      switch (std::get<Control>(message)) {
+        case Control::pause: paused_ = true; break;
+        case Control::play:
+          paused_ = false;
+          last_step_ = Clock::now();
+          break;
+        case Control::step:
+          paused_ = true;
+          ++single_steps_;
+          break;
+        case Control::finish_episode:
+          finishing_ = true;
+          channel_->set_waiting(false);
+          break;
+      }
+    }
+  }
+  control_changed_.notify_all();
+  std::lock_guard lock(control_mutex_);
+  send(0, {{"type", "pace"}, {"steps_per_second", pace_}, {"paused", paused_}});
+}
+
+void LiveSession::recognise_utterances() {
+  for (;;) {
+    Utterance u;
+    {
+      std::unique_lock lock(speech_mutex_);
+      speech_ready_.wait(lock, [&] {
+        std::lock_guard control(control_mutex_);
+        return stopping_ || !utterances_.empty();
+      });
+      if (utterances_.empty()) return;
+      u = utterances_.front();
+      utterances_.pop_front();
+    }
+    const std::size_t m = *microphone_;
+    try {
+      const Recognition r = recognizer_->recognize(u.file);
+      Prediction p = r.prediction;
+      if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || !(p.confidence > 0))
+        p = {kNoLabel, 0.0};
+      bank_->recognized(u.id, p);
+      send(0, {{"type", "prediction"},
+               {"modality", point_.feedback.modalities[m].name},
+               {"label", label_json(p.label, classes_)},
+               {"confidence", p.confidence},
+               {"utterance", u.id},
+               {"detail", r.detail}});
+      channel_->deliver_modality(m, {p, u.id, r.detail});
+    } catch (const std::exception& e) {
+      channel_->cancel(m);
+      error(0, fmt::format("utterance {} not recognised: {}", u.id, e.what()));
+    }
+  }
+}
+
+}  // namespace irl::live

@@ -1,0 +1,139 @@
+// One live session (docs/live.md): agent 0 of an experiment's point learning in real
+// time while a person advises it through the page. The agent runs on the thread that
+// calls run(); the server's thread hands it the page's messages (on_message), which
+// are parsed and bounded before anything reaches the agent; a worker thread
+// recognises utterances. The loop, learner, trainer, affordance model, integration
+// rule and theta_min are those of `irl run` (same seeds: agent 0 of the point); only
+// the channel (LiveDelivery) and an observer that paces and shows each step differ.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "experiment.h"
+#include "interactive_loop.h"
+#include "irl/affordance.h"
+#include "irl/recognizer.h"
+#include "live/live_delivery.h"
+#include "live/page_message.h"
+#include "live/session_bank.h"
+#include "live/session_log.h"
+
+namespace irl::live {
+
+/// Where the session's messages go: to one page (client > 0) or all (client 0).
+struct Outbox {
+  std::function<void(int client, std::string json)> text;
+};
+
+/// What the table view shows now: the step being decided or just executed.
+struct TableView {
+  std::vector<float> from, to;  ///< state encodings; `to` empty while deciding or when failed
+  int action = -1;
+  bool executed = false, failed = false, final = false, advised = false, asked = false;
+  int bypasses = 0, episode = 0, step = 0;
+  double ret = 0;
+  std::chrono::steady_clock::time_point since{};  ///< when this view began
+  double seconds = 0;                             ///< how long a step takes now (0: full pace)
+  std::uint64_t version = 0;                      ///< changes whenever the view does
+};
+
+struct SessionOptions {
+  std::filesystem::path dir;  ///< the session folder (exists)
+  std::string name;           ///< its name, also the speaker in its manifest
+  bool resume = false;        ///< continue the session logged in `dir`
+};
+
+class LiveSession final {
+ public:
+  /// Creates the agent's parts (as `irl run` does for agent 0), the recognisers of the
+  /// microphone modalities (trained on their banks' train splits) and the session's
+  /// files; with `resume`, replays the logged episodes into the learner and checks the
+  /// result against the checkpoint.
+  LiveSession(const Experiment& experiment, const Point& point, SessionOptions options,
+              Outbox outbox);
+  ~LiveSession();
+
+  /// Runs the remaining episodes on this thread; returns when they are done or stop()
+  /// was called (an unfinished episode is not logged as finished).
+  void run();
+  /// Makes run() return soon (from any thread).
+  void stop();
+
+  /// A page connected: it is sent `hello`.
+  void on_open(int client);
+  /// A page's message; a refused one is answered with an `error` to that page.
+  void on_message(int client, bool binary, std::string_view data);
+
+  TableView view() const;
+  const Environment& environment() const { return *environment_; }
+  int episodes_done() const { return episodes_done_.load(); }
+
+ private:
+  class Observer;
+  class LoggingLearner;
+  struct Utterance {
+    int id;
+    std::filesystem::path file;
+  };
+
+  void send(int client, const nlohmann::json& message) const;
+  void error(int client, const std::string& message) const;
+  void control(int client, const PageMessage& message);
+  void recognise_utterances();  // the speech worker
+  nlohmann::json hello() const;
+  /// Waits before executing a decided step: pace, pause, single steps.
+  void pace_step();
+  /// Sets the table view to a step being decided or just executed.
+  void show(const StepRecord& step, bool executed, double ret, int episode, int n);
+  void resume_from_log();
+  void write_metadata(double seconds) const;
+
+  const Experiment& experiment_;
+  const Point& point_;
+  SessionOptions options_;
+  Outbox outbox_;
+  std::vector<std::string> classes_;
+  std::unique_ptr<Environment> environment_;
+  std::unique_ptr<Affordance> affordance_;
+  std::unique_ptr<Learner> learner_;
+  std::unique_ptr<Trainer> trainer_;
+  std::unique_ptr<LoggingLearner> logging_learner_;
+  std::unique_ptr<LiveDelivery> channel_;
+  std::unique_ptr<InteractiveLoop> loop_;
+  std::unique_ptr<SessionLog> log_;
+  std::unique_ptr<SessionBank> bank_;
+  std::unique_ptr<Observer> observer_;
+
+  std::optional<std::size_t> keys_, microphone_;  ///< modality indices by source
+  std::unique_ptr<Recognizer> recognizer_;        ///< the microphone modality's
+  std::thread speech_worker_;
+  std::deque<Utterance> utterances_;
+  std::mutex speech_mutex_;
+  std::condition_variable speech_ready_;
+
+  // Pace and controls (guarded by control_mutex_).
+  mutable std::mutex control_mutex_;
+  std::condition_variable control_changed_;
+  double pace_ = 2;
+  bool paused_ = false, finishing_ = false, stopping_ = false;
+  int single_steps_ = 0;
+  std::chrono::steady_clock::time_point last_step_{};
+
+  mutable std::mutex view_mutex_;
+  TableView view_;
+  std::vector<double> curve_;  ///< returns of the finished episodes (view_mutex_)
+  std::atomic<int> episodes_done_{0};
+};
+
+}  // namespace irl::live

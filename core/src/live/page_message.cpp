@@ -1,0 +1,79 @@
+#include "live/page_message.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace irl::live {
+
+using nlohmann::json;
+
+namespace {
+
+using Result = std::variant<PageMessage, std::string>;
+
+/// The class named by `field`, or -1.
+int class_of(const json& j, const char* field, const std::vector<std::string>& classes) {
+  if (!j.contains(field) || !j[field].is_string()) return -1;
+  const std::string name = j[field].get<std::string>();
+  const auto it = std::find(classes.begin(), classes.end(), name);
+  return it == classes.end() ? -1 : static_cast<int>(it - classes.begin());
+}
+
+std::string known_classes(const std::vector<std::string>& classes) {
+  return fmt::format("{}", fmt::join(classes, ", "));
+}
+
+}  // namespace
+
+Result parse_page_message(std::string_view text, const std::vector<std::string>& classes) {
+  if (text.size() > kMaxTextMessage)
+    return fmt::format("refused a text message of {} bytes (at most {})", text.size(),
+                       kMaxTextMessage);
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) return std::string("refused a message that is not JSON");
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
+    return std::string("refused a message that is not a JSON object with a 'type'");
+  const std::string type = j["type"].get<std::string>();
+  if (type == "advice") {
+    const int label = class_of(j, "label", classes);
+    if (label < 0)
+      return fmt::format("refused advice '{}': not a class; the classes are {}",
+                         j.contains("label") ? j["label"].dump() : "(none)",
+                         known_classes(classes));
+    return PageMessage{KeyAdvice{label}};
+  }
+  if (type == "speech_begin") return PageMessage{SpeechBegin{}};
+  if (type == "speech_cancel") return PageMessage{SpeechCancel{}};
+  if (type == "correct") {
+    const int label = class_of(j, "label", classes);
+    if (label < 0)
+      return fmt::format("refused a correction to '{}': not a class; the classes are {}",
+                         j.contains("label") ? j["label"].dump() : "(none)",
+                         known_classes(classes));
+    if (!j.contains("utterance") || !j["utterance"].is_number_integer() ||
+        j["utterance"].get<long long>() < 1 || j["utterance"].get<long long>() > 1000000)
+      return std::string("refused a correction without a valid 'utterance' number");
+    return PageMessage{Correction{j["utterance"].get<int>(), label}};
+  }
+  if (type == "pace") {
+    if (!j.contains("steps_per_second") || !j["steps_per_second"].is_number())
+      return std::string("refused a pace without 'steps_per_second'");
+    const double v = j["steps_per_second"].get<double>();
+    if (!std::isfinite(v) || (v != 0 && (v < 0.5 || v > 50)))
+      return fmt::format("refused pace {}: 0.5 to 50 steps per second, or 0 for full pace", v);
+    return PageMessage{SetPace{v}};
+  }
+  if (type == "pause") return PageMessage{Control::pause};
+  if (type == "play") return PageMessage{Control::play};
+  if (type == "step") return PageMessage{Control::step};
+  if (type == "finish_episode") return PageMessage{Control::finish_episode};
+  return fmt::format(
+      "refused a message of unknown type '{}'; known: advice, speech_begin, speech_cancel, "
+      "correct, pace, pause, play, step, finish_episode",
+      type.substr(0, 40));
+}
+
+}  // namespace irl::live

@@ -1,0 +1,39 @@
+// The page's messages (docs/live.md, "The WebSocket protocol"), parsed and bounded at
+// the edge: nothing the page sends reaches the session unless it is one of these, with
+// every field checked. A refusal is a sentence for the page's error banner.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace irl::live {
+
+/// Text messages longer than this are refused unparsed (every valid one is tiny).
+inline constexpr std::size_t kMaxTextMessage = 4096;
+/// The longest utterance accepted, in seconds.
+inline constexpr double kMaxUtteranceSeconds = 30;
+
+struct KeyAdvice {
+  int label;
+};
+struct SpeechBegin {};
+struct SpeechCancel {};
+struct Correction {
+  int utterance;
+  int label;
+};
+struct SetPace {
+  double steps_per_second;  ///< 0: as fast as possible, else 0.5 .. 50
+};
+enum class Control { pause, play, step, finish_episode };
+
+using PageMessage = std::variant<KeyAdvice, SpeechBegin, SpeechCancel, Correction, SetPace, Control>;
+
+/// The message in `text`, or the reason it is refused (`error` set, result unset).
+/// `classes` are the advice classes by label.
+std::variant<PageMessage, std::string> parse_page_message(std::string_view text,
+                                                          const std::vector<std::string>& classes);
+
+}  // namespace irl::live

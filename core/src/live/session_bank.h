@@ -1,0 +1,54 @@
+// The utterances of a live session, kept as a bank (docs/live.md): every utterance
+// the page sends is checked (16 kHz mono 16-bit PCM WAV, at most 30 s), saved as
+// utterances/NNNN.wav with the exact bytes sent, and listed in manifest.csv in the
+// bank format (path,class,speaker,take,split, then recognized,confidence), class
+// being what the person meant: the recognised label unless they corrected it. An
+// utterance without a class (nothing recognised, not corrected) is kept as a file
+// but not listed. The manifest is rewritten through a temporary file on every
+// change, so `irl run` and `irl recognizer eval` can read it at any time.
+#pragma once
+
+#include <filesystem>
+#include <mutex>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "irl/prediction.h"
+
+namespace irl::live {
+
+class SessionBank final {
+ public:
+  /// `dir` is the session folder; `speaker` names the person in the manifest. An
+  /// existing manifest (a resumed session) is read back.
+  SessionBank(std::filesystem::path dir, std::string speaker, std::vector<std::string> classes);
+
+  /// Checks and saves one utterance; returns its number (from 1) and sets `file`. A
+  /// recording that is no 16 kHz mono 16-bit WAV, is empty or lasts over 30 s throws
+  /// std::invalid_argument saying so; nothing is saved then.
+  int add(std::span<const unsigned char> wav, std::filesystem::path& file);
+  /// What the recogniser heard.
+  void recognized(int utterance, const Prediction& p);
+  /// What the person meant; false if there is no such utterance.
+  bool correct(int utterance, int label);
+  /// Utterances so far.
+  int size() const;
+
+ private:
+  struct Entry {
+    std::string path;
+    int label = kNoLabel;  ///< what was meant
+    Prediction heard;
+    bool corrected = false;
+  };
+  void write_manifest() const;  // lock held
+
+  std::filesystem::path dir_;
+  std::string speaker_;
+  std::vector<std::string> classes_;
+  mutable std::mutex mutex_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace irl::live
