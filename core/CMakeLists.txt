@@ -44,6 +44,7 @@ add_executable(irl
   src/cli/args.cpp
   src/cli/bench_command.cpp
   src/cli/env_command.cpp
+  src/cli/live_command.cpp
   src/cli/main.cpp
   src/cli/merge_command.cpp
   src/cli/plan_command.cpp
@@ -56,7 +57,8 @@ add_executable(irl
   src/cli/slurm_command.cpp
   src/cli/table_captions.cpp
   src/cli/table_renderer.cpp)
-target_link_libraries(irl PRIVATE irl_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+target_link_libraries(irl PRIVATE irl_core irl_live irl_live_server opencv_imgproc opencv_imgcodecs
+                                  opencv_videoio)
 set_target_properties(irl PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 irl_set_warnings(irl)
 # Building irl builds the plugins it loads.

@@ -40,6 +40,12 @@ commands:
                                    trajectory.csv (cleaning_table only)
         --cache DIR                recorded feedback's prediction cache, as for run
 
+  live FILE [key.path=value]       a person trains one agent through a web page, by keys and
+        --port N --bind ADDR       voice (feedback.delivery: live; docs/live.md); prints the
+        --results DIR              page's address with its session token; every session is
+        --resume SESSION           a folder results/live/<date-time>/ (log, utterances as a
+        --exit-when-done           bank, Q checkpoints); irl live --help for all flags
+
   validate FILE [key.path=value]   check an experiment without running it
   plugins                          list the plugins found, with their parameters
   env table NAME [key=value ...]   the transition table of the states episodes visit, as CSV
@@ -76,8 +82,9 @@ int main(int argc, char** argv) {
     if (command == "slurm") return cli::slurm_command(argc, argv);
     if (command == "recognizer") return cli::recognizer_command(argc, argv);
     if (command == "replay") return cli::replay_command(argc, argv);
+    if (command == "live") return cli::live_command(argc, argv);
     const std::string hint =
-        did_you_mean(command, {"run", "validate", "plugins", "env", "bench", "affordance", "plan",
+        did_you_mean(command, {"run", "validate", "plugins", "env", "bench", "affordance", "plan", "live",
                                "merge", "slurm", "recognizer", "replay", "help"});
 
     fmt::print(stderr, "irl: unknown command '{}'{}\n{}", command,

@@ -22,17 +22,6 @@ namespace {
 constexpr std::array<std::string_view, 7> kActionNames = {"go_left", "go_right", "go_home", "grasp",
                                                           "place",   "wipe",     "abort"};
 
-TableScene scene_of(const Environment& env, int state) {
-  std::array<float, 13> code{};
-  env.encode(state, code);
-  return decode_table(code);
-}
-
-TableAction table_action(const Environment& env, int action) {
-  for (std::size_t i = 0; i < kActionNames.size(); ++i)
-    if (env.action_name(action) == kActionNames[i]) return static_cast<TableAction>(i);
-  return TableAction::abort;  // unreachable for a drawable environment
-}
 
 Verdict end_verdict(const ReplayEpisode& e) {
   if (e.record.failure) return Verdict::failed;
@@ -115,6 +104,18 @@ cv::Mat strip_of(const std::vector<cv::Mat>& tiles, const std::string& heading, 
 }
 
 }  // namespace
+
+TableScene scene_of(const Environment& env, int state) {
+  std::array<float, 13> code{};
+  env.encode(state, code);
+  return decode_table(code);
+}
+
+TableAction table_action(const Environment& env, int action) {
+  for (std::size_t i = 0; i < kActionNames.size(); ++i)
+    if (env.action_name(action) == kActionNames[i]) return static_cast<TableAction>(i);
+  return TableAction::abort;  // unreachable for a drawable environment
+}
 
 bool drawable(const Environment& env) {
   if (env.encoding_size() != 13 || env.num_actions() != static_cast<int>(kActionNames.size()))

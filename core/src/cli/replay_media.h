@@ -9,6 +9,7 @@
 
 #include "../interactive_loop.h"
 #include "irl/environment.h"
+#include "table_renderer.h"
 
 namespace irl::cli {
 
@@ -50,6 +51,11 @@ struct ReplayFiles {
 /// True if the environment is the cleaning table this replay can draw: 13 state
 /// components and the actions of SPEC section 1 by name.
 bool drawable(const Environment& env);
+
+/// The table scene of a state of a drawable environment.
+TableScene scene_of(const Environment& env, int state);
+/// The drawn action of an action of a drawable environment.
+TableAction table_action(const Environment& env, int action);
 
 /// Writes replay.avi (MJPG), replay.mp4 (H.264 if the encoder is there, else MPEG-4
 /// part 2, else none), replay_strip.png and trajectory.csv into `dir`.

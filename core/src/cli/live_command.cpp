@@ -1,0 +1,313 @@
+// irl live: a person trains one agent through a web page (docs/live.md). The agent
+// runs on the main thread; the web server on a thread of its own; a frame thread
+// draws the table as irl replay does and sends it to the pages; a signal thread turns
+// Ctrl-C or SIGTERM into a clean stop (the session stays resumable either way, also
+// after SIGKILL).
+#include <pthread.h>
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <ctime>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "../experiment.h"
+#include "../instantiate.h"
+#include "../live/live_session.h"
+#include "../live/web_server.h"
+#include "commands.h"
+#include "replay_media.h"
+#include "table_renderer.h"
+
+namespace irl::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: irl live FILE [key.path=value ...] [--port N] [--bind ADDR] [--results DIR]\n"
+    "                [--resume SESSION] [--point ID] [--ui DIR] [--exit-when-done]\n"
+    "\n"
+    "Runs agent 0 of the experiment's point in real time and serves a page on which a\n"
+    "person advises it by keys and voice (feedback.delivery: live; docs/live.md).\n"
+    "  --port N          port to listen on (default 8018; 0: any free port)\n"
+    "  --bind ADDR       address to listen on (default 127.0.0.1; anything else is\n"
+    "                    reachable from other machines: a warning is printed)\n"
+    "  --results DIR     results root: the session goes to DIR/live/<date-time>/\n"
+    "  --resume SESSION  continue the session in folder SESSION from its log\n"
+    "  --point ID        the point (default the first)\n"
+    "  --ui DIR          the page's folder (default: the source tree's web/)\n"
+    "  --exit-when-done  stop when the episodes are run (default: keep serving)\n"
+    "The first line printed is the page's address with its session token.\n";
+
+/// Frames per second of the table view at most.
+constexpr double kFramesPerSecond = 25;
+
+fs::path default_ui_dir() {
+  for (const fs::path& dir : {fs::path(IRL_SOURCE_DIR) / "web", fs::path("share/irl/web")})
+    if (fs::exists(dir / "index.html")) return dir;
+  return fs::path(IRL_SOURCE_DIR) / "web";
+}
+
+std::string now_folder_name() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y%m%d-%H%M%S", &tm);
+  return text;
+}
+
+/// A new session folder under ROOT/live/, made now (a second one in the same second
+/// gets a suffix).
+fs::path new_session_dir(const fs::path& root) {
+  const fs::path base = root / "live";
+  fs::create_directories(base);
+  const std::string name = now_folder_name();
+  for (int k = 1;; ++k) {
+    const fs::path dir = base / (k == 1 ? name : fmt::format("{}-{}", name, k));
+    if (fs::create_directory(dir)) return dir;
+  }
+}
+
+/// Draws the table view as JPEG frames for the pages (cleaning table only).
+class FrameSender final {
+ public:
+  FrameSender(const live::LiveSession& session, live::WebServer& server)
+      : session_(session), server_(server), thread_([this] { loop(); }) {}
+  ~FrameSender() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  /// Frames sent so far.
+  long frames() const { return frames_.load(); }
+
+ private:
+  void loop() {
+    const Environment& env = session_.environment();
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / kFramesPerSecond));
+    std::uint64_t shown = ~0ull;
+    bool settled = false;
+    std::unique_lock lock(mutex_);
+    while (!wake_.wait_for(lock, period, [&] { return stop_; })) {
+      const live::TableView v = session_.view();
+      if (v.action < 0) continue;
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - v.since).count();
+      // A step moves over its share of the pace; a still view is sent once.
+      const double t = !v.executed ? 0.0 : v.seconds <= 0 ? 1.0 : std::min(1.0, elapsed / v.seconds);
+      if (v.version == shown && settled) continue;
+      settled = t >= 1.0 || !v.executed;
+      shown = v.version;
+      const std::span<const float> from(v.from), to(v.to.empty() ? v.from : v.to);
+      StepMotion motion{decode_table(from), decode_table(to), table_action(env, v.action),
+                        v.failed, t};
+      const Verdict verdict = v.failed && t >= 1 ? Verdict::failed
+                              : v.final && t >= 1 ? Verdict::final
+                                                  : Verdict::none;
+      CaptionText caption{
+          fmt::format("episode {}   step {}", v.episode, v.step),
+          std::string(env.action_name(v.action)) + (v.executed ? "" : "  (about to be taken)"),
+          v.advised,
+          v.asked && !v.advised,
+          v.bypasses,
+          fmt::format("return {:+.2f}", v.ret),
+          ""};
+      lock.unlock();
+      std::vector<unsigned char> jpeg;
+      cv::imencode(".jpg", draw_frame(motion, verdict, caption), jpeg,
+                   {cv::IMWRITE_JPEG_QUALITY, 80});
+      server_.broadcast(std::string(jpeg.begin(), jpeg.end()), true);
+      ++frames_;
+      lock.lock();
+    }
+  }
+
+  const live::LiveSession& session_;
+  live::WebServer& server_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
+  std::atomic<long> frames_{0};
+  std::thread thread_;
+};
+
+/// SIGINT and SIGTERM, waited for on a thread of their own (blocked everywhere else).
+class SignalWatch final {
+ public:
+  explicit SignalWatch(std::function<void()> on_signal) : on_signal_(std::move(on_signal)) {
+    thread_ = std::thread([this] {
+      sigset_t set = signals();
+      int sig = 0;
+      sigwait(&set, &sig);
+      if (!quitting_) on_signal_();
+    });
+  }
+  ~SignalWatch() {
+    quitting_ = true;
+    pthread_kill(thread_.native_handle(), SIGTERM);
+    thread_.join();
+  }
+  /// Blocks the signals in the calling thread and in the threads it creates later.
+  static void block() {
+    sigset_t set = signals();
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  }
+
+ private:
+  static sigset_t signals() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    return set;
+  }
+  std::function<void()> on_signal_;
+  std::atomic<bool> quitting_{false};
+  std::thread thread_;
+};
+
+const Point& pick_live_point(const Experiment& experiment, const Args& args) {
+  const auto id = args.flag("point");
+  if (!id) return experiment.points.front();
+  for (const auto& p : experiment.points)
+    if (p.id == *id) return p;
+  std::vector<std::string> ids;
+  for (const auto& p : experiment.points) ids.push_back(p.id);
+  throw InputError(fmt::format("--point: experiment '{}' has no point '{}'; its points: {}",
+                               experiment.name, *id, fmt::join(ids, ", ")));
+}
+
+}  // namespace
+
+int live_command(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i)
+    if (std::string_view(argv[i]) == "--help" || std::string_view(argv[i]) == "-h") {
+      fmt::print("{}", kUsage);
+      return 0;
+    }
+  const Args args =
+      parse_args(argc, argv, 2,
+                 {"plugin-path", "port", "bind", "results", "resume", "point", "ui"},
+                 {"exit-when-done"});
+  if (args.positional.size() != 1) throw InputError(kUsage);
+  const fs::path file = experiment_file(args, "live");
+  const Registry registry = load_registry(args);
+  const Experiment experiment = load_experiment(file, args.overrides, registry);
+  const Point& point = pick_live_point(experiment, args);
+  if (point.feedback.delivery != "live")
+    throw InputError(fmt::format(
+        "{}: point '{}' has feedback.delivery '{}'; irl live needs 'live' (and modalities "
+        "with a source: keys or microphone); see experiments/live.yaml",
+        file.string(), point.id, point.feedback.delivery));
+  if (!drawable(*instantiate<Environment>(point.environment, nullptr, point.seed)))
+    throw InputError(fmt::format("irl live draws the cleaning_table environment only; point "
+                                 "'{}' uses '{}'",
+                                 point.id, point.environment.descriptor().name));
+  long port = 8018;
+  if (const auto p = args.flag("port")) {
+    char* end = nullptr;
+    port = std::strtol(p->c_str(), &end, 10);
+    if (p->empty() || *end != '\0' || port < 0 || port > 65535)
+      throw InputError(fmt::format("--port: expected 0 to 65535, got '{}'", *p));
+  }
+  const std::string address = args.flag("bind").value_or("127.0.0.1");
+  const fs::path ui = args.flag("ui") ? fs::path(*args.flag("ui")) : default_ui_dir();
+  if (!fs::exists(ui / "index.html"))
+    throw InputError(fmt::format("--ui: {} holds no index.html (the page's folder)", ui.string()));
+
+  live::SessionOptions options;
+  if (const auto resume = args.flag("resume")) {
+    options.dir = *resume;
+    options.resume = true;
+    if (!fs::is_regular_file(options.dir / "log.jsonl"))
+      throw InputError(fmt::format("--resume: {} is no live session (no log.jsonl)", *resume));
+  }
+  // Everything that can be refused is refused before a session folder is made.
+  SignalWatch::block();
+  live::WebServer* server_ptr = nullptr;
+  std::unique_ptr<live::LiveSession> session;
+  live::WebServerHandler handler;
+  handler.on_open = [&](int client) {
+    if (session) session->on_open(client);
+  };
+  handler.on_message = [&](int client, bool binary, std::string_view data) {
+    if (session) session->on_message(client, binary, data);
+  };
+  live::WebServerOptions server_options;
+  server_options.address = address;
+  server_options.port = static_cast<std::uint16_t>(port);
+  server_options.token = live::random_token();
+  server_options.ui_dir = ui;
+  std::unique_ptr<live::WebServer> server;
+  try {
+    server = std::make_unique<live::WebServer>(server_options, handler);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+  server_ptr = server.get();
+  if (!options.resume) options.dir = new_session_dir(args.flag("results").value_or("results"));
+  options.name = options.dir.filename().string();
+  live::Outbox outbox;
+  outbox.text = [server_ptr](int client, std::string json) {
+    if (client == 0)
+      server_ptr->broadcast(std::move(json));
+    else
+      server_ptr->send(client, std::move(json));
+  };
+  try {
+    session = std::make_unique<live::LiveSession>(experiment, point, options, outbox);
+  } catch (...) {
+    if (!options.resume) fs::remove_all(options.dir);
+    throw;
+  }
+  server->start();
+  if (address != "127.0.0.1" && address != "::1" && address != "localhost")
+    fmt::print(stderr,
+               "[irl] warning: listening on {}: the page (and the agent) can be reached from "
+               "other machines by anyone with the token\n",
+               address);
+  fmt::print("irl live: open http://{}:{}/?token={}\n", address == "0.0.0.0" ? "127.0.0.1" : address,
+             server->port(), server_options.token);
+  fmt::print("irl live: session {}\n", options.dir.string());
+  std::fflush(stdout);
+
+  std::mutex quit_mutex;
+  std::condition_variable quit;
+  bool signalled = false;
+  {
+    SignalWatch watch([&] {
+      {
+        std::lock_guard lock(quit_mutex);
+        signalled = true;
+      }
+      quit.notify_all();
+      session->stop();
+    });
+    FrameSender frames(*session, *server);
+    session->run();
+    fmt::print(stderr, "[irl] live: {} episodes in {}\n", session->episodes_done(),
+               options.dir.string());
+    if (!args.has("exit-when-done")) {
+      std::unique_lock lock(quit_mutex);
+      quit.wait(lock, [&] { return signalled; });
+    }
+  }
+  server->stop();
+  session.reset();
+  return 0;
+}
+
+}  // namespace irl::cli
