@@ -1,0 +1,288 @@
+// The live session's parts without a browser: the page's messages refused or taken at
+// the edge, the fusion step's timing (asked, unprompted, a modality in progress), the
+// session log read back after a kill, and the session's bank.
+#include <chrono>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "errors.h"
+#include "live/live_delivery.h"
+#include "live/page_message.h"
+#include "live/session_bank.h"
+#include "live/session_log.h"
+#include "recording_bank.h"
+#include "test_support.h"
+
+namespace irl::live {
+namespace {
+
+using namespace std::chrono_literals;
+const std::vector<std::string> kClasses = {"go_left", "go_right", "go_home", "grasp",
+                                           "place",   "wipe",     "abort"};
+
+std::string refusal(std::string_view text) {
+  auto r = parse_page_message(text, kClasses);
+  return std::holds_alternative<std::string>(r) ? std::get<std::string>(r) : "";
+}
+
+TEST(PageMessage, RefusesWhatIsNotAKnownMessage) {
+  EXPECT_EQ(refusal("not json"), "refused a message that is not JSON");
+  EXPECT_EQ(refusal("[1,2]"), "refused a message that is not a JSON object with a 'type'");
+  EXPECT_EQ(refusal(R"({"label":"go_left"})"),
+            "refused a message that is not a JSON object with a 'type'");
+  EXPECT_NE(refusal(R"({"type":"launch"})").find("unknown type 'launch'"), std::string::npos);
+  EXPECT_NE(refusal(R"({"type":"advice","label":"fly"})").find("refused advice '\"fly\"'"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"type":"advice","label":3})").find("not a class"), std::string::npos);
+  EXPECT_NE(refusal(R"({"type":"pace","steps_per_second":0.2})").find("refused pace"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"type":"pace","steps_per_second":51})").find("refused pace"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"type":"correct","utterance":0,"label":"wipe"})").find("utterance"),
+            std::string::npos);
+  EXPECT_NE(refusal(std::string(5000, ' ')).find("5000 bytes"), std::string::npos);
+  // Deeply nested text is refused by its size before it is parsed.
+  EXPECT_NE(refusal(std::string(4097, '[')).find("4097 bytes"), std::string::npos);
+}
+
+TEST(PageMessage, TakesEveryKnownMessage) {
+  auto advice = parse_page_message(R"({"type":"advice","label":"wipe"})", kClasses);
+  ASSERT_TRUE(std::holds_alternative<PageMessage>(advice));
+  EXPECT_EQ(std::get<KeyAdvice>(std::get<PageMessage>(advice)).label, 5);
+  auto pace = parse_page_message(R"({"type":"pace","steps_per_second":0})", kClasses);
+  EXPECT_EQ(std::get<SetPace>(std::get<PageMessage>(pace)).steps_per_second, 0);
+  auto c = parse_page_message(R"({"type":"correct","utterance":4,"label":"go_right"})", kClasses);
+  EXPECT_EQ(std::get<Correction>(std::get<PageMessage>(c)).utterance, 4);
+  EXPECT_EQ(std::get<Correction>(std::get<PageMessage>(c)).label, 1);
+  auto step = parse_page_message(R"({"type":"step"})", kClasses);
+  EXPECT_EQ(std::get<Control>(std::get<PageMessage>(step)), Control::step);
+}
+
+/// The most confident modality's label and confidence: enough to see what was fused.
+class MostConfident final : public Integration {
+ public:
+  Prediction integrate(std::span<const Prediction> m) const override {
+    Prediction best;
+    for (const auto& p : m)
+      if (p.label != kNoLabel && p.confidence > best.confidence) best = p;
+    return best;
+  }
+};
+
+struct Fusion {
+  explicit Fusion(LiveTiming timing)
+      : delivery({"speech", "keyboard"}, std::make_unique<MostConfident>(), 0.25, timing,
+                 listener()) {}
+  LiveDelivery::Listener listener() {
+    LiveDelivery::Listener l;
+    l.asking = [this](double) { ++asked; };
+    l.fused = [this](const AdviceRecord&) { ++fused; };
+    return l;
+  }
+  int asked = 0, fused = 0;
+  LiveDelivery delivery;
+  Rng rng{1};
+};
+
+double seconds_of(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+TEST(LiveDelivery, AskedWithoutAdviceWaitsTheWindowThenGivesNothing) {
+  Fusion f({0.15, 0.5});
+  Prediction p{3, 1};
+  const double waited = seconds_of([&] { p = f.delivery.deliver(0, f.rng); });
+  EXPECT_EQ(p.label, kNoLabel);
+  EXPECT_EQ(p.confidence, 0);
+  EXPECT_GE(waited, 0.14);
+  EXPECT_LT(waited, 1.0);
+  EXPECT_EQ(f.asked, 1);
+  EXPECT_EQ(f.fused, 0);
+  EXPECT_TRUE(f.delivery.last().asked);
+}
+
+TEST(LiveDelivery, AKeyWhileAskingDecidesAtOnce) {
+  Fusion f({5.0, 1.0});
+  std::thread person([&] {
+    std::this_thread::sleep_for(50ms);
+    f.delivery.deliver_modality(1, {{4, 1.0}, -1, "key"});
+  });
+  Prediction p;
+  const double waited = seconds_of([&] { p = f.delivery.deliver(0, f.rng); });
+  person.join();
+  EXPECT_EQ(p.label, 4);
+  EXPECT_LT(waited, 1.0);  // not the 5 s window
+  const AdviceRecord r = f.delivery.last();
+  EXPECT_TRUE(r.asked);
+  EXPECT_EQ(r.modalities[1].prediction.label, 4);
+  EXPECT_EQ(r.modalities[0].prediction.label, kNoLabel);
+  EXPECT_LT(r.latency, 0.1);
+  EXPECT_EQ(f.fused, 1);
+}
+
+TEST(LiveDelivery, UnpromptedAdviceIsKeptForTheNextDecisionOnly) {
+  Fusion f({1.0, 1.0});
+  Prediction p;
+  EXPECT_FALSE(f.delivery.volunteered(p));
+  f.delivery.deliver_modality(1, {{2, 1.0}, -1, "key"});
+  f.delivery.deliver_modality(1, {{6, 1.0}, -1, "key"});  // newer replaces older
+  ASSERT_TRUE(f.delivery.volunteered(p));
+  EXPECT_EQ(p.label, 6);
+  EXPECT_FALSE(f.delivery.last().asked);
+  EXPECT_FALSE(f.delivery.volunteered(p));  // used up
+}
+
+TEST(LiveDelivery, WaitsForAModalityInProgressThenFusesBoth) {
+  Fusion f({3.0, 2.0});
+  f.delivery.begin(0);  // the person started speaking
+  f.delivery.deliver_modality(1, {{1, 0.5}, -1, "key"});
+  std::thread recogniser([&] {
+    std::this_thread::sleep_for(100ms);
+    f.delivery.deliver_modality(0, {{3, 0.9}, 7, "grasp it"});
+  });
+  Prediction p;
+  const double waited = seconds_of([&] { p = f.delivery.deliver(0, f.rng); });
+  recogniser.join();
+  EXPECT_EQ(p.label, 3);  // the speech, more confident, arrived and was fused
+  EXPECT_GE(waited, 0.09);
+  EXPECT_LT(waited, 1.5);
+  EXPECT_EQ(f.delivery.last().modalities[0].recording, 7);
+}
+
+TEST(LiveDelivery, AModalityThatNeverDeliversIsWaitedForOnlyTheFusionWindow) {
+  Fusion f({3.0, 0.2});
+  f.delivery.begin(0);
+  f.delivery.deliver_modality(1, {{1, 1.0}, -1, "key"});
+  Prediction p;
+  const double waited = seconds_of([&] { p = f.delivery.deliver(0, f.rng); });
+  EXPECT_EQ(p.label, 1);
+  EXPECT_GE(waited, 0.15);
+  EXPECT_LT(waited, 1.0);
+}
+
+TEST(LiveDelivery, NotWaitingReturnsAtOnce) {
+  Fusion f({10.0, 10.0});
+  f.delivery.set_waiting(false);
+  const double waited = seconds_of([&] { (void)f.delivery.deliver(0, f.rng); });
+  EXPECT_LT(waited, 0.5);
+}
+
+TEST(SessionLog, APartialLastLineAndAnUnfinishedEpisodeAreDropped) {
+  const auto dir = test::temp_dir("live_log");
+  const auto file = dir / "log.jsonl";
+  {
+    SessionLog log(file);
+    log.write({{"type", "session"}, {"learning_config", "abc"}});
+    log.write({{"type", "step"}, {"state", 0}, {"action", 1}, {"reward", -0.01},
+               {"terminal", false}, {"next", 2}, {"next_action", 3}});
+    log.write({{"type", "step"}, {"state", 2}, {"action", 3}, {"reward", 1.0},
+               {"terminal", true}});
+    log.write({{"type", "episode"}, {"return", 0.99}, {"random", random_state_json({})}});
+    log.write({{"type", "step"}, {"state", 0}, {"action", 6}, {"reward", -1.0},
+               {"terminal", true}});  // an episode that never finished
+  }
+  const std::string whole = test::read_file(file);
+  test::write_file(file, whole + R"({"type":"step","sta)");
+  const SessionHistory h = read_session_log(file);
+  EXPECT_EQ(h.learning_config, "abc");
+  ASSERT_EQ(h.episodes.size(), 1u);
+  ASSERT_EQ(h.episodes[0].experiences.size(), 2u);
+  EXPECT_EQ(h.episodes[0].experiences[0].next_action, 3);
+  EXPECT_TRUE(h.episodes[0].experiences[1].terminal);
+  EXPECT_EQ(h.unfinished_steps, 1);
+  EXPECT_TRUE(h.partial_line);
+  EXPECT_EQ(h.complete_bytes, whole.size());
+}
+
+TEST(SessionLog, ADamagedLineInTheMiddleNamesFileAndLine) {
+  const auto dir = test::temp_dir("live_log_bad");
+  test::write_file(dir / "log.jsonl", "{\"type\":\"session\"}\nnot json\n{\"type\":\"step\"}\n");
+  try {
+    read_session_log(dir / "log.jsonl");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("log.jsonl:2: not a session log line"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+std::vector<unsigned char> wav(int rate, int bits, double seconds) {
+  const auto samples = static_cast<std::uint32_t>(rate * seconds);
+  const std::uint32_t data = samples * static_cast<std::uint32_t>(bits / 8);
+  std::vector<unsigned char> out;
+  auto put = [&](std::uint32_t v, int n) {
+    for (int i = 0; i < n; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i)));
+  };
+  for (char c : std::string("RIFF")) out.push_back(static_cast<unsigned char>(c));
+  put(36 + data, 4);
+  for (char c : std::string("WAVEfmt ")) out.push_back(static_cast<unsigned char>(c));
+  put(16, 4);
+  put(1, 2);
+  put(1, 2);
+  put(static_cast<std::uint32_t>(rate), 4);
+  put(static_cast<std::uint32_t>(rate * bits / 8), 4);
+  put(static_cast<std::uint32_t>(bits / 8), 2);
+  put(static_cast<std::uint32_t>(bits), 2);
+  for (char c : std::string("data")) out.push_back(static_cast<unsigned char>(c));
+  put(data, 4);
+  for (std::uint32_t i = 0; i < data; ++i) out.push_back(static_cast<unsigned char>(i * 7));
+  return out;
+}
+
+TEST(SessionBank, SavesTheBytesSentAndWritesAManifestThatLoadsAsABank) {
+  const auto dir = test::temp_dir("live_bank");
+  SessionBank bank(dir, "person", kClasses);
+  std::filesystem::path file;
+  const auto a = wav(16000, 16, 1.0), b = wav(16000, 16, 0.5);
+  EXPECT_EQ(bank.add(a, file), 1);
+  EXPECT_EQ(test::read_file(file), std::string(a.begin(), a.end()));
+  EXPECT_EQ(bank.add(b, file), 2);
+  bank.recognized(1, {0, 0.8});          // heard go_left
+  bank.recognized(2, {kNoLabel, 0.0});   // heard nothing: not listed until corrected
+  Bank read = read_bank(dir / "manifest.csv", kClasses);
+  ASSERT_EQ(read.recordings.size(), 1u);
+  EXPECT_EQ(read.recordings[0].label, 0);
+  EXPECT_TRUE(read.recordings[0].test);
+  EXPECT_TRUE(bank.correct(1, 1));  // meant go_right
+  EXPECT_TRUE(bank.correct(2, 5));
+  EXPECT_FALSE(bank.correct(3, 5));
+  read = read_bank(dir / "manifest.csv", kClasses);
+  ASSERT_EQ(read.recordings.size(), 2u);
+  EXPECT_EQ(read.recordings[0].label, 1);
+  EXPECT_EQ(read.recordings[1].label, 5);
+  // A resumed session reads its bank back and numbers on.
+  SessionBank again(dir, "person", kClasses);
+  EXPECT_EQ(again.size(), 2);
+  EXPECT_EQ(again.add(a, file), 3);
+}
+
+TEST(SessionBank, RefusesRecordingsTheRecognisersCannotTake) {
+  const auto dir = test::temp_dir("live_bank_bad");
+  SessionBank bank(dir, "person", kClasses);
+  std::filesystem::path file;
+  const auto eight_bit = wav(16000, 8, 1.0), long_one = wav(16000, 16, 31.0),
+             wrong_rate = wav(44100, 16, 1.0), empty = wav(16000, 16, 0.0);
+  auto message = [&](const std::vector<unsigned char>& w) {
+    try {
+      bank.add(w, file);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message(eight_bit).find("8-bit samples, expected 16-bit"), std::string::npos);
+  EXPECT_NE(message(long_one).find("lasts 31.0 s; at most 30 s"), std::string::npos);
+  EXPECT_NE(message(wrong_rate).find("44100 Hz"), std::string::npos);
+  EXPECT_NE(message(empty).find("no samples"), std::string::npos);
+  const std::vector<unsigned char> junk = {'h', 'i'};
+  EXPECT_NE(message(junk).find("not a WAV"), std::string::npos);
+  EXPECT_EQ(bank.size(), 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "utterances" / "0001.wav"));
+}
+
+}  // namespace
+}  // namespace irl::live
