@@ -53,6 +53,7 @@ add_executable(irl
   src/cli/progress.cpp
   src/cli/replay_command.cpp
   src/cli/replay_media.cpp
+  src/cli/replay_session.cpp
   src/cli/run_command.cpp
   src/cli/slurm_command.cpp
   src/cli/table_captions.cpp

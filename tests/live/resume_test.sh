@@ -75,4 +75,9 @@ if "$irl" live "${common[@]}" --resume "$session" > /dev/null 2> err3.txt; then
   echo "resume_test: a finished session was resumed"; exit 1
 fi
 grep -q "has run all its 40 episodes" err3.txt || { cat err3.txt; exit 1; }
+# irl replay draws an episode of the session from its log: its steps are the log's.
+"$irl" replay --session "$session" --episode 40 --out replay40 > replay.txt
+steps=$(( $(wc -l < replay40/trajectory.csv) - 1 ))
+logged=$(/usr/bin/python3 -c "import json,sys; print([json.loads(l) for l in open(sys.argv[1]) if '\"episode\"' in l and '\"type\":\"episode\"' in l][-1]['steps'])" "$session/log.jsonl")
+[[ $steps == "$logged" ]] || { echo "resume_test: replay has $steps steps, the log $logged"; exit 1; }
 echo "resume_test: ok"

@@ -39,6 +39,8 @@ commands:
                                    default: replay.avi, replay.mp4, replay_strip.png,
                                    trajectory.csv (cleaning_table only)
         --cache DIR                recorded feedback's prediction cache, as for run
+  replay --session DIR             draw episode E (--episode, default the last) of a live
+                                   session from its log, into DIR/replay/episode<E>/
 
   live FILE [key.path=value]       a person trains one agent through a web page, by keys and
         --port N --bind ADDR       voice (feedback.delivery: live; docs/live.md); prints the

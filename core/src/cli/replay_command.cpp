@@ -74,21 +74,14 @@ int int_flag(const Args& args, const std::string& name, int low, int high, int f
   return n;
 }
 
-/// Moves `tmp` into place as `dir`, replacing an older replay; a killed replay leaves
-/// either the old folder or the new one, plus at worst a dot-folder beside them.
-void rename_into_place(const fs::path& tmp, const fs::path& dir) {
-  const fs::path old =
-      dir.parent_path() / fmt::format(".old.{}.{}", dir.filename().string(), temp_suffix());
-  if (fs::exists(dir)) fs::rename(dir, old);
-  fs::rename(tmp, dir);
-  fs::remove_all(old);
-}
-
 }  // namespace
 
 int replay_command(int argc, char** argv) {
-  const Args args = parse_args(
-      argc, argv, 2, {"plugin-path", "point", "agent", "episode", "out", "fps", "cache"}, {});
+  const Args args = parse_args(argc, argv, 2,
+                               {"plugin-path", "point", "agent", "episode", "out", "fps", "cache",
+                                "session"},
+                               {});
+  if (args.has("session")) return replay_session(args);
   if (args.positional.size() != 1)
     throw InputError(
         "usage: irl replay FILE [key.path=value ...] [--point ID] [--agent N] [--episode E] "

@@ -194,4 +194,12 @@ ReplayFiles write_replay(const ReplayEpisode& e, const fs::path& dir, int fps) {
   return files;
 }
 
+void rename_into_place(const fs::path& tmp, const fs::path& dir) {
+  const fs::path old =
+      dir.parent_path() / fmt::format(".old.{}.{}", dir.filename().string(), temp_suffix());
+  if (fs::exists(dir)) fs::rename(dir, old);
+  fs::rename(tmp, dir);
+  fs::remove_all(old);
+}
+
 }  // namespace irl::cli

@@ -9,6 +9,7 @@
 
 #include "../interactive_loop.h"
 #include "irl/environment.h"
+#include "args.h"
 #include "table_renderer.h"
 
 namespace irl::cli {
@@ -60,5 +61,12 @@ TableAction table_action(const Environment& env, int action);
 /// Writes replay.avi (MJPG), replay.mp4 (H.264 if the encoder is there, else MPEG-4
 /// part 2, else none), replay_strip.png and trajectory.csv into `dir`.
 ReplayFiles write_replay(const ReplayEpisode& episode, const std::filesystem::path& dir, int fps);
+
+/// Moves `tmp` into place as `dir`, replacing an older replay; a killed replay leaves
+/// either the old folder or the new one, plus at worst a dot-folder beside them.
+void rename_into_place(const std::filesystem::path& tmp, const std::filesystem::path& dir);
+
+/// irl replay --session DIR: draws an episode of a live session from its log.
+int replay_session(const Args& args);
 
 }  // namespace irl::cli
