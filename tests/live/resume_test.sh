@@ -80,4 +80,19 @@ grep -q "has run all its 40 episodes" err3.txt || { cat err3.txt; exit 1; }
 steps=$(( $(wc -l < replay40/trajectory.csv) - 1 ))
 logged=$(/usr/bin/python3 -c "import json,sys; print([json.loads(l) for l in open(sys.argv[1]) if '\"episode\"' in l and '\"type\":\"episode\"' in l][-1]['steps'])" "$session/log.jsonl")
 [[ $steps == "$logged" ]] || { echo "resume_test: replay has $steps steps, the log $logged"; exit 1; }
+# Asking on 30% of the decisions with no time to answer: still irl run's agent 0 (with
+# perfect delivery and theta_min 1, nothing accepted), same random draws.
+"$irl" live "${common[@]}" feedback.probability=0.3 live.advice_window=0 live.pace=0 \
+  --results asked > /dev/null 2>&1
+"$irl" run live.yaml feedback.probability=0.3 feedback.delivery=perfect feedback.theta_min=1 \
+  --results asked_run --quiet > /dev/null
+/usr/bin/python3 - asked/live/*/log.jsonl asked_run/live/default/returns.csv << 'PY'
+import csv, json, sys
+lines = [json.loads(l) for l in open(sys.argv[1])]
+got = [l["return"] for l in lines if l["type"] == "episode"]
+expected = [float(x) for x in list(csv.reader(open(sys.argv[2])))[1][1:]]
+asked = sum(l["advice_offered"] for l in lines if l["type"] == "episode")
+assert asked > 0 and got == expected, (asked, got, expected)
+print(f"resume_test: asked {asked} times, never answered: returns identical to irl run's")
+PY
 echo "resume_test: ok"

@@ -538,7 +538,9 @@ void LiveSession::recognise_utterances() {
     }
     const std::size_t m = *microphone_;
     try {
+      const auto t0 = Clock::now();
       const Recognition r = recognizer_->recognize(u.file);
+      const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       Prediction p = r.prediction;
       if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || !(p.confidence > 0))
         p = {kNoLabel, 0.0};
@@ -548,6 +550,7 @@ void LiveSession::recognise_utterances() {
                {"label", label_json(p.label, classes_)},
                {"confidence", p.confidence},
                {"utterance", u.id},
+               {"seconds", seconds},
                {"detail", r.detail}});
       channel_->deliver_modality(m, {p, u.id, r.detail});
     } catch (const std::exception& e) {

@@ -1,0 +1,754 @@
+// The live session's HTTP and WebSocket server (web_server.h): Boost.Beast on one
+// io_context run by one thread of its own. Everything below the public methods runs on
+// that thread, so the server's state needs no locks; broadcast() and send() post onto it.
+#include "live/web_server.h"
+
+#include <fcntl.h>
+#include <sys/random.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <atomic>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <deque>
+#include <future>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <system_error>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace irl::live {
+namespace {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+using tcp = asio::ip::tcp;
+using namespace std::chrono_literals;
+
+constexpr std::size_t kRequestBodyLimit = 8 * 1024;
+constexpr std::size_t kRequestHeaderLimit = 16 * 1024;
+constexpr auto kHttpReadTimeout = 30s;
+constexpr std::size_t kBinaryBacklogLimit = 8u << 20;  // then drop the oldest frames
+constexpr std::size_t kBacklogHardLimit = 64u << 20;   // then give up on the client
+constexpr auto kCloseGrace = 500ms;                    // for close handshakes at stop()
+constexpr auto kStopBackstop = 3s;                     // then the io_context is stopped
+constexpr std::string_view kUnauthorized =
+    "401: this page needs the session token printed by irl live";
+constexpr std::string_view kCookieName = "irl_token";
+
+bool token_equal(std::string_view given, std::string_view expected) {
+  if (given.size() != expected.size()) return false;  // the length is no secret
+  unsigned char diff = 0;
+  for (std::size_t i = 0; i < given.size(); ++i)
+    diff |= static_cast<unsigned char>(given[i] ^ expected[i]);
+  return diff == 0;
+}
+
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+/// Percent-decodes `in`. For a path (`path` true), an escape that decodes to '/', '\\'
+/// or NUL, a raw backslash or a control character makes it fail.
+std::optional<std::string> percent_decode(std::string_view in, bool path) {
+  std::string out;
+  out.reserve(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    char c = in[i];
+    if (c == '%') {
+      if (i + 2 >= in.size()) return std::nullopt;
+      const int hi = hex_value(in[i + 1]);
+      const int lo = hex_value(in[i + 2]);
+      if (hi < 0 || lo < 0) return std::nullopt;
+      c = static_cast<char>(hi * 16 + lo);
+      i += 2;
+      if (path && (c == '/' || c == '\\')) return std::nullopt;
+    } else if (!path && c == '+') {
+      c = ' ';
+    }
+    if (path && (c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f))
+      return std::nullopt;
+    out.push_back(c);
+  }
+  return out;
+}
+
+struct Target {
+  std::string_view path;
+  std::string_view query;
+};
+
+Target split_target(std::string_view target) {
+  const auto q = target.find('?');
+  if (q == std::string_view::npos) return {target, {}};
+  return {target.substr(0, q), target.substr(q + 1)};
+}
+
+bool query_has_token(std::string_view query, std::string_view token) {
+  bool found = false;
+  while (!query.empty()) {
+    const auto amp = query.find('&');
+    const std::string_view pair = query.substr(0, amp);
+    query = amp == std::string_view::npos ? std::string_view{} : query.substr(amp + 1);
+    if (pair.substr(0, 6) != "token=") continue;
+    const auto value = percent_decode(pair.substr(6), false);
+    if (value && token_equal(*value, token)) found = true;
+  }
+  return found;
+}
+
+template <class Fields>
+bool cookie_has_token(const Fields& fields, std::string_view token) {
+  bool found = false;
+  for (auto it = fields.find(http::field::cookie); it != fields.end() && it->name() == http::field::cookie;
+       ++it) {
+    std::string_view header(it->value().data(), it->value().size());
+    while (!header.empty()) {
+      const auto semi = header.find(';');
+      std::string_view item = header.substr(0, semi);
+      header = semi == std::string_view::npos ? std::string_view{} : header.substr(semi + 1);
+      while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
+      while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
+      const auto eq = item.find('=');
+      if (eq == std::string_view::npos || item.substr(0, eq) != kCookieName) continue;
+      if (token_equal(item.substr(eq + 1), token)) found = true;
+    }
+  }
+  return found;
+}
+
+std::string content_type_for(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static const std::map<std::string, std::string, std::less<>> types = {
+      {".html", "text/html; charset=utf-8"},
+      {".htm", "text/html; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},
+      {".mjs", "text/javascript; charset=utf-8"},
+      {".json", "application/json"},
+      {".png", "image/png"},
+      {".jpg", "image/jpeg"},
+      {".jpeg", "image/jpeg"},
+      {".svg", "image/svg+xml"},
+      {".wasm", "application/wasm"},
+      {".wav", "audio/wav"},
+      {".txt", "text/plain; charset=utf-8"},
+  };
+  const auto it = types.find(ext);
+  return it == types.end() ? "application/octet-stream" : it->second;
+}
+
+/// Reads a plain file (not through a symlink); nullopt if that fails.
+std::optional<std::string> read_plain_file(const std::filesystem::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  std::optional<std::string> out;
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    std::string data;
+    data.reserve(static_cast<std::size_t>(st.st_size));
+    std::array<char, 64 * 1024> chunk{};
+    for (;;) {
+      const ssize_t n = ::read(fd, chunk.data(), chunk.size());
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) break;
+      if (n == 0) {
+        out = std::move(data);
+        break;
+      }
+      data.append(chunk.data(), static_cast<std::size_t>(n));
+    }
+  }
+  ::close(fd);
+  return out;
+}
+
+/// A Host header fit to appear in the Content-Security-Policy (no ';' or spaces).
+std::string safe_host(std::string_view host) {
+  for (const char c : host) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == ':' ||
+                    c == '[' || c == ']';
+    if (!ok) return {};
+  }
+  return std::string(host);
+}
+
+struct ServedFile {
+  std::filesystem::path file;
+  std::string content_type;
+};
+
+struct Outgoing {
+  std::shared_ptr<const std::string> data;
+  bool binary = false;
+};
+
+}  // namespace
+
+// --------------------------------------------------------------------------------------
+
+struct WebServer::Impl {
+  /// Any connection, so that stop() can close them all.
+  class Connection {
+   public:
+    virtual ~Connection() = default;
+    virtual void shutdown(bool graceful) = 0;
+  };
+  class HttpSession;
+  class WsSession;
+
+  Impl(WebServerOptions o, WebServerHandler h) : options(std::move(o)), handler(std::move(h)) {}
+
+  WebServerOptions options;
+  WebServerHandler handler;
+  std::map<std::string, ServedFile, std::less<>> files;
+
+  // Declared before everything that does I/O, so that it is destroyed last.
+  asio::io_context ioc{1};
+  tcp::acceptor acceptor{ioc};
+  asio::steady_timer accept_retry{ioc};
+  asio::steady_timer close_timer{ioc};
+  std::uint16_t bound_port = 0;
+
+  std::thread thread;
+  std::promise<void> finished;
+  std::future<void> finished_future;
+  std::mutex lifecycle;  // start() and stop()
+  bool started = false;
+  bool stopped_flag = false;
+  std::atomic<bool> accepting_messages{true};
+  std::atomic<std::thread::id> server_thread{};
+
+  // Server-thread state.
+  bool stopping = false;
+  int next_id = 1;
+  std::map<int, std::shared_ptr<WsSession>> clients;
+  std::vector<std::weak_ptr<Connection>> connections;
+
+  void list_ui_dir();
+  void listen();
+  void do_accept();
+  void track(const std::shared_ptr<Connection>& c);
+  void shutdown_all();
+  void client_gone(int id);
+
+  bool authorised(const http::request<http::string_body>& req, bool* via_query) const;
+  http::response<http::string_body> respond(const http::request<http::string_body>& req) const;
+  void add_common_headers(http::response<http::string_body>& res,
+                          const http::request<http::string_body>& req) const;
+
+  void post_message(std::optional<int> client, std::string message, bool binary);
+
+  template <class F>
+  void call_handler(const F& f, const char* what) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      std::cerr << "irl live: web server " << what << " handler threw: " << e.what() << '\n';
+    } catch (...) {
+      std::cerr << "irl live: web server " << what << " handler threw\n";
+    }
+  }
+};
+
+// ---- WebSocket clients ----------------------------------------------------------------
+
+class WebServer::Impl::WsSession final : public Connection,
+                                         public std::enable_shared_from_this<WsSession> {
+ public:
+  WsSession(Impl& impl, beast::tcp_stream&& stream) : impl_(impl), ws_(std::move(stream)) {}
+
+  void accept(http::request<http::string_body> req) {
+    req_ = std::move(req);
+    beast::get_lowest_layer(ws_).expires_never();  // the websocket's own timeouts from here
+    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    ws_.set_option(websocket::stream_base::decorator(
+        [](websocket::response_type& res) { res.erase(http::field::server); }));
+    ws_.read_message_max(impl_.options.max_message_bytes);
+    ws_.async_accept(req_, [self = shared_from_this()](beast::error_code ec) { self->on_accept(ec); });
+  }
+
+  void queue(const Outgoing& message) {
+    if (closing_ || id_ == 0) return;
+    queue_.push_back(message);
+    queued_bytes_ += message.data->size();
+    // Too far behind: drop the oldest binary messages (frames) not yet being written.
+    if (queued_bytes_ > kBinaryBacklogLimit) {
+      auto it = queue_.begin();
+      if (writing_) ++it;
+      while (queued_bytes_ > kBinaryBacklogLimit && it != queue_.end()) {
+        if (it->binary) {
+          queued_bytes_ -= it->data->size();
+          it = queue_.erase(it);
+        } else {
+          ++it;
+        }
+      }
+    }
+    if (queued_bytes_ > kBacklogHardLimit) {  // text only, and a client that reads none
+      hard_close();
+      return;
+    }
+    if (!writing_) write_next();
+  }
+
+  void shutdown(bool graceful) override {
+    if (!graceful || id_ == 0 || closing_) {
+      hard_close();
+      return;
+    }
+    closing_ = true;
+    ws_.async_close(websocket::close_code::going_away,
+                    [self = shared_from_this()](beast::error_code) { self->hard_close(); });
+  }
+
+ private:
+  void on_accept(beast::error_code ec) {
+    if (ec || impl_.stopping) {
+      hard_close();
+      return;
+    }
+    id_ = impl_.next_id++;
+    impl_.clients.emplace(id_, shared_from_this());
+    if (impl_.handler.on_open) impl_.call_handler([&] { impl_.handler.on_open(id_); }, "on_open");
+    do_read();
+  }
+
+  void do_read() {
+    ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      self->on_read(ec);
+    });
+  }
+
+  void on_read(beast::error_code ec) {
+    if (ec) {
+      hard_close();
+      if (!gone_) {
+        gone_ = true;
+        impl_.client_gone(id_);
+      }
+      return;
+    }
+    if (impl_.handler.on_message && !closing_) {
+      const auto data = buffer_.cdata();
+      const std::string_view view(static_cast<const char*>(data.data()), data.size());
+      const bool binary = ws_.got_binary();
+      impl_.call_handler([&] { impl_.handler.on_message(id_, binary, view); }, "on_message");
+    }
+    buffer_.consume(buffer_.size());
+    do_read();
+  }
+
+  void write_next() {
+    if (queue_.empty() || closing_) return;
+    writing_ = true;
+    const Outgoing& front = queue_.front();
+    ws_.binary(front.binary);
+    ws_.async_write(asio::buffer(*front.data),
+                    [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_write(ec); });
+  }
+
+  void on_write(beast::error_code ec) {
+    writing_ = false;
+    if (!queue_.empty()) {
+      queued_bytes_ -= queue_.front().data->size();
+      queue_.pop_front();
+    }
+    if (ec) {
+      hard_close();
+      return;
+    }
+    write_next();
+  }
+
+  void hard_close() {
+    closing_ = true;
+    queue_.clear();
+    queued_bytes_ = 0;
+    beast::error_code ignored;
+    auto& socket = beast::get_lowest_layer(ws_).socket();
+    if (socket.is_open()) {
+      socket.shutdown(tcp::socket::shutdown_both, ignored);
+      socket.close(ignored);
+    }
+  }
+
+  Impl& impl_;
+  websocket::stream<beast::tcp_stream> ws_;
+  http::request<http::string_body> req_;
+  beast::flat_buffer buffer_;
+  std::deque<Outgoing> queue_;
+  std::size_t queued_bytes_ = 0;
+  int id_ = 0;  // 0 until the upgrade is done
+  bool writing_ = false;
+  bool closing_ = false;
+  bool gone_ = false;
+};
+
+// ---- HTTP -----------------------------------------------------------------------------
+
+class WebServer::Impl::HttpSession final : public Connection,
+                                           public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(Impl& impl, tcp::socket&& socket) : impl_(impl), stream_(std::move(socket)) {}
+
+  void run() { do_read(); }
+
+  void shutdown(bool) override {
+    if (moved_) return;
+    beast::error_code ignored;
+    stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
+    stream_.close();
+  }
+
+ private:
+  void do_read() {
+    parser_.emplace();
+    parser_->body_limit(kRequestBodyLimit);
+    parser_->header_limit(kRequestHeaderLimit);
+    stream_.expires_after(kHttpReadTimeout);
+    http::async_read(stream_, buffer_, *parser_,
+                     [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
+  }
+
+  void on_read(beast::error_code ec) {
+    if (ec || impl_.stopping) {  // end of stream, timeout, too large, malformed: just close
+      shutdown(false);
+      return;
+    }
+    http::request<http::string_body> req = parser_->release();
+    parser_.reset();
+    if (websocket::is_upgrade(req)) {
+      bool via_query = false;
+      const bool ok = impl_.authorised(req, &via_query);
+      if (ok && split_target(std::string_view(req.target().data(), req.target().size())).path == "/ws") {
+        moved_ = true;
+        auto ws = std::make_shared<WsSession>(impl_, std::move(stream_));
+        impl_.track(ws);
+        ws->accept(std::move(req));
+        return;
+      }
+    }
+    response_ = impl_.respond(req);
+    http::async_write(stream_, response_, [self = shared_from_this()](beast::error_code wec, std::size_t) {
+      self->on_write(wec);
+    });
+  }
+
+  void on_write(beast::error_code ec) {
+    if (ec || !response_.keep_alive() || impl_.stopping) {
+      shutdown(false);
+      return;
+    }
+    response_ = {};
+    do_read();
+  }
+
+  Impl& impl_;
+  beast::tcp_stream stream_;
+  beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+  http::response<http::string_body> response_;
+  bool moved_ = false;  // the stream went to a WebSocket session
+};
+
+// ---- Impl -----------------------------------------------------------------------------
+
+void WebServer::Impl::list_ui_dir() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path root = fs::canonical(options.ui_dir, ec);
+  if (ec || !fs::is_directory(root, ec))
+    throw std::runtime_error("irl live: the UI folder " + options.ui_dir.string() +
+                             " does not exist or is not a folder");
+  // Plain files only: symlinks (to files or folders) are skipped, and so are hidden
+  // entries and node_modules (the page's test tooling, not the page).
+  fs::recursive_directory_iterator it(root, fs::directory_options::none, ec);
+  if (ec) throw std::runtime_error("irl live: cannot list the UI folder " + root.string() + ": " + ec.message());
+  for (; it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (ec) throw std::runtime_error("irl live: cannot list the UI folder " + root.string() + ": " + ec.message());
+    const fs::path& p = it->path();
+    const std::string name = p.filename().string();
+    const auto status = it->symlink_status(ec);
+    if (ec) continue;
+    if (name.empty() || name.front() == '.' || name == "node_modules") {
+      if (fs::is_directory(status)) it.disable_recursion_pending();
+      continue;
+    }
+    if (!fs::is_regular_file(status)) continue;  // symlinks, sockets, ...; folders recurse
+    const std::string rel = p.lexically_relative(root).generic_string();
+    if (rel.empty() || rel.find('\\') != std::string::npos) continue;
+    files.emplace("/" + rel, ServedFile{p, content_type_for(p)});
+  }
+}
+
+void WebServer::Impl::listen() {
+  const std::string where = options.address + ":" + std::to_string(options.port);
+  beast::error_code ec;
+  const auto address = asio::ip::make_address(options.address, ec);
+  if (ec) throw std::runtime_error("irl live: cannot listen on " + where + ": bad address (" + ec.message() + ")");
+  const tcp::endpoint endpoint(address, options.port);
+  auto fail = [&](const char* step) {
+    throw std::runtime_error("irl live: cannot listen on " + where + ": " + step + ": " + ec.message());
+  };
+  if (acceptor.open(endpoint.protocol(), ec); ec) fail("open");
+  if (acceptor.set_option(asio::socket_base::reuse_address(true), ec); ec) fail("set_option");
+  if (acceptor.bind(endpoint, ec); ec) fail("bind");
+  if (acceptor.listen(asio::socket_base::max_listen_connections, ec); ec) fail("listen");
+  bound_port = acceptor.local_endpoint(ec).port();
+  if (ec) fail("local_endpoint");
+}
+
+void WebServer::Impl::do_accept() {
+  acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
+    if (stopping || !acceptor.is_open()) return;
+    if (ec) {  // e.g. out of file descriptors: try again shortly, without spinning
+      accept_retry.expires_after(100ms);
+      accept_retry.async_wait([this](beast::error_code wec) {
+        if (!wec && !stopping) do_accept();
+      });
+      return;
+    }
+    auto session = std::make_shared<HttpSession>(*this, std::move(socket));
+    track(session);
+    session->run();
+    do_accept();
+  });
+}
+
+void WebServer::Impl::track(const std::shared_ptr<Connection>& c) {
+  connections.erase(std::remove_if(connections.begin(), connections.end(),
+                                   [](const std::weak_ptr<Connection>& w) { return w.expired(); }),
+                    connections.end());
+  connections.push_back(c);
+}
+
+void WebServer::Impl::client_gone(int id) {
+  if (id == 0) return;
+  clients.erase(id);
+  if (handler.on_close) call_handler([&] { handler.on_close(id); }, "on_close");
+  if (stopping && clients.empty()) close_timer.cancel();
+}
+
+void WebServer::Impl::shutdown_all() {
+  stopping = true;
+  beast::error_code ignored;
+  acceptor.close(ignored);
+  accept_retry.cancel();
+  for (const auto& weak : connections)
+    if (auto c = weak.lock()) c->shutdown(true);
+  connections.clear();
+  if (!clients.empty()) {
+    close_timer.expires_after(kCloseGrace);
+    close_timer.async_wait([this](beast::error_code ec) {
+      if (ec) return;
+      std::vector<std::shared_ptr<WsSession>> left;
+      for (auto& [id, c] : clients) left.push_back(c);
+      for (auto& c : left) c->shutdown(false);
+    });
+  }
+}
+
+bool WebServer::Impl::authorised(const http::request<http::string_body>& req, bool* via_query) const {
+  const Target t = split_target(std::string_view(req.target().data(), req.target().size()));
+  *via_query = query_has_token(t.query, options.token);
+  return *via_query || cookie_has_token(req, options.token);
+}
+
+void WebServer::Impl::add_common_headers(http::response<http::string_body>& res,
+                                         const http::request<http::string_body>& req) const {
+  res.set(http::field::cache_control, "no-store");
+  res.set("X-Content-Type-Options", "nosniff");
+  res.set("Referrer-Policy", "no-referrer");  // the token is in the page's URL
+  const auto host_header = req[http::field::host];
+  const std::string host = safe_host(std::string_view(host_header.data(), host_header.size()));
+  std::string connect = "'self'";
+  if (!host.empty()) connect += " ws://" + host;
+  res.set("Content-Security-Policy",
+          "default-src 'none'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; connect-src " +
+              connect +
+              "; img-src 'self' blob: data:; media-src 'self' blob: data:; font-src 'self'; "
+              "base-uri 'none'; form-action 'none'; frame-ancestors 'none'");
+}
+
+http::response<http::string_body> WebServer::Impl::respond(const http::request<http::string_body>& req) const {
+  http::response<http::string_body> res;
+  res.version(req.version());
+  res.keep_alive(req.keep_alive());
+  add_common_headers(res, req);
+  auto text = [&](http::status status, std::string body) {
+    res.result(status);
+    res.set(http::field::content_type, "text/plain; charset=utf-8");
+    res.content_length(body.size());
+    if (req.method() != http::verb::head) res.body() = std::move(body);
+  };
+
+  bool via_query = false;
+  if (!authorised(req, &via_query)) {
+    text(http::status::unauthorized, std::string(kUnauthorized));
+    return res;
+  }
+  if (via_query)
+    res.set(http::field::set_cookie,
+            std::string(kCookieName) + "=" + options.token + "; Path=/; HttpOnly; SameSite=Strict");
+  if (req.method() != http::verb::get && req.method() != http::verb::head) {
+    res.set(http::field::allow, "GET, HEAD");
+    text(http::status::method_not_allowed, "405: only GET and HEAD");
+    return res;
+  }
+  const Target t = split_target(std::string_view(req.target().data(), req.target().size()));
+  std::optional<std::string> path = percent_decode(t.path, true);
+  if (path && *path == "/") path = "/index.html";
+  const auto it = path ? files.find(*path) : files.end();
+  std::optional<std::string> content;
+  if (it != files.end()) content = read_plain_file(it->second.file);
+  if (!content) {
+    text(http::status::not_found, "404: not found");
+    return res;
+  }
+  res.result(http::status::ok);
+  res.set(http::field::content_type, it->second.content_type);
+  res.content_length(content->size());
+  if (req.method() != http::verb::head) res.body() = std::move(*content);
+  return res;
+}
+
+void WebServer::Impl::post_message(std::optional<int> client, std::string message, bool binary) {
+  if (!accepting_messages.load(std::memory_order_acquire)) return;
+  Outgoing out{std::make_shared<const std::string>(std::move(message)), binary};
+  asio::post(ioc, [this, client, out = std::move(out)] {
+    if (stopping) return;
+    if (client) {
+      const auto it = clients.find(*client);
+      if (it != clients.end()) it->second->queue(out);
+      return;
+    }
+    for (auto& [id, c] : clients) c->queue(out);
+  });
+}
+
+// ---- WebServer ------------------------------------------------------------------------
+
+WebServer::WebServer(WebServerOptions options, WebServerHandler handler)
+    : impl_(std::make_unique<Impl>(std::move(options), std::move(handler))) {
+  if (impl_->options.token.empty()) throw std::runtime_error("irl live: the web server needs a token");
+  impl_->list_ui_dir();
+  impl_->listen();
+}
+
+WebServer::~WebServer() { stop(); }
+
+void WebServer::start() {
+  std::lock_guard lock(impl_->lifecycle);
+  if (impl_->started || impl_->stopped_flag) return;
+  impl_->started = true;
+  impl_->finished_future = impl_->finished.get_future();
+  impl_->do_accept();
+  impl_->thread = std::thread([impl = impl_.get()] {
+    impl->server_thread.store(std::this_thread::get_id());
+    for (;;) {
+      try {
+        impl->ioc.run();
+        break;
+      } catch (const std::exception& e) {
+        std::cerr << "irl live: web server: " << e.what() << '\n';
+      }
+    }
+    impl->server_thread.store(std::thread::id{});
+    impl->finished.set_value();
+  });
+}
+
+void WebServer::stop() {
+  if (std::this_thread::get_id() == impl_->server_thread.load()) {
+    // Called from a handler, on the server's thread: shut down now; whoever destroys
+    // the server (on another thread) joins it.
+    impl_->accepting_messages.store(false, std::memory_order_release);
+    if (!impl_->stopping) impl_->shutdown_all();
+    return;
+  }
+  std::lock_guard lock(impl_->lifecycle);
+  if (impl_->stopped_flag) return;
+  impl_->stopped_flag = true;
+  impl_->accepting_messages.store(false, std::memory_order_release);
+  if (!impl_->started) {
+    beast::error_code ignored;
+    impl_->acceptor.close(ignored);
+    return;
+  }
+  asio::post(impl_->ioc, [impl = impl_.get()] {
+    if (!impl->stopping) impl->shutdown_all();
+  });
+  if (impl_->finished_future.wait_for(kStopBackstop) != std::future_status::ready) impl_->ioc.stop();
+  impl_->thread.join();
+  impl_->clients.clear();
+  impl_->connections.clear();
+}
+
+std::uint16_t WebServer::port() const { return impl_->bound_port; }
+
+void WebServer::broadcast(std::string message, bool binary) {
+  impl_->post_message(std::nullopt, std::move(message), binary);
+}
+
+void WebServer::send(int client, std::string message, bool binary) {
+  impl_->post_message(client, std::move(message), binary);
+}
+
+std::string random_token() {
+  std::array<unsigned char, 16> bytes{};
+  std::size_t got = 0;
+  while (got < bytes.size()) {
+    const ssize_t n = ::getrandom(bytes.data() + got, bytes.size() - got, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  if (got < bytes.size()) {  // no getrandom(2): the device
+    got = 0;
+    const int fd = ::open("/dev/urandom", O_RDONLY | O_CLOEXEC);
+    if (fd >= 0) {
+      while (got < bytes.size()) {
+        const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        got += static_cast<std::size_t>(n);
+      }
+      ::close(fd);
+    }
+    if (got < bytes.size()) throw std::runtime_error("irl live: no system random source for the token");
+  }
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string token;
+  token.reserve(32);
+  for (const unsigned char b : bytes) {
+    token.push_back(kHex[b >> 4]);
+    token.push_back(kHex[b & 0xf]);
+  }
+  return token;
+}
+
+}  // namespace irl::live
