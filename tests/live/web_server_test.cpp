@@ -1,0 +1,638 @@
+// The live session's web server (core/src/live/web_server.h): the token on every
+// request and upgrade, only the UI folder's files by exact name, and the WebSocket
+// clients' messages both ways. The clients here are Beast's, each driving its own
+// io_context with a bound on every wait, so that no test can hang.
+#include "live/web_server.h"
+
+#include <gtest/gtest.h>
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+#include <cctype>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <fstream>
+#include <vector>
+
+#include <unistd.h>
+
+namespace {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+namespace fs = std::filesystem;
+using tcp = asio::ip::tcp;
+using namespace std::chrono_literals;
+using irl::live::WebServer;
+using irl::live::WebServerHandler;
+using irl::live::WebServerOptions;
+
+const std::string kToken = "0123456789abcdef0123456789abcdef";
+const std::string kUnauthorized = "401: this page needs the session token printed by irl live";
+const std::string kSecret = "TOP SECRET CONTENT";
+
+fs::path fresh_dir(const std::string& name) {
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path() /
+                       ("irl-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+/// Runs one asynchronous operation on `ioc` to its end, at most `limit`; on a timeout
+/// the stream is closed (`close`) and the error is timed_out.
+template <class Start, class Close>
+beast::error_code run_bounded(asio::io_context& ioc, Start start, Close close,
+                              std::chrono::milliseconds limit = 5000ms) {
+  std::optional<beast::error_code> result;
+  ioc.restart();
+  start([&result](beast::error_code ec, auto&&...) { result = ec; });
+  ioc.run_for(limit);
+  if (result) return *result;
+  close();
+  ioc.restart();
+  ioc.run_for(1000ms);
+  return asio::error::timed_out;
+}
+
+struct Reply {
+  beast::error_code ec;
+  unsigned status = 0;
+  std::string body;
+  std::map<std::string, std::string> headers;  // lower-case names
+  std::string header(const std::string& name) const {
+    const auto it = headers.find(name);
+    return it == headers.end() ? std::string() : it->second;
+  }
+};
+
+/// One HTTP request on a fresh connection.
+Reply request(std::uint16_t port, const std::string& target, const std::string& cookie = {},
+              http::verb method = http::verb::get) {
+  asio::io_context ioc;
+  beast::tcp_stream stream(ioc);
+  auto close = [&] { stream.close(); };
+  Reply reply;
+  const tcp::endpoint endpoint(asio::ip::make_address("127.0.0.1"), port);
+  reply.ec = run_bounded(ioc, [&](auto h) { stream.async_connect(endpoint, h); }, close);
+  if (reply.ec) return reply;
+  http::request<http::empty_body> req(method, target, 11);
+  req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+  if (!cookie.empty()) req.set(http::field::cookie, cookie);
+  reply.ec = run_bounded(ioc, [&](auto h) { http::async_write(stream, req, h); }, close);
+  if (reply.ec) return reply;
+  beast::flat_buffer buffer;
+  http::response_parser<http::string_body> parser;
+  parser.body_limit(64u << 20);
+  if (method == http::verb::head) parser.skip(true);
+  reply.ec = run_bounded(ioc, [&](auto h) { http::async_read(stream, buffer, parser, h); }, close);
+  if (reply.ec) return reply;
+  const auto& res = parser.get();
+  reply.status = res.result_int();
+  reply.body = res.body();
+  for (const auto& field : res) {
+    std::string name(field.name_string());
+    for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    reply.headers[name] = std::string(field.value());
+  }
+  close();
+  return reply;
+}
+
+/// A WebSocket client of the server.
+class WsClient {
+ public:
+  /// Connects and upgrades at `target`; ok() says whether the upgrade was accepted.
+  WsClient(std::uint16_t port, const std::string& target) : ws_(ioc_) {
+    const tcp::endpoint endpoint(asio::ip::make_address("127.0.0.1"), port);
+    auto& layer = beast::get_lowest_layer(ws_);
+    ec_ = run_bounded(ioc_, [&](auto h) { layer.async_connect(endpoint, h); }, close_fn());
+    if (ec_) return;
+    ws_.read_message_max(64u << 20);
+    ec_ = run_bounded(
+        ioc_,
+        [&](auto h) { ws_.async_handshake(response_, "127.0.0.1:" + std::to_string(port), target, h); },
+        close_fn());
+  }
+  ~WsClient() { beast::get_lowest_layer(ws_).close(); }
+  WsClient(const WsClient&) = delete;
+  WsClient& operator=(const WsClient&) = delete;
+
+  bool ok() const { return !ec_; }
+  beast::error_code error() const { return ec_; }
+  const websocket::response_type& response() const { return response_; }
+
+  beast::error_code write(const std::string& data, bool binary) {
+    ws_.binary(binary);
+    return run_bounded(ioc_, [&](auto h) { ws_.async_write(asio::buffer(data), h); }, close_fn());
+  }
+
+  struct Message {
+    beast::error_code ec;
+    bool binary = false;
+    std::string data;
+  };
+  Message read(std::chrono::milliseconds limit = 5000ms) {
+    Message m;
+    beast::flat_buffer buffer;
+    m.ec = run_bounded(ioc_, [&](auto h) { ws_.async_read(buffer, h); }, close_fn(), limit);
+    if (!m.ec) {
+      m.binary = ws_.got_binary();
+      m.data = beast::buffers_to_string(buffer.data());
+    }
+    return m;
+  }
+  websocket::close_reason reason() const { return ws_.reason(); }
+
+ private:
+  std::function<void()> close_fn() {
+    return [this] { beast::get_lowest_layer(ws_).close(); };
+  }
+  asio::io_context ioc_;
+  websocket::stream<beast::tcp_stream> ws_;
+  websocket::response_type response_;
+  beast::error_code ec_;
+};
+
+/// What the server told its handler, with bounded waits.
+struct Events {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<int> opened, closed;
+  struct Message {
+    int client;
+    bool binary;
+    std::string data;
+  };
+  std::vector<Message> messages;
+
+  WebServerHandler handler() {
+    WebServerHandler h;
+    h.on_open = [this](int client) {
+      std::lock_guard lock(mutex);
+      opened.push_back(client);
+      changed.notify_all();
+    };
+    h.on_message = [this](int client, bool binary, std::string_view data) {
+      std::lock_guard lock(mutex);
+      messages.push_back({client, binary, std::string(data)});
+      changed.notify_all();
+    };
+    h.on_close = [this](int client) {
+      std::lock_guard lock(mutex);
+      closed.push_back(client);
+      changed.notify_all();
+    };
+    return h;
+  }
+  template <class Pred>
+  bool wait(Pred pred, std::chrono::milliseconds limit = 5000ms) {
+    std::unique_lock lock(mutex);
+    return changed.wait_for(lock, limit, [&] { return pred(); });
+  }
+};
+
+class WebServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fresh_dir("web-server");
+    ui_ = root_ / "ui";
+    write_file(ui_ / "index.html", "<!doctype html><title>irl live</title>");
+    write_file(ui_ / "live.js", "console.log('live');");
+    write_file(ui_ / "style.css", "body{}");
+    write_file(ui_ / "data.json", "{}");
+    write_file(ui_ / "module.wasm", std::string("\0asm", 4));
+    write_file(ui_ / "blob.bin", "bytes");
+    write_file(ui_ / "sub" / "icon.svg", "<svg/>");
+    write_file(root_ / "secret.txt", kSecret);
+    write_file(root_ / "outside" / "secret.txt", kSecret);
+    fs::create_symlink(root_ / "secret.txt", ui_ / "link.txt");
+    fs::create_directory_symlink(root_ / "outside", ui_ / "outdir");
+  }
+  void TearDown() override {
+    server_.reset();
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+
+  WebServer& start(std::size_t max_message_bytes = 2u << 20) {
+    WebServerOptions options;
+    options.token = kToken;
+    options.ui_dir = ui_;
+    options.max_message_bytes = max_message_bytes;
+    server_ = std::make_unique<WebServer>(options, events_.handler());
+    server_->start();
+    return *server_;
+  }
+  std::uint16_t port() const { return server_->port(); }
+  std::string ws_target() const { return "/ws?token=" + kToken; }
+
+  fs::path root_, ui_;
+  Events events_;
+  std::unique_ptr<WebServer> server_;
+};
+
+void expect_refused(const Reply& r) {
+  ASSERT_FALSE(r.ec) << r.ec.message();
+  EXPECT_EQ(r.status, 401u);
+  EXPECT_EQ(r.body, kUnauthorized);
+  EXPECT_EQ(r.header("set-cookie"), "");
+  EXPECT_EQ(r.body.find(kSecret), std::string::npos);
+  EXPECT_EQ(r.body.find("<!doctype"), std::string::npos);
+}
+
+void expect_not_found(const Reply& r) {
+  if (r.ec) return;  // a target the HTTP parser refuses: the connection is closed
+  EXPECT_EQ(r.status, 404u);
+  EXPECT_EQ(r.body.find(kSecret), std::string::npos);
+}
+
+TEST_F(WebServerTest, NoTokenIs401WithTheExactBody) {
+  start();
+  expect_refused(request(port(), "/"));
+  expect_refused(request(port(), "/index.html"));
+  expect_refused(request(port(), "/nothing-here"));
+  expect_refused(request(port(), "/index.html", {}, http::verb::post));
+}
+
+TEST_F(WebServerTest, WrongTokenIs401) {
+  start();
+  expect_refused(request(port(), "/index.html?token=ffffffffffffffffffffffffffffffff"));
+  expect_refused(request(port(), "/index.html?token=" + kToken.substr(0, 31)));
+  expect_refused(request(port(), "/index.html?token=" + kToken + "0"));
+  expect_refused(request(port(), "/index.html?tok=" + kToken));
+  expect_refused(request(port(), "/index.html", "irl_token=ffffffffffffffffffffffffffffffff"));
+  expect_refused(request(port(), "/index.html", "other=" + kToken));
+}
+
+TEST_F(WebServerTest, TokenInQueryServesTheFileAndSetsTheCookie) {
+  start();
+  const Reply r = request(port(), "/index.html?token=" + kToken);
+  ASSERT_FALSE(r.ec) << r.ec.message();
+  EXPECT_EQ(r.status, 200u);
+  EXPECT_EQ(r.body, "<!doctype html><title>irl live</title>");
+  EXPECT_EQ(r.header("set-cookie"), "irl_token=" + kToken + "; Path=/; HttpOnly; SameSite=Strict");
+  EXPECT_EQ(r.header("cache-control"), "no-store");
+  EXPECT_EQ(r.header("x-content-type-options"), "nosniff");
+  const std::string csp = r.header("content-security-policy");
+  EXPECT_NE(csp.find("script-src 'self' 'wasm-unsafe-eval'"), std::string::npos) << csp;
+  EXPECT_NE(csp.find("connect-src 'self' ws://127.0.0.1:" + std::to_string(port())), std::string::npos) << csp;
+  EXPECT_NE(csp.find("img-src 'self' blob: data:"), std::string::npos) << csp;
+  EXPECT_NE(csp.find("media-src 'self' blob: data:"), std::string::npos) << csp;
+  EXPECT_NE(csp.find("default-src 'none'"), std::string::npos) << csp;
+}
+
+TEST_F(WebServerTest, CookieAloneServes) {
+  start();
+  const Reply r = request(port(), "/live.js", "a=b; irl_token=" + kToken + "; c=d");
+  ASSERT_FALSE(r.ec) << r.ec.message();
+  EXPECT_EQ(r.status, 200u);
+  EXPECT_EQ(r.body, "console.log('live');");
+  EXPECT_EQ(r.header("set-cookie"), "");
+}
+
+TEST_F(WebServerTest, RootServesIndexAndEditsShowOnReload) {
+  start();
+  Reply r = request(port(), "/?token=" + kToken);
+  EXPECT_EQ(r.status, 200u);
+  EXPECT_EQ(r.body, "<!doctype html><title>irl live</title>");
+  write_file(ui_ / "index.html", "edited");
+  r = request(port(), "/?token=" + kToken);
+  EXPECT_EQ(r.body, "edited");
+}
+
+TEST_F(WebServerTest, HeadGivesTheHeadersOnly) {
+  start();
+  const Reply r = request(port(), "/live.js?token=" + kToken, {}, http::verb::head);
+  ASSERT_FALSE(r.ec) << r.ec.message();
+  EXPECT_EQ(r.status, 200u);
+  EXPECT_EQ(r.body, "");
+  EXPECT_EQ(r.header("content-length"), std::to_string(std::string("console.log('live');").size()));
+}
+
+TEST_F(WebServerTest, ContentTypes) {
+  start();
+  const std::map<std::string, std::string> expected = {
+      {"/index.html", "text/html"},   {"/live.js", "text/javascript"},   {"/style.css", "text/css"},
+      {"/data.json", "application/json"}, {"/module.wasm", "application/wasm"},
+      {"/sub/icon.svg", "image/svg+xml"}, {"/blob.bin", "application/octet-stream"}};
+  for (const auto& [path, type] : expected) {
+    const Reply r = request(port(), path + "?token=" + kToken);
+    EXPECT_EQ(r.status, 200u) << path;
+    EXPECT_EQ(r.header("content-type").substr(0, type.size()), type) << path;
+  }
+}
+
+TEST_F(WebServerTest, PathTraversalAndUnlistedFilesAre404) {
+  start();
+  write_file(ui_ / "late.txt", "added after start");
+  for (const std::string path :
+       {"/../secret.txt", "/%2e%2e/secret.txt", "/..%2fsecret.txt", "/%2E%2E%2Fsecret.txt", "//etc/passwd",
+        "/%00", "/index.html%00", "/sub%2ficon.svg", "/sub\\icon.svg", "/sub%5cicon.svg", "/late.txt",
+        "/link.txt", "/outdir/secret.txt", "/ui/index.html", "/%", "/%zz", "/index.html/", "/./index.html",
+        "/sub/../index.html"}) {
+    SCOPED_TRACE(path);
+    expect_not_found(request(port(), path + "?token=" + kToken));
+  }
+  // Absolute-form targets are not in the list either.
+  expect_not_found(request(port(), "http://127.0.0.1/etc/passwd?token=" + kToken));
+  expect_not_found(request(port(), (root_ / "secret.txt").string() + "?token=" + kToken));
+  // While the listed ones are served, including one in a subfolder.
+  EXPECT_EQ(request(port(), "/sub/icon.svg?token=" + kToken).status, 200u);
+  EXPECT_EQ(request(port(), "/%69ndex.html?token=" + kToken).status, 200u);
+}
+
+TEST_F(WebServerTest, OnlyGetAndHead) {
+  start();
+  for (const auto verb : {http::verb::post, http::verb::put, http::verb::delete_, http::verb::options}) {
+    const Reply r = request(port(), "/index.html?token=" + kToken, {}, verb);
+    EXPECT_EQ(r.status, 405u) << http::to_string(verb);
+    EXPECT_EQ(r.body.find("<!doctype"), std::string::npos);
+  }
+}
+
+TEST_F(WebServerTest, WebSocketUpgradeWithoutTokenIs401) {
+  start();
+  {
+    WsClient c(port(), "/ws");
+    EXPECT_FALSE(c.ok());
+    EXPECT_EQ(c.response().result_int(), 401u);
+    EXPECT_EQ(c.response().body(), kUnauthorized);
+  }
+  {
+    WsClient c(port(), "/ws?token=ffffffffffffffffffffffffffffffff");
+    EXPECT_FALSE(c.ok());
+    EXPECT_EQ(c.response().result_int(), 401u);
+  }
+  {
+    WsClient c(port(), "/other?token=" + kToken);  // the token, but not the socket's path
+    EXPECT_FALSE(c.ok());
+  }
+  std::this_thread::sleep_for(100ms);
+  std::lock_guard lock(events_.mutex);
+  EXPECT_TRUE(events_.opened.empty());
+  EXPECT_TRUE(events_.messages.empty());
+}
+
+TEST_F(WebServerTest, MessagesReachTheHandlerWithClientAndFlag) {
+  start();
+  WsClient a(port(), ws_target());
+  ASSERT_TRUE(a.ok()) << a.error().message();
+  ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 1; }));
+  WsClient b(port(), ws_target());
+  ASSERT_TRUE(b.ok()) << b.error().message();
+  ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 2; }));
+  EXPECT_EQ(events_.opened, (std::vector<int>{1, 2}));
+
+  ASSERT_FALSE(a.write(R"({"type":"pause"})", false));
+  ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 1; }));  // then in order
+  ASSERT_FALSE(b.write(std::string("RIFF\0\x01", 6), true));
+  ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 2; }));
+  std::lock_guard lock(events_.mutex);
+  EXPECT_EQ(events_.messages[0].client, 1);
+  EXPECT_FALSE(events_.messages[0].binary);
+  EXPECT_EQ(events_.messages[0].data, R"({"type":"pause"})");
+  EXPECT_EQ(events_.messages[1].client, 2);
+  EXPECT_TRUE(events_.messages[1].binary);
+  EXPECT_EQ(events_.messages[1].data, std::string("RIFF\0\x01", 6));
+}
+
+TEST_F(WebServerTest, CookieAloneUpgrades) {
+  start();
+  asio::io_context ioc;
+  websocket::stream<beast::tcp_stream> ws(ioc);
+  auto close = [&] { beast::get_lowest_layer(ws).close(); };
+  const tcp::endpoint endpoint(asio::ip::make_address("127.0.0.1"), port());
+  ASSERT_FALSE(run_bounded(ioc, [&](auto h) { beast::get_lowest_layer(ws).async_connect(endpoint, h); }, close));
+  ws.set_option(websocket::stream_base::decorator(
+      [](websocket::request_type& req) { req.set(http::field::cookie, "irl_token=" + kToken); }));
+  ASSERT_FALSE(run_bounded(ioc, [&](auto h) { ws.async_handshake("127.0.0.1", "/ws", h); }, close));
+  EXPECT_TRUE(events_.wait([&] { return events_.opened.size() == 1; }));
+  close();
+}
+
+TEST_F(WebServerTest, BroadcastReachesEveryClientAndSendOnlyOne) {
+  WebServer& server = start();
+  WsClient a(port(), ws_target());
+  ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 1; }));
+  WsClient b(port(), ws_target());
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 2; }));
+
+  server.broadcast(R"({"type":"hello"})");
+  server.broadcast(std::string("\xff\xd8jpeg", 6), true);
+  for (WsClient* c : {&a, &b}) {
+    auto m = c->read();
+    ASSERT_FALSE(m.ec) << m.ec.message();
+    EXPECT_FALSE(m.binary);
+    EXPECT_EQ(m.data, R"({"type":"hello"})");
+    m = c->read();
+    ASSERT_FALSE(m.ec) << m.ec.message();
+    EXPECT_TRUE(m.binary);
+    EXPECT_EQ(m.data, std::string("\xff\xd8jpeg", 6));
+  }
+
+  server.send(2, "only for b");
+  server.send(99, "for nobody");
+  server.broadcast("after");
+  auto m = b.read();
+  EXPECT_EQ(m.data, "only for b");
+  m = b.read();
+  EXPECT_EQ(m.data, "after");
+  m = a.read();
+  EXPECT_EQ(m.data, "after");  // not "only for b"
+}
+
+TEST_F(WebServerTest, OversizeMessageClosesThatClientOnly) {
+  start(1024);
+  WsClient big(port(), ws_target());
+  ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 1; }));
+  WsClient fine(port(), ws_target());
+  ASSERT_TRUE(big.ok() && fine.ok());
+  ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 2; }));
+
+  ASSERT_FALSE(fine.write(std::string(1024, 'x'), false));  // at the limit: fine
+  ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 1; }));
+  (void)big.write(std::string(1025, 'y'), true);
+  const auto m = big.read();
+  EXPECT_EQ(m.ec, websocket::error::closed) << m.ec.message();
+  EXPECT_EQ(big.reason().code, websocket::close_code::too_big);
+  EXPECT_TRUE(events_.wait([&] { return events_.closed.size() == 1; }));
+  {
+    std::lock_guard lock(events_.mutex);
+    EXPECT_EQ(events_.closed, std::vector<int>{1});
+    EXPECT_EQ(events_.messages.size(), 1u);
+  }
+
+  ASSERT_FALSE(fine.write("still here", false));
+  ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 2; }));
+  std::lock_guard lock(events_.mutex);
+  EXPECT_EQ(events_.messages[1].client, 2);
+  EXPECT_EQ(events_.messages[1].data, "still here");
+}
+
+TEST_F(WebServerTest, SlowClientLosesOldFramesNeverTextAndDoesNotStallOthers) {
+  WebServer& server = start();
+  WsClient slow(port(), ws_target());
+  WsClient quick(port(), ws_target());
+  ASSERT_TRUE(slow.ok() && quick.ok());
+  ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 2; }));
+
+  constexpr int kFrames = 60;
+  const std::string frame(1u << 20, 'f');
+  for (int i = 0; i < kFrames; ++i) {
+    server.broadcast(frame, true);
+    server.broadcast("t" + std::to_string(i));
+  }
+  server.broadcast("end");
+  // The quick one reads everything while the slow one reads nothing yet.
+  int quick_frames = 0, quick_texts = 0;
+  for (;;) {
+    const auto m = quick.read();
+    ASSERT_FALSE(m.ec) << m.ec.message();
+    if (m.data == "end") break;
+    (m.binary ? quick_frames : quick_texts)++;
+  }
+  EXPECT_EQ(quick_texts, kFrames);
+
+  std::this_thread::sleep_for(200ms);
+  int frames = 0;
+  std::vector<std::string> texts;
+  for (;;) {
+    const auto m = slow.read();
+    ASSERT_FALSE(m.ec) << m.ec.message();
+    if (m.data == "end") break;
+    if (m.binary)
+      ++frames;
+    else
+      texts.push_back(m.data);
+  }
+  ASSERT_EQ(texts.size(), static_cast<std::size_t>(kFrames));
+  for (int i = 0; i < kFrames; ++i) EXPECT_EQ(texts[static_cast<std::size_t>(i)], "t" + std::to_string(i));
+  EXPECT_LT(frames, kFrames);  // some frames were dropped for it
+  EXPECT_GT(frames, 0);
+}
+
+TEST_F(WebServerTest, ClientGoingAwayIsReported) {
+  start();
+  {
+    WsClient a(port(), ws_target());
+    ASSERT_TRUE(a.ok());
+    ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 1; }));
+  }
+  EXPECT_TRUE(events_.wait([&] { return events_.closed.size() == 1; }));
+  server_->send(1, "gone");  // ignored
+  server_->broadcast("nobody");
+}
+
+TEST_F(WebServerTest, PortZeroGivesARealPort) {
+  start();
+  EXPECT_NE(port(), 0);
+  EXPECT_EQ(request(port(), "/?token=" + kToken).status, 200u);
+}
+
+TEST_F(WebServerTest, PortInUseThrowsNamingIt) {
+  start();
+  WebServerOptions options;
+  options.token = kToken;
+  options.ui_dir = ui_;
+  options.port = port();
+  try {
+    WebServer second(options, {});
+    FAIL() << "bound a port in use";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("127.0.0.1:" + std::to_string(port())), std::string::npos) << what;
+  }
+}
+
+TEST_F(WebServerTest, BadAddressThrowsNamingIt) {
+  WebServerOptions options;
+  options.token = kToken;
+  options.ui_dir = ui_;
+  options.address = "not-an-address";
+  try {
+    WebServer server(options, {});
+    FAIL() << "bound a bad address";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not-an-address"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(WebServerTest, MissingUiDirThrowsNamingIt) {
+  WebServerOptions options;
+  options.token = kToken;
+  options.ui_dir = root_ / "no-such-folder";
+  try {
+    WebServer server(options, {});
+    FAIL() << "accepted a missing UI folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-folder"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(WebServerTest, StopWithClientsConnectedIsPromptAndIdempotent) {
+  WebServer& server = start();
+  WsClient a(port(), ws_target());
+  WsClient b(port(), ws_target());
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 2; }));
+  // And an idle, half-sent HTTP request.
+  asio::io_context ioc;
+  tcp::socket idle(ioc);
+  idle.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port()));
+  asio::write(idle, asio::buffer(std::string("GET / HTTP/1.1\r\nHost: x\r\n")));
+  server.broadcast(std::string(4u << 20, 'f'), true);  // a write in flight, unread
+
+  const auto begin = std::chrono::steady_clock::now();
+  server.stop();
+  const auto took = std::chrono::steady_clock::now() - begin;
+  EXPECT_LT(took, 2s);
+  server.stop();
+  server.broadcast("after stop");
+  server.send(1, "after stop");
+  std::lock_guard lock(events_.mutex);
+  EXPECT_EQ(events_.closed.size(), 2u);
+}
+
+TEST_F(WebServerTest, StopWithoutStart) {
+  WebServerOptions options;
+  options.token = kToken;
+  options.ui_dir = ui_;
+  WebServer server(options, {});
+  server.broadcast("queued before start");
+  server.stop();
+  server.stop();
+}
+
+TEST(RandomToken, Is32LowercaseHexDigitsAndFresh) {
+  std::set<std::string> seen;
+  for (int i = 0; i < 20; ++i) {
+    const std::string t = irl::live::random_token();
+    ASSERT_EQ(t.size(), 32u);
+    for (const char c : t) EXPECT_TRUE((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f')) << t;
+    seen.insert(t);
+  }
+  EXPECT_EQ(seen.size(), 20u);
+}
+
+}  // namespace
