@@ -14,6 +14,7 @@ irl_set_warnings(irl_live_server)
 add_library(irl_live STATIC
   live_delivery.cpp
   live_session.cpp
+  live_session_page.cpp
   page_message.cpp
   session_bank.cpp
   session_log.cpp)

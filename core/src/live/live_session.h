@@ -87,6 +87,8 @@ class LiveSession final {
     std::filesystem::path file;
   };
 
+  /// The class's name, or null for no label.
+  nlohmann::json class_json(int label) const;
   void send(int client, const nlohmann::json& message) const;
   void error(int client, const std::string& message) const;
   void control(int client, const PageMessage& message);

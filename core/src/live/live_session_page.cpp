@@ -1,0 +1,168 @@
+// The page's side of a live session: hello, the page's messages (parsed and bounded in
+// page_message.h before anything reaches the agent), the pace controls, and the speech
+// worker that recognises utterances and hands them to the fusion step.
+#include <fmt/format.h>
+
+#include "live/live_session.h"
+
+namespace irl::live {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+json LiveSession::class_json(int label) const {
+  if (label < 0 || label >= static_cast<int>(classes_.size())) return nullptr;
+  return classes_[static_cast<std::size_t>(label)];
+}
+
+void LiveSession::send(int client, const json& message) const {
+  if (outbox_.text) outbox_.text(client, message.dump());
+}
+
+void LiveSession::error(int client, const std::string& message) const {
+  send(client, {{"type", "error"}, {"message", message}});
+}
+
+json LiveSession::hello() const {
+  json modalities = json::array();
+  for (const auto& m : point_.feedback.modalities)
+    modalities.push_back({{"name", m.name}, {"source", m.source}});
+  json out = {{"type", "hello"},
+              {"experiment", experiment_.name},
+              {"point", point_.id},
+              {"session", options_.name},
+              {"actions", classes_},
+              {"modalities", std::move(modalities)},
+              {"theta_min", point_.feedback.theta_min},
+              {"episodes", point_.run.episodes},
+              {"max_steps", point_.run.max_steps},
+              {"episodes_done", episodes_done_.load()}};
+  {
+    std::lock_guard lock(control_mutex_);
+    out["pace"] = pace_;
+    out["paused"] = paused_;
+  }
+  std::lock_guard lock(view_mutex_);
+  out["curve"] = curve_;
+  return out;
+}
+
+void LiveSession::on_open(int client) { send(client, hello()); }
+
+void LiveSession::on_message(int client, bool binary, std::string_view data) {
+  if (binary) {
+    if (!microphone_) return error(client, "refused audio: this experiment has no microphone modality");
+    fs::path file;
+    int id = 0;
+    try {
+      id = bank_->add({reinterpret_cast<const unsigned char*>(data.data()), data.size()}, file);
+    } catch (const std::invalid_argument& e) {
+      channel_->cancel(*microphone_);
+      return error(client, fmt::format("refused audio: {}", e.what()));
+    }
+    channel_->begin(*microphone_);
+    {
+      std::lock_guard lock(speech_mutex_);
+      utterances_.push_back({id, file});
+    }
+    speech_ready_.notify_one();
+    return;
+  }
+  auto parsed = parse_page_message(data, classes_);
+  if (const auto* refusal = std::get_if<std::string>(&parsed)) return error(client, *refusal);
+  const PageMessage& message = std::get<PageMessage>(parsed);
+  if (const auto* key = std::get_if<KeyAdvice>(&message)) {
+    if (!keys_) return error(client, "refused a key: this experiment has no modality of source keys");
+    channel_->deliver_modality(*keys_, {{key->label, 1.0}, -1, "key"});
+    send(0, {{"type", "prediction"},
+             {"modality", point_.feedback.modalities[*keys_].name},
+             {"label", classes_[static_cast<std::size_t>(key->label)]},
+             {"confidence", 1.0}});
+    return;
+  }
+  if (std::holds_alternative<SpeechBegin>(message) || std::holds_alternative<SpeechCancel>(message)) {
+    if (!microphone_) return error(client, "refused: this experiment has no microphone modality");
+    if (std::holds_alternative<SpeechBegin>(message))
+      channel_->begin(*microphone_);
+    else
+      channel_->cancel(*microphone_);
+    return;
+  }
+  if (const auto* c = std::get_if<Correction>(&message)) {
+    if (!bank_->correct(c->utterance, c->label))
+      return error(client, fmt::format("refused a correction: no utterance {}", c->utterance));
+    send(0, {{"type", "corrected"},
+             {"utterance", c->utterance},
+             {"label", classes_[static_cast<std::size_t>(c->label)]}});
+    return;
+  }
+  control(client, message);
+}
+
+void LiveSession::control(int, const PageMessage& message) {
+  {
+    std::lock_guard lock(control_mutex_);
+    if (const auto* pace = std::get_if<SetPace>(&message)) {
+      pace_ = pace->steps_per_second;
+    } else {
+      switch (std::get<Control>(message)) {
+        case Control::pause: paused_ = true; break;
+        case Control::play:
+          paused_ = false;
+          last_step_ = Clock::now();
+          break;
+        case Control::step:
+          paused_ = true;
+          ++single_steps_;
+          break;
+        case Control::finish_episode:
+          finishing_ = true;
+          channel_->set_waiting(false);
+          break;
+      }
+    }
+  }
+  control_changed_.notify_all();
+  std::lock_guard lock(control_mutex_);
+  send(0, {{"type", "pace"}, {"steps_per_second", pace_}, {"paused", paused_}});
+}
+
+void LiveSession::recognise_utterances() {
+  for (;;) {
+    Utterance u;
+    {
+      std::unique_lock lock(speech_mutex_);
+      speech_ready_.wait(lock, [&] {
+        std::lock_guard control(control_mutex_);
+        return stopping_ || !utterances_.empty();
+      });
+      if (utterances_.empty()) return;
+      u = utterances_.front();
+      utterances_.pop_front();
+    }
+    const std::size_t m = *microphone_;
+    try {
+      const auto t0 = Clock::now();
+      const Recognition r = recognizer_->recognize(u.file);
+      const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      Prediction p = r.prediction;
+      if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || !(p.confidence > 0))
+        p = {kNoLabel, 0.0};
+      bank_->recognized(u.id, p);
+      send(0, {{"type", "prediction"},
+               {"modality", point_.feedback.modalities[m].name},
+               {"label", class_json(p.label)},
+               {"confidence", p.confidence},
+               {"utterance", u.id},
+               {"seconds", seconds},
+               {"detail", r.detail}});
+      channel_->deliver_modality(m, {p, u.id, r.detail});
+    } catch (const std::exception& e) {
+      channel_->cancel(m);
+      error(0, fmt::format("utterance {} not recognised: {}", u.id, e.what()));
+    }
+  }
+}
+
+}  // namespace irl::live
