@@ -163,6 +163,26 @@ TEST(LiveDelivery, AModalityThatNeverDeliversIsWaitedForOnlyTheFusionWindow) {
   EXPECT_LT(waited, 1.0);
 }
 
+TEST(LiveDelivery, PausedTheWindowStandsStillUntilOneStepReleasesIt) {
+  Fusion f({0.1, 0.1});
+  f.delivery.set_paused(true);
+  std::thread person([&] {
+    std::this_thread::sleep_for(400ms);
+    f.delivery.release();
+  });
+  Prediction p{2, 1};
+  const double waited = seconds_of([&] { p = f.delivery.deliver(0, f.rng); });
+  person.join();
+  EXPECT_EQ(p.label, kNoLabel);
+  EXPECT_GE(waited, 0.35);  // not the 0.1 s window
+  EXPECT_LT(waited, 2.0);
+  // A release when nobody is asked does not cut the next question short.
+  f.delivery.release();
+  f.delivery.set_paused(false);
+  const double next = seconds_of([&] { (void)f.delivery.deliver(0, f.rng); });
+  EXPECT_GE(next, 0.09);
+}
+
 TEST(LiveDelivery, NotWaitingReturnsAtOnce) {
   Fusion f({10.0, 10.0});
   f.delivery.set_waiting(false);

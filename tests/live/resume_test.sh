@@ -25,7 +25,7 @@ run: {agents: 1, episodes: 40}
 affordance: {plugin: affordance_oracle, eta: 1.0}
 feedback: {probability: 0, theta_min: 0.25}
 YAML
-common=(live.yaml --port 0 --ui ui --exit-when-done)
+common=(live.yaml --port 0 --ui ui --exit-when-done --headless)
 
 "$irl" run live.yaml feedback.delivery=perfect --results whole --quiet > /dev/null
 

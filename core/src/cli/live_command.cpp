@@ -33,7 +33,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: irl live FILE [key.path=value ...] [--port N] [--bind ADDR] [--results DIR]\n"
-    "                [--resume SESSION] [--point ID] [--ui DIR] [--exit-when-done]\n"
+    "                [--resume SESSION] [--point ID] [--ui DIR] [--exit-when-done] [--headless]\n"
     "\n"
     "Runs agent 0 of the experiment's point in real time and serves a page on which a\n"
     "person advises it by keys and voice (feedback.delivery: live; docs/live.md).\n"
@@ -45,6 +45,7 @@ constexpr const char* kUsage =
     "  --point ID        the point (default the first)\n"
     "  --ui DIR          the page's folder (default: the source tree's web/)\n"
     "  --exit-when-done  stop when the episodes are run (default: keep serving)\n"
+    "  --headless        start the agent at once (default: when the first page connects)\n"
     "The first line printed is the page's address with its session token.\n";
 
 /// Frames per second of the table view at most.
@@ -201,7 +202,7 @@ int live_command(int argc, char** argv) {
   const Args args =
       parse_args(argc, argv, 2,
                  {"plugin-path", "port", "bind", "results", "resume", "point", "ui"},
-                 {"exit-when-done"});
+                 {"exit-when-done", "headless"});
   if (args.positional.size() != 1) throw InputError(kUsage);
   const fs::path file = experiment_file(args, "live");
   const Registry registry = load_registry(args);
@@ -229,6 +230,7 @@ int live_command(int argc, char** argv) {
     throw InputError(fmt::format("--ui: {} holds no index.html (the page's folder)", ui.string()));
 
   live::SessionOptions options;
+  options.wait_for_page = !args.has("headless");
   if (const auto resume = args.flag("resume")) {
     options.dir = *resume;
     options.resume = true;

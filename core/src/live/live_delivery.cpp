@@ -44,6 +44,10 @@ bool LiveDelivery::wait_ready(std::unique_lock<std::mutex>& lock,
                               Clock::time_point deadline) const {
   for (;;) {
     if (!waiting_) return any_pending();
+    if (released_) {
+      released_ = false;
+      return any_pending();
+    }
     const auto now = Clock::now();
     if (any_pending()) {
       if (!any_in_progress()) return true;
@@ -53,6 +57,11 @@ bool LiveDelivery::wait_ready(std::unique_lock<std::mutex>& lock,
       const auto limit = first + to_duration(timing_.fusion_window);
       if (now >= limit) return true;
       changed_.wait_until(lock, limit);
+      continue;
+    }
+    if (paused_ && asking_) {  // time stands still while paused
+      changed_.wait(lock);
+      deadline += Clock::now() - now;
       continue;
     }
     if (now >= deadline) return false;
@@ -89,10 +98,13 @@ Prediction LiveDelivery::deliver(int, Rng&) const {
   std::unique_lock lock(mutex_);
   if (waiting_ && listener_.asking) listener_.asking(timing_.advice_window);
   auto deadline = started + to_duration(timing_.advice_window);
+  asking_ = true;
+  released_ = false;
   bool ready = wait_ready(lock, deadline);
   // A modality still in progress when the window closes is waited for a little longer.
   if (!ready && waiting_ && any_in_progress())
     ready = wait_ready(lock, Clock::now() + to_duration(timing_.fusion_window));
+  asking_ = false;
   if (!ready) {
     last_ = AdviceRecord{};
     last_.asked = true;
@@ -147,6 +159,18 @@ void LiveDelivery::deliver_modality(std::size_t m, ModalityAdvice advice) {
 void LiveDelivery::set_waiting(bool wait) {
   std::lock_guard lock(mutex_);
   waiting_ = wait;
+  changed_.notify_all();
+}
+
+void LiveDelivery::set_paused(bool paused) {
+  std::lock_guard lock(mutex_);
+  paused_ = paused;
+  changed_.notify_all();
+}
+
+void LiveDelivery::release() {
+  std::lock_guard lock(mutex_);
+  if (asking_) released_ = true;
   changed_.notify_all();
 }
 

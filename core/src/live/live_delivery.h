@@ -70,6 +70,10 @@ class LiveDelivery final : public FeedbackChannel {
   /// From now on the agent waits for nothing (finish episode, shutting down); undone
   /// by set_waiting(true).
   void set_waiting(bool wait);
+  /// While paused the advice window does not run out: the agent keeps waiting.
+  void set_paused(bool paused);
+  /// Ends the wait of an open question now (no advice): one step while paused.
+  void release();
   /// The advice of the last decision that had any (deliver or volunteered).
   AdviceRecord last() const;
   std::size_t modalities() const { return names_.size(); }
@@ -85,6 +89,9 @@ class LiveDelivery final : public FeedbackChannel {
   /// Waits (lock held) until the pending advice is complete or the deadlines pass;
   /// true if there is advice to fuse.
   bool wait_ready(std::unique_lock<std::mutex>& lock, Clock::time_point deadline) const;
+  /// deliver() is waiting for advice (mutex_).
+  mutable bool asking_ = false, released_ = false;
+  bool paused_ = false;
   /// Fuses and clears the pending advice (lock held).
   Prediction fuse(bool asked, Clock::time_point started) const;
 

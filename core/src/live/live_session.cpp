@@ -41,7 +41,12 @@ class LiveSession::Observer final : public StepObserver {
   void before_step(const StepRecord& decided) override {
     advice_ = decided.advice_offered ? s_.channel_->last() : AdviceRecord{};
     ++step_;
-    s_.send(0, {{"type", "decision"},
+    {
+      std::lock_guard lock(s_.control_mutex_);
+      s_.ask_.reset();
+    }
+    if (s_.show_step(false))
+      s_.send(0, {{"type", "decision"},
                 {"episode", episode_},
                 {"step", step_},
                 {"state", s_.environment_->describe(decided.state)},
@@ -61,7 +66,7 @@ class LiveSession::Observer final : public StepObserver {
               {"reward", step.reward},  {"return", ret_},          {"terminal", step.terminal},
               {"failed", step.next == kFailedState}};
     if (step.next != kFailedState) m["state"] = s_.environment_->describe(step.next);
-    s_.send(0, m);
+    if (s_.show_step(step.terminal)) s_.send(0, m);
     s_.show(step, true, ret_, episode_, step_);
   }
 
@@ -176,10 +181,16 @@ LiveSession::LiveSession(const Experiment& experiment, const Point& point, Sessi
   }
   LiveDelivery::Listener listener;
   listener.asking = [this](double window) {
-    send(0, {{"type", "ask"},
-             {"episode", observer_->episode()},
-             {"step", observer_->step() + 1},
-             {"window", window}});
+    const json ask = {{"type", "ask"},
+                      {"episode", observer_->episode()},
+                      {"step", observer_->step() + 1},
+                      {"window", window}};
+    {
+      std::lock_guard lock(control_mutex_);
+      ask_ = ask;
+      ask_since_ = Clock::now();
+    }
+    send(0, ask);
   };
   listener.fused = [this](const AdviceRecord& r) {
     json modalities = json::array();
@@ -214,6 +225,7 @@ LiveSession::LiveSession(const Experiment& experiment, const Point& point, Sessi
   loop_ = std::make_unique<InteractiveLoop>(parts, seeds.loop, seeds.availability);
   pace_ = point.live.pace;
   paused_ = point.live.paused;
+  channel_->set_paused(paused_);
 
   const fs::path log_file = options_.dir / "log.jsonl";
   if (options_.resume) resume_from_log();
@@ -293,11 +305,14 @@ void LiveSession::write_metadata(double seconds) const {
 }
 
 void LiveSession::run() {
-  const auto start = Clock::now();
   {
-    std::lock_guard lock(control_mutex_);
+    // A person is there when a page (with the token) has connected.
+    std::unique_lock lock(control_mutex_);
+    control_changed_.wait(lock, [&] { return stopping_ || page_seen_ || !options_.wait_for_page; });
+    if (stopping_) return;
     last_step_ = Clock::now();
   }
+  const auto start = Clock::now();
   for (int e = episodes_done_ + 1; e <= point_.run.episodes; ++e) {
     observer_->start_episode(e);
     EpisodeRecord r;
@@ -331,12 +346,13 @@ void LiveSession::run() {
              {"steps", r.steps},
              {"success", r.success},
              {"failure", r.failure}});
-    std::lock_guard lock(control_mutex_);
-    if (finishing_) {
-      finishing_ = false;
-      channel_->set_waiting(true);
+    bool finished = false;
+    {
+      std::lock_guard lock(control_mutex_);
+      finished = std::exchange(finishing_, false);
+      if (stopping_) return;
     }
-    if (stopping_) return;
+    if (finished) channel_->set_waiting(true);
   }
   send(0, {{"type", "done"}, {"episodes", episodes_done_.load()}});
 }
@@ -371,6 +387,15 @@ void LiveSession::pace_step() {
     control_changed_.wait_until(lock, due);
   }
   last_step_ = Clock::now();
+}
+
+bool LiveSession::show_step(bool terminal) {
+  std::lock_guard lock(control_mutex_);
+  if (terminal || (pace_ > 0 && !finishing_)) return true;
+  const auto now = Clock::now();
+  if (now - last_shown_ < std::chrono::milliseconds(33)) return false;
+  last_shown_ = now;
+  return true;
 }
 
 void LiveSession::show(const StepRecord& step, bool executed, double ret, int episode, int n) {

@@ -52,10 +52,12 @@ struct SessionOptions {
   std::filesystem::path dir;  ///< the session folder (exists)
   std::string name;           ///< its name, also the speaker in its manifest
   bool resume = false;        ///< continue the session logged in `dir`
+  bool wait_for_page = true;  ///< the agent starts when the first page connects
 };
 
 class LiveSession final {
  public:
+  using Clock = std::chrono::steady_clock;
   /// Creates the agent's parts (as `irl run` does for agent 0), the recognisers of the
   /// microphone modalities (trained on their banks' train splits) and the session's
   /// files; with `resume`, replays the logged episodes into the learner and checks the
@@ -96,6 +98,8 @@ class LiveSession final {
   nlohmann::json hello() const;
   /// Waits before executing a decided step: pace, pause, single steps.
   void pace_step();
+  /// True if the pages should be sent this step (always but at full pace).
+  bool show_step(bool terminal);
   /// Sets the table view to a step being decided or just executed.
   void show(const StepRecord& step, bool executed, double ret, int episode, int n);
   void resume_from_log();
@@ -128,7 +132,12 @@ class LiveSession final {
   mutable std::mutex control_mutex_;
   std::condition_variable control_changed_;
   double pace_ = 2;
-  bool paused_ = false, finishing_ = false, stopping_ = false;
+  bool paused_ = false, finishing_ = false, stopping_ = false, page_seen_ = false;
+  /// The question the agent is asking now, for a page that connects meanwhile.
+  std::optional<nlohmann::json> ask_;
+  Clock::time_point ask_since_{};
+  /// At full pace the pages are sent a decision and a step at most this often.
+  Clock::time_point last_shown_{};
   int single_steps_ = 0;
   std::chrono::steady_clock::time_point last_step_{};
 

@@ -9,7 +9,6 @@ namespace irl::live {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
 json LiveSession::class_json(int label) const {
   if (label < 0 || label >= static_cast<int>(classes_.size())) return nullptr;
@@ -42,13 +41,27 @@ json LiveSession::hello() const {
     std::lock_guard lock(control_mutex_);
     out["pace"] = pace_;
     out["paused"] = paused_;
+    if (ask_) {
+      json ask = *ask_;
+      ask["remaining"] = std::max(
+          0.0, ask.value("window", 0.0) -
+                   std::chrono::duration<double>(Clock::now() - ask_since_).count());
+      out["ask"] = std::move(ask);
+    }
   }
   std::lock_guard lock(view_mutex_);
   out["curve"] = curve_;
   return out;
 }
 
-void LiveSession::on_open(int client) { send(client, hello()); }
+void LiveSession::on_open(int client) {
+  send(client, hello());
+  {
+    std::lock_guard lock(control_mutex_);
+    page_seen_ = true;
+  }
+  control_changed_.notify_all();
+}
 
 void LiveSession::on_message(int client, bool binary, std::string_view data) {
   if (binary) {
@@ -74,11 +87,11 @@ void LiveSession::on_message(int client, bool binary, std::string_view data) {
   const PageMessage& message = std::get<PageMessage>(parsed);
   if (const auto* key = std::get_if<KeyAdvice>(&message)) {
     if (!keys_) return error(client, "refused a key: this experiment has no modality of source keys");
-    channel_->deliver_modality(*keys_, {{key->label, 1.0}, -1, "key"});
     send(0, {{"type", "prediction"},
              {"modality", point_.feedback.modalities[*keys_].name},
              {"label", classes_[static_cast<std::size_t>(key->label)]},
              {"confidence", 1.0}});
+    channel_->deliver_modality(*keys_, {{key->label, 1.0}, -1, "key"});
     return;
   }
   if (std::holds_alternative<SpeechBegin>(message) || std::holds_alternative<SpeechCancel>(message)) {
@@ -101,6 +114,10 @@ void LiveSession::on_message(int client, bool binary, std::string_view data) {
 }
 
 void LiveSession::control(int, const PageMessage& message) {
+  // The channel is told outside control_mutex_: its listener takes that mutex while
+  // holding the channel's own.
+  bool release = false, finish = false, paused = false;
+  json state;
   {
     std::lock_guard lock(control_mutex_);
     if (const auto* pace = std::get_if<SetPace>(&message)) {
@@ -113,19 +130,25 @@ void LiveSession::control(int, const PageMessage& message) {
           last_step_ = Clock::now();
           break;
         case Control::step:
+          // One decision: an open question ends unanswered, the next step is executed.
           paused_ = true;
           ++single_steps_;
+          release = true;
           break;
         case Control::finish_episode:
           finishing_ = true;
-          channel_->set_waiting(false);
+          finish = true;
           break;
       }
     }
+    paused = paused_;
+    state = {{"type", "pace"}, {"steps_per_second", pace_}, {"paused", paused_}};
   }
+  channel_->set_paused(paused);
+  if (release) channel_->release();
+  if (finish) channel_->set_waiting(false);
   control_changed_.notify_all();
-  std::lock_guard lock(control_mutex_);
-  send(0, {{"type", "pace"}, {"steps_per_second", pace_}, {"paused", paused_}});
+  send(0, state);
 }
 
 void LiveSession::recognise_utterances() {
