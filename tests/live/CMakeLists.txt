@@ -17,10 +17,14 @@ set_tests_properties(Live.KilledAndResumedLearnsAsAnUninterruptedRun PROPERTIES 
 # web/node_modules (tools/install-deps.sh runs npm ci there) and kill both at the end.
 # One chromium at a time (RESOURCE_LOCK); each script's watchdog stops it before
 # TIMEOUT. Screenshots go to $IRL_LIVE_SCREENSHOTS if set.
-add_test(NAME Live.Keyboard COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/keyboard.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-add_test(NAME Live.Speech COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/speech.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-add_test(NAME Live.Refusals COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/refusals.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-add_test(NAME Live.TwoPages COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/twopages.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-add_test(NAME Live.Frames COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/frames.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Live.Keyboard Live.Speech Live.Refusals Live.TwoPages Live.Frames
-                     PROPERTIES TIMEOUT 90 RESOURCE_LOCK chromium)
+# Browser tests in release builds only: under the sanitizers the host is several times
+# slower and the C++ tests above already run the server and the session.
+if(NOT IRL_SANITIZE)
+  add_test(NAME Live.Keyboard COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/keyboard.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  add_test(NAME Live.Speech COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/speech.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  add_test(NAME Live.Refusals COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/refusals.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  add_test(NAME Live.TwoPages COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/twopages.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  add_test(NAME Live.Frames COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/frames.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Live.Keyboard Live.Speech Live.Refusals Live.TwoPages Live.Frames
+                       PROPERTIES TIMEOUT 90 RESOURCE_LOCK chromium)
+endif()

@@ -50,8 +50,7 @@ await test.run(async (t) => {
   const micError = await page.evaluate(() => window.irlLive.mic.error);
   check(!micError, `the microphone did not start: ${micError}`);
 
-  // The agent asks.
-  await page.click("#step-once");
+  // The agent asks at once (paused, its question waits for the person).
   const ask = await t.waitIn(page, () => window.irlLive.messages.find((m) => m && m.type === "ask"), 15000, "ask");
   t.log(`asked at episode ${ask.episode} step ${ask.step} (window ${ask.window} s)`);
 

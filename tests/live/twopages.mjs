@@ -32,7 +32,10 @@ await test.run(async (t) => {
   const seqA = await a.evaluate(steps);
   const seqB = await b.evaluate(steps);
   const cut = (s) => s.slice(0, s.indexOf("paused"));
-  const [sa, sb] = [cut(seqA), cut(seqB)];
+  // The agent starts with the first page; the second may connect after its first
+  // decision: compare from the first message both pages saw.
+  const [fullA, sb] = [cut(seqA), cut(seqB)];
+  const sa = fullA.slice(Math.max(0, fullA.indexOf(sb[0])));
   t.log(`page A: ${sa.length} messages up to the pause, page B: ${sb.length}`);
   check(sa.filter((s) => s.startsWith("step")).length >= 40, `page A saw ${sa.length} step messages`);
   const firstDiff = sa.findIndex((s, i) => s !== sb[i]);
