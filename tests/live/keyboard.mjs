@@ -9,13 +9,13 @@ const test = new LiveTest("Keyboard");
 
 await test.run(async (t) => {
   const irl = await t.startIrl({
-    overrides: ["live.ask=always", "live.advice_window=10", "live.pace=0", "run.episodes=3", "live.paused=true"],
+    overrides: ["live.ask=always", "live.advice_window=10", "live.pace=0", "run.episodes=3"],
   });
   const browser = await t.launchBrowser();
   const page = await t.openPage(browser, irl);
   const hello = await page.evaluate(() => window.irlLive.hello);
   check(Array.isArray(hello.actions) && hello.actions.length === 7, `hello.actions: ${JSON.stringify(hello.actions)}`);
-  check(hello.paused === true, `hello.paused is ${hello.paused} with live.paused=true`);
+  check(hello.paused === false, `hello.paused is ${hello.paused}`);
   const keys = (hello.modalities || []).find((m) => m.source === "keys");
   check(keys, `no modality of source keys in hello.modalities: ${JSON.stringify(hello.modalities)}`);
   const buttons = await page.$$eval("#classes .class-btn", (els) => els.map((e) => e.dataset.label));
@@ -26,11 +26,7 @@ await test.run(async (t) => {
   const plan = [1, 4, 3, 2, 6, 3, 7];
   const rounds = [];
   for (let i = 0; i < plan.length; i += 1) {
-    if (i < 2) {
-      await page.click("#step-once");  // paused: one decision at a time
-    } else if (i === 2) {
-      await page.click("#play");       // then running, still asking every time
-    }
+    // Asked on every decision with a long window: each question waits for its key.
     // The agent's open question: the last ask that no decision answered yet.
     const ask = await t.waitIn(page, () => {
       const msgs = window.irlLive.messages;

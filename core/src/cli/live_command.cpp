@@ -102,7 +102,11 @@ class FrameSender final {
     std::uint64_t shown = ~0ull;
     bool settled = false;
     std::unique_lock lock(mutex_);
-    while (!wake_.wait_for(lock, period, [&] { return stop_; })) {
+    // Ticks on a fixed schedule, so that drawing a frame does not lower the rate.
+    auto tick = std::chrono::steady_clock::now();
+    for (;;) {
+      tick = std::max(tick + period, std::chrono::steady_clock::now() - period);
+      if (wake_.wait_until(lock, tick, [&] { return stop_; })) break;
       const live::TableView v = session_.view();
       if (v.action < 0) continue;
       const double elapsed =
