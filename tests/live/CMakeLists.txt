@@ -20,11 +20,17 @@ set_tests_properties(Live.KilledAndResumedLearnsAsAnUninterruptedRun PROPERTIES 
 # Browser tests in release builds only: under the sanitizers the host is several times
 # slower and the C++ tests above already run the server and the session.
 if(NOT IRL_SANITIZE)
+  # The tests start irl live in the build folder; its affordance network is trained
+  # once, here, into the build folder's cache/ (a busy machine takes tens of seconds).
+  add_test(NAME Live.Setup.AffordanceNetwork
+           COMMAND $<TARGET_FILE:irl> affordance train ${PROJECT_SOURCE_DIR}/experiments/live.yaml
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(Live.Setup.AffordanceNetwork PROPERTIES TIMEOUT 300 FIXTURES_SETUP live_network)
   add_test(NAME Live.Keyboard COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/keyboard.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Speech COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/speech.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Refusals COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/refusals.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.TwoPages COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/twopages.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Frames COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/frames.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   set_tests_properties(Live.Keyboard Live.Speech Live.Refusals Live.TwoPages Live.Frames
-                       PROPERTIES TIMEOUT 90 RESOURCE_LOCK chromium)
+                       PROPERTIES TIMEOUT 90 RESOURCE_LOCK chromium FIXTURES_REQUIRED live_network)
 endif()
