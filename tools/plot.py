@@ -126,6 +126,37 @@ def parse_id(point):
     return condition, values
 
 
+def replicate_family(point):
+    """'irl+replicate=3' -> 'irl': the point of which it is a replicate (itself if none)."""
+    return "+".join(part for part in point.split("+") if not part.startswith("replicate="))
+
+
+def families(points):
+    """The points grouped by replicate_family, in the order they first appear."""
+    out = {}
+    for p in points:
+        out.setdefault(replicate_family(p), []).append(p)
+    return out
+
+
+def replicate_curve(root, members, window):
+    """Mean curve over the replicates' mean curves, with a 95% Student-t band over the
+    replicates (for one point, its band over agents) and the number of agents."""
+    curves = []
+    agents = 0
+    for q in members:
+        returns = read_returns(os.path.join(root, q, "returns.csv"))
+        agents = returns.shape[0]
+        curves.append(curve(returns, window))
+    if len(curves) == 1:
+        return curves[0] + (agents,)
+    means = np.array([c[0] for c in curves])
+    n = means.shape[0]
+    mean = means.mean(axis=0)
+    half = t_975(n - 1) * means.std(axis=0, ddof=1) / math.sqrt(n)
+    return mean, mean - half, mean + half, agents
+
+
 # --- A small YAML reader for the files irl writes (config.yaml, metadata.yaml) --------
 # Block mappings and lists, flow mappings and lists ({a: 1, b: "x"}, [1, 2]), quoted or
 # plain scalars, all values as strings. Debian's python3-yaml is not a dependency.
@@ -358,8 +389,8 @@ def list_points(root):
 def curve_range(root, points, window):
     """Lowest band edge and highest band edge over the points' smoothed curves."""
     lo, hi = math.inf, -math.inf
-    for p in points:
-        mean, low, high = curve(read_returns(os.path.join(root, p, "returns.csv")), window)
+    for members in families(points).values():
+        _, low, high, _ = replicate_curve(root, members, window)
         lo, hi = min(lo, low.min()), max(hi, high.max())
     return lo, hi
 
@@ -391,14 +422,19 @@ def draw(results, points=None, window=10, panels=None, out=None, title=None, x="
     name = os.path.basename(os.path.abspath(root))
 
     # (label, point, colour key, sort key) per panel
+    # Replicates of a point are drawn as one curve: the mean over replicates, banded
+    # over replicates.
+    members_of = families(points)
+    replicated = max(len(m) for m in members_of.values()) > 1
     groups = {}
-    for p in points:
+    for p, members in members_of.items():
         condition, values = parse_id(p)
+        config_point = members[0]
         if panels and panels not in values:
             raise PlotError(f"point {p} has no sweep key {panels}")
         key = values.get(panels, "") if panels else ""
         if preset:
-            label, colour_key, order = preset["describe"](condition, read_yaml(os.path.join(root, p, "config.yaml")))
+            label, colour_key, order = preset["describe"](condition, read_yaml(os.path.join(root, config_point, "config.yaml")))
         else:
             rest = {k: v for k, v in values.items() if k != panels}
             label = p if not panels else (
@@ -432,15 +468,15 @@ def draw(results, points=None, window=10, panels=None, out=None, title=None, x="
             style = {"color": colours[colour_key], "linewidth": 1.4,
                      "linestyle": "--" if colour_key in DASHED else "-"}
             if x == "steps":
-                steps = read_column(os.path.join(root, p, "curve.csv"), "steps")
+                steps = read_column(os.path.join(root, members_of[p][0], "curve.csv"), "steps")
                 xs = np.concatenate([[0], np.cumsum(steps)])
                 ax.plot(xs, np.arange(len(xs)), label=label, **style)
                 continue
-            returns = read_returns(os.path.join(root, p, "returns.csv"))
-            agents.add(returns.shape[0])
-            mean, lo, hi = curve(returns, window)
+            mean, lo, hi, n_agents = replicate_curve(root, members_of[p], window)
+            agents.add(n_agents)
             xs = np.arange(1, len(mean) + 1)
-            ax.plot(xs, mean, label=label if preset else f"{label} (n={returns.shape[0]})", **style)
+            count = f"n={n_agents}" + (f" x {len(members_of[p])} replicates" if replicated else "")
+            ax.plot(xs, mean, label=label if preset else f"{label} ({count})", **style)
             ax.fill_between(xs, lo, hi, color=style["color"], alpha=0.2, linewidth=0)
         first_column, bottom_row = i % cols == 0, i + cols >= len(keys)
         if x == "steps":
@@ -463,8 +499,13 @@ def draw(results, points=None, window=10, panels=None, out=None, title=None, x="
     heading = title or (preset["title"](root, points) if preset else name)
     if preset and x == "episodes":
         n = ", ".join(str(a) for a in sorted(agents))
+        reps = max(len(m) for m in members_of.values())
         heading += (f"\nmean over {n} agents of each agent's moving-average return (window {window})"
-                    + ("; " if cols > 1 else "\n") + "bands: 95% confidence intervals over agents")
+                    + (f"\nthen averaged over {reps} replicates (each its own bank draw, "
+                       "recognisers and agents)" if replicated else "")
+                    + ("; " if cols > 1 else "\n")
+                    + ("bands: 95% confidence intervals over replicates" if replicated
+                       else "bands: 95% confidence intervals over agents"))
     fig.suptitle(heading, fontsize=11 if preset else None)
     fig.tight_layout()
     out = out or os.path.join(root, f"{name}.png")

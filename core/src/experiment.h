@@ -22,6 +22,7 @@ struct RunSize {
   int episodes = 500;
   int max_steps = 100;
   int threads = 0;  ///< 0: all cores
+  int replicates = 1;  ///< runs of the whole pipeline per point (bank draw, recognisers, agents)
 };
 
 /// A plugin picked for one role, with its validated parameters.
@@ -72,6 +73,9 @@ struct Point {
   PluginChoice environment, learner, trainer;
   PluginChoice affordance;  ///< entry nullptr: no contextual affordances
   double eta = 1;           ///< availability of the affordance model per decision
+  /// 1..run.replicates when the point is one replicate of several (its id ends with
+  /// "+replicate=N"): its banks are split anew and its agents seeded anew; 0 otherwise.
+  int replicate = 0;
   ConfigNode resolved;      ///< every key with its value or default: written as config.yaml
   std::string config_hash;  ///< hash of the resolved config
 

@@ -223,6 +223,31 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     if (!seen) unique.push_back(std::move(d));
   }
   if (!unique.empty()) throw ConfigError(std::move(unique));
+  // Replicates: the point again, as points of their own (so that plans, shards, resume
+  // and merge treat them as any point), each with an id of its own and so its own seeds.
+  std::vector<Point> replicated;
+  for (const auto& p : experiment.points)
+    if (p.run.replicates != experiment.points.front().run.replicates)
+      throw ConfigError(Diagnostic{Origin{file.string()}, "run.replicates",
+                                   fmt::format("point '{}' has {} replicates, point '{}' {}: every "
+                                               "point of an experiment has the same number",
+                                               p.id, p.run.replicates,
+                                               experiment.points.front().id,
+                                               experiment.points.front().run.replicates)});
+  for (auto& p : experiment.points) {
+    if (p.run.replicates <= 1) {
+      replicated.push_back(std::move(p));
+      continue;
+    }
+    for (int r = 1; r <= p.run.replicates; ++r) {
+      Point q = p;
+      q.id = fmt::format("{}+replicate={}", p.id, r);
+      q.replicate = r;
+      q.assignment.emplace_back("replicate", std::to_string(r));
+      replicated.push_back(std::move(q));
+    }
+  }
+  experiment.points = std::move(replicated);
   std::vector<std::string> ids;
   const std::string name = experiment.points.front().resolved.find("name")->text();
   for (const auto& p : experiment.points) {

@@ -29,6 +29,11 @@ const std::vector<ParamSpec>& run_specs() {
       integer("episodes", 500, "episodes per agent").at_least(1).at_most(100000000),
       integer("max_steps", 100, "steps before an episode is truncated").at_least(1).at_most(1e9),
       integer("threads", 0, "worker threads; 0 uses every core").at_least(0).at_most(1024),
+      integer("replicates", 1,
+              "runs of the whole pipeline per point, each with its own draw of the banks' "
+              "train and test speakers, its own recognisers and its own agents")
+          .at_least(1)
+          .at_most(1000),
   };
   return specs;
 }
@@ -217,10 +222,12 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
   if (top.has("seed")) point.seed = static_cast<std::uint64_t>(top.get_int("seed"));
 
   const Params run = check_section(tree, "run", run_specs(), problems, resolved);
-  if (run.has("agents") && run.has("episodes") && run.has("max_steps") && run.has("threads")) {
+  if (run.has("agents") && run.has("episodes") && run.has("max_steps") && run.has("threads") &&
+      run.has("replicates")) {
     point.run = RunSize{
         static_cast<int>(run.get_int("agents")), static_cast<int>(run.get_int("episodes")),
-        static_cast<int>(run.get_int("max_steps")), static_cast<int>(run.get_int("threads"))};
+        static_cast<int>(run.get_int("max_steps")), static_cast<int>(run.get_int("threads")),
+        static_cast<int>(run.get_int("replicates"))};
   }
   point.environment = resolve_role(tree, kRoles[0], registry, problems, resolved);
   point.learner = resolve_role(tree, kRoles[1], registry, problems, resolved);

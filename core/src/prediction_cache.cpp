@@ -55,9 +55,10 @@ std::string cache_key(const PluginChoice& recognizer, const Bank& bank) {
     if (std::holds_alternative<std::string>(v)) hash_named_files(h, std::get<std::string>(v));
   }
   for (const auto& c : bank.classes) h.update("|" + c);
-  // What the recogniser trains on is part of what it predicts.
-  for (const auto& r : bank.recordings)
-    if (!r.test) h.update("|" + file_hash(r.file) + ":" + std::to_string(r.label));
+  // What the recogniser trains on is part of what it predicts, if it trains.
+  if (d.trains)
+    for (const auto& r : bank.recordings)
+      if (!r.test) h.update("|" + file_hash(r.file) + ":" + std::to_string(r.label));
   return fmt::format("{}-{:016x}", d.name, h.value());
 }
 

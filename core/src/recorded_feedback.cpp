@@ -52,7 +52,7 @@ std::vector<std::string> class_names(const Environment& env) {
 
 /// The bank of `m`, checked: it exists and holds test recordings of every class.
 Bank checked_bank(const Modality& m, const std::vector<std::string>& classes,
-                  std::vector<std::size_t>& test) {
+                  std::vector<std::size_t>& test, const Point& point) {
   std::error_code ec;
   if (!fs::is_regular_file(m.bank, ec))
     throw InputError(fmt::format(
@@ -60,6 +60,11 @@ Bank checked_bank(const Modality& m, const std::vector<std::string>& classes,
         "tools/make_{}_bank, or name another)",
         m.origin.where(), m.name, m.bank.string(), m.name == "gestures" ? "gesture" : "speech"));
   Bank bank = read_bank(m.bank, classes);
+  // A replicate draws its own split of the bank (recording_bank.h), from the experiment
+  // seed, the replicate and the bank, never from a thread or job.
+  if (point.replicate > 0)
+    redraw_split(bank, derive_seed(point.seed, fnv1a(fs::weakly_canonical(m.bank).string()),
+                                   static_cast<std::uint64_t>(point.replicate)));
   std::vector<int> per_class(classes.size(), 0);
   for (std::size_t i = 0; i < bank.recordings.size(); ++i)
     if (bank.recordings[i].test) {
@@ -89,7 +94,9 @@ const ModalityPredictions& predictions_for(const Point& point, const Modality& m
   const ConfigNode* resolved = point.resolved.find("feedback");
   resolved = resolved ? resolved->find("modalities") : nullptr;
   resolved = resolved ? resolved->find(m.name) : nullptr;
-  const std::string key = fs::weakly_canonical(m.bank).string() + "|" +
+  std::string split;  // a replicate's draw of the bank
+  for (const auto& r : bank.recordings) split += r.test ? 't' : 'T';
+  const std::string key = fs::weakly_canonical(m.bank).string() + "|" + split + "|" +
                           (resolved ? resolved->find("recognizer")->to_yaml() : m.name);
   std::lock_guard lock(memo_mutex);
   auto& slot = memo[key];
@@ -142,7 +149,7 @@ std::unique_ptr<FeedbackChannel> make_recorded_delivery(const Point& point, cons
   std::vector<std::vector<std::size_t>> tests;
   for (const auto& m : point.feedback.modalities) {
     tests.emplace_back();
-    banks.push_back(checked_bank(m, classes, tests.back()));
+    banks.push_back(checked_bank(m, classes, tests.back(), point));
   }
   auto integration = make_bound_integration(point, env);
   if (!predict) return nullptr;

@@ -4,10 +4,12 @@
 #include <charconv>
 #include <fstream>
 #include <optional>
+#include <set>
 
 #include <fmt/format.h>
 
 #include "errors.h"
+#include "irl/rng.h"
 
 namespace irl {
 
@@ -103,6 +105,23 @@ Bank read_bank(const fs::path& manifest, const std::vector<std::string>& classes
   if (bank.recordings.empty())
     throw InputError(manifest.string() + ": the manifest lists no recordings");
   return bank;
+}
+
+void redraw_split(Bank& bank, std::uint64_t seed) {
+  std::vector<std::string> speakers;
+  std::set<std::string> train;
+  for (const auto& r : bank.recordings) {
+    if (std::find(speakers.begin(), speakers.end(), r.speaker) == speakers.end())
+      speakers.push_back(r.speaker);
+    if (!r.test) train.insert(r.speaker);
+  }
+  if (train.empty() || train.size() == speakers.size()) return;
+  Rng rng(seed);
+  for (std::size_t i = speakers.size() - 1; i > 0; --i)  // Fisher-Yates
+    std::swap(speakers[i], speakers[rng.below(static_cast<std::uint32_t>(i + 1))]);
+  const std::set<std::string> drawn(speakers.begin(),
+                                    speakers.begin() + static_cast<std::ptrdiff_t>(train.size()));
+  for (auto& r : bank.recordings) r.test = drawn.count(r.speaker) == 0;
 }
 
 }  // namespace irl

@@ -3,6 +3,7 @@
 // as snr_db, are kept as annotations), paths relative to the manifest's folder.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,5 +24,12 @@ struct Bank {
 /// `classes`, its take an integer and its split train or test. Problems are an
 /// InputError naming the manifest, the line and the column.
 Bank read_bank(const std::filesystem::path& manifest, const std::vector<std::string>& classes);
+
+/// A new draw of the bank's split, for one replicate: its speakers (in the order they
+/// first appear) shuffled with `seed`, the first as many as were train speakers
+/// become the train speakers, the others test speakers; a speaker's recordings stay
+/// together, so test speakers stay unseen. A bank with no train speaker or no test
+/// speaker is left as it is.
+void redraw_split(Bank& bank, std::uint64_t seed);
 
 }  // namespace irl

@@ -354,7 +354,20 @@ void write_summary(const fs::path& experiment_dir, const std::vector<PointSummar
   for (const auto& k : axes) csv += "," + k;  // sweep keys are plain dotted names
   csv +=
       ",agents,episodes,window,return_mean,return_ci95_low,return_ci95_high,success,failure,"
-      "steps,advice_offered,advice_accepted,advice_correct,bypasses\n";
+      "steps,advice_offered,advice_accepted,advice_correct,bypasses";
+  // Replicates of a point (ids ending in +replicate=N): each row also gives the mean
+  // over its point's replicates and the 95% interval over replicates.
+  auto family = [](const std::string& id) {
+    const auto at = id.rfind("+replicate=");
+    return at == std::string::npos ? id : id.substr(0, at);
+  };
+  std::map<std::string, std::vector<double>> replicate_means;
+  for (const auto& r : rows) replicate_means[family(r.id)].push_back(r.return_mean);
+  const bool replicated = std::any_of(rows.begin(), rows.end(), [&](const PointSummary& r) {
+    return family(r.id) != r.id;
+  });
+  if (replicated) csv += ",replicates,replicate_mean,replicate_ci95_low,replicate_ci95_high";
+  csv += "\n";
   auto field = [](const std::string& v) {
     if (v.find_first_of(",\"\n") == std::string::npos) return v;
     std::string q = "\"";
@@ -368,6 +381,13 @@ void write_summary(const fs::path& experiment_dir, const std::vector<PointSummar
                    r.episodes, r.window, r.return_mean, r.return_low, r.return_high, r.success,
                    r.failure, r.steps, r.advice_offered, r.advice_accepted, r.advice_correct,
                    r.bypasses);
+    if (replicated) {
+      const auto& means = replicate_means[family(r.id)];
+      const MeanCi m = mean_ci(means);
+      csv.pop_back();  // the newline
+      fmt::format_to(std::back_inserter(csv), ",{},{},{},{}\n", means.size(), m.mean, m.low,
+                     m.high);
+    }
   }
   write_text_atomically(experiment_dir / "summary.csv", csv);
 }

@@ -1,8 +1,12 @@
 // Experiments: includes, overrides, the expansion of conditions and sweep axes into
 // points, and validation of every key against the parameter specifications.
+#include <map>
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "experiment.h"
+#include "recording_bank.h"
 #include "test_support.h"
 
 namespace irl {
@@ -154,6 +158,60 @@ TEST(Experiment, OverrideOfAnUnknownKeyNamesTheCommandLine) {
   EXPECT_NE(errors.find("command line: learner.gama: unknown key; did you mean 'gamma'?"),
             std::string::npos)
       << errors;
+}
+
+TEST(Experiment, ReplicatesArePointsOfTheirOwnWithTheSameConfigAndOtherSeeds) {
+  const Experiment one = load(kBase + std::string("conditions: {rl: {}, irl: {}}\n"));
+  ASSERT_EQ(one.points.size(), 2u);
+  EXPECT_EQ(one.points[0].id, "rl");  // one replicate: the points as they were
+  EXPECT_EQ(one.points[0].replicate, 0);
+  const Experiment e =
+      load(kBase + std::string("conditions: {rl: {}, irl: {}}\n"), {"run.replicates=3"});
+  ASSERT_EQ(e.points.size(), 6u);
+  EXPECT_EQ(e.points[0].id, "rl+replicate=1");
+  EXPECT_EQ(e.points[2].id, "rl+replicate=3");
+  EXPECT_EQ(e.points[3].id, "irl+replicate=1");
+  EXPECT_EQ(e.points[2].replicate, 3);
+  EXPECT_EQ(e.points[0].config_hash, e.points[1].config_hash);
+  EXPECT_NE(e.points[0].seed_key(), e.points[1].seed_key());
+  ASSERT_FALSE(e.points[1].assignment.empty());
+  EXPECT_EQ(e.points[1].assignment.back(), (std::pair<std::string, std::string>{"replicate", "2"}));
+}
+
+TEST(Experiment, ReplicatesDifferingBetweenPointsAreRefused) {
+  const std::string p =
+      problems_of(kBase + std::string("conditions: {rl: {run.replicates: 2}, irl: {}}\n"));
+  EXPECT_NE(p.find("run.replicates"), std::string::npos) << p;
+  EXPECT_NE(p.find("every point of an experiment has the same number"), std::string::npos) << p;
+  EXPECT_NE(problems_of(kBase, {"run.replicates=0"}).find("run.replicates"), std::string::npos);
+}
+
+TEST(RecordingBank, ARedrawnSplitKeepsSpeakersWholeAndTheTrainCount) {
+  Bank bank;
+  for (int s = 0; s < 10; ++s)
+    for (int c = 0; c < 3; ++c)
+      bank.recordings.push_back({"f", c, "s" + std::to_string(s), 1, s >= 4});
+  auto split = [](const Bank& b) {
+    std::string out;
+    for (const auto& r : b.recordings) out += r.test ? 't' : 'T';
+    return out;
+  };
+  Bank a = bank, b = bank, c = bank;
+  redraw_split(a, 1);
+  redraw_split(b, 1);
+  redraw_split(c, 2);
+  EXPECT_EQ(split(a), split(b));  // deterministic for a seed
+  EXPECT_NE(split(a), split(c));  // another draw for another seed
+  for (const Bank* x : {&a, &c}) {
+    std::map<std::string, std::set<bool>> per_speaker;
+    int train = 0;
+    for (const auto& r : x->recordings) {
+      per_speaker[r.speaker].insert(r.test);
+      train += !r.test;
+    }
+    EXPECT_EQ(train, 4 * 3);  // as many train speakers as before
+    for (const auto& [speaker, flags] : per_speaker) EXPECT_EQ(flags.size(), 1u) << speaker;
+  }
 }
 
 }  // namespace

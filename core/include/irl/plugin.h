@@ -17,7 +17,7 @@
 namespace irl {
 
 /// Raised whenever the layout of Descriptor or of a plugin interface changes.
-inline constexpr int kApiVersion = 2;
+inline constexpr int kApiVersion = 3;
 
 enum class Kind { environment, learner, trainer, recognizer, integration, affordance };
 
@@ -48,6 +48,9 @@ struct Descriptor {
   std::string doc;      ///< one line: what it is and which paper it follows
   std::vector<ParamSpec> params;
   std::unique_ptr<Plugin> (*create)(const CreateArgs& args) = nullptr;
+  /// Recognisers: whether train() learns from the training recordings. Predictions of
+  /// one that does not are cached whatever the training split (replicates redraw it).
+  bool trains = true;
 };
 
 /// The signature of the exported entry point.
