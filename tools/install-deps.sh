@@ -14,6 +14,9 @@ packages=(
   # speech (recogniser plugins and the speech bank)
   pocketsphinx pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev
   espeak-ng libespeak-ng-dev sox
+  # the speech bank's Festival voices (tools/make_speech_bank --families) and the
+  # recognisers' noise-suppression front end (speexdsp's preprocessor)
+  festival festvox-kallpc16k festvox-kdlpc16k festvox-us-slt-hts libspeexdsp-dev
   # plots and reports
   python3 python3-matplotlib python3-numpy
   # the cluster path: a real single-node Slurm for the tests (tools/slurm-local.sh)

@@ -3,6 +3,8 @@
 # plugins use one lock around espeak-ng's global state.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx sphinxbase)
+# speexdsp's preprocessor: the optional noise-suppression front end (denoise.h).
+pkg_check_modules(SPEEXDSP REQUIRED IMPORTED_TARGET speexdsp)
 # Debian's sphinxbase.pc names /usr/include/sphinxbase, which does not exist (the
 # headers are under the multiarch folder): keep the folders that do.
 set(pocketsphinx_includes "")
@@ -13,11 +15,11 @@ foreach(dir IN LISTS POCKETSPHINX_INCLUDE_DIRS)
 endforeach()
 find_library(ESPEAK_NG_LIBRARY espeak-ng REQUIRED)
 add_library(irl_speech SHARED wav.cpp phonemes.cpp sentences.cpp decoder.cpp docks.cpp
-                              speech_recognizer.cpp)
+                              denoise.cpp speech_recognizer.cpp)
 target_include_directories(irl_speech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(irl_speech SYSTEM PRIVATE ${pocketsphinx_includes})
 target_link_libraries(irl_speech PUBLIC irl_core fmt::fmt PRIVATE ${POCKETSPHINX_LINK_LIBRARIES} yaml-cpp
-                                 ${ESPEAK_NG_LIBRARY})
+                                 ${ESPEAK_NG_LIBRARY} PkgConfig::SPEEXDSP)
 set_target_properties(irl_speech PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS irl_speech LIBRARY DESTINATION lib)
 irl_set_warnings(irl_speech)

@@ -8,10 +8,14 @@
 
 #include <fmt/format.h>
 
+#include "denoise.h"
 #include "irl/hash.h"
 #include "wav.h"
 
 namespace irl::speech {
+
+// Measured in docs/speech.md: on the noisy speech bank, with and without.
+constexpr bool kDenoiseByDefault = false;
 
 std::vector<ParamSpec> speech_params() {
   return {
@@ -22,6 +26,19 @@ std::vector<ParamSpec> speech_params() {
       real("silence_rms", 30, "recordings quieter than this RMS get confidence 0").at_least(0),
       boolean("dither", false, "add 1/2-bit noise before decoding (pocketsphinx -dither)"),
       boolean("remove_noise", true, "pocketsphinx's noise tracking (-remove_noise)"),
+      boolean("denoise", kDenoiseByDefault,
+              "speexdsp's noise suppression on the 16 kHz samples before decoding "
+              "(docs/speech.md)"),
+      real("denoise_attenuation_db", 15,
+           "denoise: the most the noise is attenuated by, in dB (speexdsp's NOISE_SUPPRESS)")
+          .at_least(1)
+          .at_most(60),
+      integer("denoise_warmup", 1,
+              "denoise: passes over the recording to estimate the noise before the pass "
+              "that is decoded")
+          .at_least(0)
+          .at_most(4),
+      boolean("denoise_agc", false, "denoise: speexdsp's automatic gain control as well"),
   };
 }
 
@@ -35,7 +52,13 @@ std::string jsgf_grammar(const std::vector<Sentence>& sentences) {
 }
 
 SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
-    : grammar_(grammar), silence_rms_(args.params.get_real("silence_rms")) {
+    : grammar_(grammar),
+      silence_rms_(args.params.get_real("silence_rms")),
+      denoise_(args.params.get_bool("denoise")) {
+  denoise_settings_.attenuation_db = args.params.get_real("denoise_attenuation_db");
+  denoise_settings_.warmup = static_cast<int>(args.params.get_int("denoise_warmup"));
+  denoise_settings_.agc = args.params.get_bool("denoise_agc");
+  check(denoise_settings_);
   const Environment& env = *args.environment;
   std::vector<std::string> classes;
   for (int a = 0; a < env.num_actions(); ++a) classes.emplace_back(env.action_name(a));
@@ -74,7 +97,7 @@ Recognition SpeechRecognizer::recognize(const std::filesystem::path& file) {
   if (samples.empty()) return {{kNoLabel, 0.0}, "empty recording"};
   const double level = rms(samples);
   if (level < silence_rms_) return {{kNoLabel, 0.0}, fmt::format("silent (RMS {:.1f})", level)};
-  const Hypotheses h = decoder_->decode(samples);
+  const Hypotheses h = decoder_->decode(denoise_ ? denoise(samples, denoise_settings_) : samples);
   if (h.texts.empty()) return {{kNoLabel, 0.0}, "no hypothesis"};
   std::vector<PhonemeSequence> heard;
   for (const auto& t : h.texts) heard.push_back(phonemizer_->sequence(t));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "decoder.h"
+#include "denoise.h"
 #include "docks.h"
 #include "irl/environment.h"
 #include "irl/recognizer.h"
@@ -29,6 +30,8 @@ class SpeechRecognizer : public Recognizer {
  private:
   bool grammar_;
   double silence_rms_;
+  bool denoise_;
+  DenoiseSettings denoise_settings_;
   std::vector<Sentence> sentences_;
   std::vector<PhonemeSequence> sentence_phonemes_;
   std::unique_ptr<Phonemizer> phonemizer_;

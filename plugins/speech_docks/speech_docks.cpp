@@ -6,7 +6,10 @@
 // label, with confidence max(0, 1 - L / |s|).
 //
 // Parameters: sentences (configs/speech/sentences.yaml), model_dir (Debian's en-us
-// model), nbest (10), silence_rms (30: quieter recordings get confidence 0).
+// model), nbest (10), silence_rms (30: quieter recordings get confidence 0), dither,
+// remove_noise, and the noise-suppression front end: denoise (speexdsp's preprocessor on
+// the samples before decoding), denoise_attenuation_db (15, in [1, 60]),
+// denoise_warmup (1 pass, in [0, 4]), denoise_agc (false); docs/speech.md.
 #include "speech_recognizer.h"
 
 namespace irl::speech_docks {
@@ -21,7 +24,8 @@ static const Descriptor& describe_plugin() {
       speech::speech_params(),
       [](const CreateArgs& args) -> std::unique_ptr<Plugin> {
         return std::make_unique<speech::SpeechRecognizer>(args, false);
-      }};
+      },
+      /*trains=*/false};  // the sentence list and the model are all it knows
   return d;
 }
 

@@ -3,7 +3,7 @@
 // sentence decoded, the confidence the decoder's posterior of that hypothesis. The
 // alternative to DOCKS' open-vocabulary decoding with phonetic matching.
 //
-// Parameters: those of speech_docks (nbest is unused).
+// Parameters: those of speech_docks (nbest is unused), the denoise front end included.
 #include "speech_recognizer.h"
 
 namespace irl::speech_grammar {
@@ -18,7 +18,8 @@ static const Descriptor& describe_plugin() {
       speech::speech_params(),
       [](const CreateArgs& args) -> std::unique_ptr<Plugin> {
         return std::make_unique<speech::SpeechRecognizer>(args, true);
-      }};
+      },
+      /*trains=*/false};  // the sentence list and the model are all it knows
   return d;
 }
 

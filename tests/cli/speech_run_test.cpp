@@ -1,9 +1,13 @@
 // The speech recognisers end to end on a small bank synthesised in the test: most
 // utterances are labelled right, predictions are cached, and bad banks, recordings
-// and sentence lists are refused with status 2 (silence gets confidence 0).
+// and sentence lists are refused with status 2 (silence gets confidence 0); the bank tool
+// is deterministic per seed, draws another bank for another seed, and writes the voice
+// families, noise kinds and SNRs asked for; the denoise front end is refused out of range.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <map>
+#include <set>
 
 #include "test_support.h"
 
@@ -153,6 +157,98 @@ TEST(SpeechRun, BadBanksAndRecordingsAreRefused) {
                       {"recognizer.sentences=" + (cwd / "empty.yaml").string()});
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("empty.yaml: the sentence list is empty"), std::string::npos) << r.err;
+}
+
+/// A small bank "closer to people": two voice families, babble and white noise, a room.
+fs::path people_bank(const fs::path& dir, int seed) {
+  const std::string command =
+      test::source_path("tools/make_speech_bank").string() + " --out " + dir.string() + " --seed " +
+      std::to_string(seed) +
+      " --speakers 4 --train-speakers 2 --families espeak-ng,festival-hts --noise white,babble "
+      "--snr inf,10,0:20 --reverb 0.5 --classes go_left,grasp --jobs 2 > /dev/null 2>&1";
+  if (std::system(command.c_str()) != 0) throw std::runtime_error("make_speech_bank failed");
+  return dir / "manifest.csv";
+}
+
+/// Every file of a bank by its path in the bank, with its content.
+std::map<std::string, std::string> bank_files(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& f : fs::recursive_directory_iterator(dir))
+    if (f.is_regular_file())
+      files[fs::relative(f.path(), dir).string()] = test::read_file(f.path());
+  return files;
+}
+
+TEST(SpeechBank, DeterministicPerSeedAndAnotherBankForAnotherSeed) {
+  const fs::path d = test::temp_dir("people-bank");
+  people_bank(d / "a", 3);
+  people_bank(d / "b", 3);
+  people_bank(d / "c", 4);
+  const auto a = bank_files(d / "a"), b = bank_files(d / "b"), c = bank_files(d / "c");
+  ASSERT_GT(a.size(), 30u);
+  EXPECT_TRUE(a == b) << "the same seed gave another bank";
+  int same = 0;
+  for (const auto& [path, bytes] : a)
+    if (auto it = c.find(path); it != c.end() && it->second == bytes) ++same;
+  EXPECT_EQ(same, 0) << same << " files equal across seeds";
+  EXPECT_NE(a.at("manifest.csv"), c.at("manifest.csv"));
+}
+
+TEST(SpeechBank, ManifestNamesVoiceFamilyNoiseAndSnr) {
+  const fs::path d = test::temp_dir("people-manifest");
+  const auto rows = test::read_csv(people_bank(d / "bank", 5));
+  ASSERT_GT(rows.size(), 1u);
+  const std::vector<std::string> head(rows[0].begin(), rows[0].begin() + 5);
+  EXPECT_EQ(head, (std::vector<std::string>{"path", "class", "speaker", "take", "split"}));
+  auto column = [&](const std::string& name) {
+    const auto at = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(at, rows[0].end()) << name;
+    return static_cast<std::size_t>(at - rows[0].begin());
+  };
+  const std::size_t family = column("voice_family"), noise = column("noise"),
+                    snr = column("snr_db"), speaker = column("speaker"), split = column("split");
+  std::set<std::string> families, noises, snrs;
+  std::map<std::string, std::set<std::string>> splits_of;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    families.insert(rows[i][family]);
+    noises.insert(rows[i][noise]);
+    snrs.insert(rows[i][snr]);
+    splits_of[rows[i][speaker]].insert(rows[i][split]);
+    EXPECT_TRUE(fs::is_regular_file(d / "bank" / rows[i][0])) << rows[i][0];
+    if (rows[i][noise] == "none") {
+      EXPECT_EQ(rows[i][snr], "inf");
+    }
+  }
+  EXPECT_EQ(families, (std::set<std::string>{"espeak-ng", "festival-hts"}));
+  EXPECT_EQ(noises, (std::set<std::string>{"none", "white", "babble"}));
+  EXPECT_TRUE(snrs.count("inf") && snrs.count("10")) << snrs.size();
+  EXPECT_GE(snrs.size(), 4u);  // inf, 10 and values drawn from 0:20
+  for (const auto& [who, splits] : splits_of) EXPECT_EQ(splits.size(), 1u) << who;  // apart
+}
+
+TEST(SpeechBank, RefusesUnknownFamiliesAndNoises) {
+  const fs::path d = test::temp_dir("people-bad");
+  const std::string tool = test::source_path("tools/make_speech_bank").string() + " --out " +
+                           (d / "x").string() + " --classes go_left ";
+  EXPECT_NE(std::system((tool + "--families flite 2>/dev/null").c_str()), 0);
+  EXPECT_NE(std::system((tool + "--noise pink 2>/dev/null").c_str()), 0);
+  EXPECT_NE(std::system((tool + "--snr 10:0 2>/dev/null").c_str()), 0);
+}
+
+TEST(SpeechRun, DenoiseIsAParameterAndRefusedOutOfRange) {
+  const fs::path cwd = test::temp_dir("denoise");
+  const auto on = eval(cwd, "speech_grammar", small_bank() / "manifest.csv",
+                       {"recognizer.denoise=true", "--cache", ""});
+  ASSERT_EQ(on.status, 0) << on.err;
+  EXPECT_GE(accuracy_of(on.out.substr(on.out.find("all: "))), 50.0) << on.out;
+  for (const std::string bad :
+       {"recognizer.denoise_attenuation_db=0", "recognizer.denoise_attenuation_db=90",
+        "recognizer.denoise_warmup=9"}) {
+    const auto r = eval(cwd, "speech_docks", small_bank() / "manifest.csv", {bad});
+    EXPECT_EQ(r.status, 2) << bad << "\n" << r.err;
+    EXPECT_NE(r.err.find(bad.substr(11, bad.find('=') - 11)), std::string::npos) << bad << "\n"
+                                                                                 << r.err;
+  }
 }
 
 }  // namespace

@@ -1,13 +1,17 @@
 // The speech recognisers' parts: phoneme edit distances, the CMU dictionary and the
 // espeak-ng fallback, the DOCKS rule and its confidence, the WAV reader's refusals,
-// the sentence list and the decoder's hypothesis cleaning.
+// the sentence list, the decoder's hypothesis cleaning and the denoise front end.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <random>
 
 #include "decoder.h"
+#include "denoise.h"
 #include "docks.h"
 #include "irl/edit_distance.h"
 #include "phonemes.h"
@@ -184,6 +188,56 @@ TEST(Sentences, ReadsTheListAndRefusesBadOnes) {
 TEST(Decoder, HypothesesLoseFillersAndVariants) {
   EXPECT_EQ(clean_hypothesis("<s> go left(2) <sil> [noise] </s>"), "go left");
   EXPECT_EQ(clean_hypothesis("<sil>"), "");
+}
+
+std::vector<std::int16_t> white_noise(std::size_t n, double level, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::normal_distribution<double> normal(0.0, level);
+  std::vector<std::int16_t> x(n);
+  for (auto& v : x)
+    v = static_cast<std::int16_t>(std::clamp(std::lround(normal(gen)), -32768L, 32767L));
+  return x;
+}
+
+TEST(Denoise, LowersTheLevelOfNoiseAlone) {
+  const auto noise = white_noise(2 * kSampleRate + 123, 1000, 7);  // not a whole number of frames
+  const auto out = denoise(noise, {});
+  ASSERT_EQ(out.size(), noise.size());
+  EXPECT_NEAR(rms(noise), 1000, 30);
+  // 15 dB at most is a factor 5.6 in amplitude; the estimate needs a few frames.
+  EXPECT_LT(rms(out), rms(noise) / 3) << rms(out);
+  DenoiseSettings strong;
+  strong.attenuation_db = 40;
+  EXPECT_LT(rms(denoise(noise, strong)), rms(out));
+  EXPECT_TRUE(denoise({}, {}).empty());
+  // Deterministic: a fresh preprocessor per call.
+  EXPECT_EQ(denoise(noise, {}), out);
+}
+
+TEST(Denoise, RefusesSettingsOutOfRange) {
+  auto error = [](DenoiseSettings s) {
+    try {
+      check(s);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  DenoiseSettings s;
+  EXPECT_EQ(error(s), "");
+  s.attenuation_db = 0;
+  EXPECT_NE(error(s).find(
+                "denoise_attenuation_db: 0 is out of range, expected a number of dB in [1, 60]"),
+            std::string::npos)
+      << error(s);
+  s.attenuation_db = NAN;
+  EXPECT_NE(error(s).find("denoise_attenuation_db"), std::string::npos);
+  s.attenuation_db = 61;
+  EXPECT_NE(error(s).find("denoise_attenuation_db: 61"), std::string::npos);
+  s = {};
+  s.warmup = 5;
+  EXPECT_NE(error(s).find("denoise_warmup: 5 is out of range"), std::string::npos) << error(s);
+  EXPECT_THROW(denoise(white_noise(100, 10, 1), s), std::invalid_argument);
 }
 
 }  // namespace
