@@ -49,4 +49,19 @@ for e in thresholds modalities affordances; do
   [[ $(stat -c %s "results/$e.png") -gt 20000 ]] || { echo "figure $e.png missing or empty"; exit 1; }
 done
 grep -q "gesture_gwr" results/report.md
+
+# Three replicates of the threshold experiment: points of their own, each its own draw
+# of the banks (the gesture bank's 3 subjects split anew), summarised over replicates.
+"$irl" run "$src/experiments/thresholds.yaml" --results replicated --quiet "${overrides[@]}" \
+  run.replicates=3 > /dev/null
+points=$(ls -d replicated/thresholds/*/ | wc -l)
+[[ $points -eq 15 ]] || { echo "expected 15 replicate points, found $points"; exit 1; }
+head -1 replicated/thresholds/summary.csv | grep -q ",replicate,.*,replicates,replicate_mean,replicate_ci95_low,replicate_ci95_high$" ||
+  { echo "summary.csv lacks the replicate columns"; head -1 replicated/thresholds/summary.csv; exit 1; }
+splits=$(for r in 1 2 3; do grep -A4 'name: "gestures"' "replicated/thresholds/irl_theta_0+replicate=$r/metadata.yaml" | grep accuracy; done | sort -u | wc -l)
+echo "paper_test: replicates' gesture accuracies: $splits distinct of 3"
+"$src/tools/report" replicated > /dev/null
+grep -q "^Over replicates" replicated/report.md || { echo "no table over replicates"; exit 1; }
+grep -q '| `irl_theta_0_25` (IRL, θ_min = 0.25) | 3 |' replicated/report.md ||
+  { echo "the table over replicates lacks irl_theta_0_25 with 3 replicates"; exit 1; }
 echo "paper_test: ok"
