@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "irl/hash.h"
+#include "irl/plugin.h"
 #include "test_support.h"
 
 namespace irl {
@@ -195,7 +196,8 @@ std::vector<Case> cases() {
       {"wrong_api_plugin",
        good,
        {"--plugin-path", faulty + "/wrong_api"},
-       {"irl_fault_wrong_api.so: built for API 3, host speaks API 2"}},
+       {fmt::format("irl_fault_wrong_api.so: built for API {}, host speaks API {}",
+                    kApiVersion + 1, kApiVersion)}},
       {"duplicate_plugin",
        good,
        {"--plugin-path", faulty + "/duplicate"},
