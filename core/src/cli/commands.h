@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "../experiment.h"
 #include "../registry.h"
 #include "args.h"
 
@@ -27,5 +28,13 @@ std::filesystem::path experiment_file(const Args& args, const char* command);
 
 /// The registry from --plugin-path, IRL_PLUGIN_PATH and the default directories.
 Registry load_registry(const Args& args);
+
+/// The point named by --point (an id, or an index), or the first.
+const Point& pick_point(const Experiment& experiment, const std::optional<std::string>& name);
+
+/// An integer flag in [low, high], or `fallback` when absent; an InputError naming the
+/// flag, `what` it should be and the range otherwise.
+int int_flag(const Args& args, const std::string& name, int low, int high, int fallback,
+             const std::string& what);
 
 }  // namespace irl::cli

@@ -184,17 +184,6 @@ class SignalWatch final {
   std::thread thread_;
 };
 
-const Point& pick_live_point(const Experiment& experiment, const Args& args) {
-  const auto id = args.flag("point");
-  if (!id) return experiment.points.front();
-  for (const auto& p : experiment.points)
-    if (p.id == *id) return p;
-  std::vector<std::string> ids;
-  for (const auto& p : experiment.points) ids.push_back(p.id);
-  throw InputError(fmt::format("--point: experiment '{}' has no point '{}'; its points: {}",
-                               experiment.name, *id, fmt::join(ids, ", ")));
-}
-
 }  // namespace
 
 int live_command(int argc, char** argv) {
@@ -211,7 +200,7 @@ int live_command(int argc, char** argv) {
   const fs::path file = experiment_file(args, "live");
   const Registry registry = load_registry(args);
   const Experiment experiment = load_experiment(file, args.overrides, registry);
-  const Point& point = pick_live_point(experiment, args);
+  const Point& point = pick_point(experiment, args.flag("point"));
   if (point.feedback.delivery != "live")
     throw InputError(fmt::format(
         "{}: point '{}' has feedback.delivery '{}'; irl live needs 'live' (and modalities "
@@ -221,13 +210,7 @@ int live_command(int argc, char** argv) {
     throw InputError(fmt::format("irl live draws the cleaning_table environment only; point "
                                  "'{}' uses '{}'",
                                  point.id, point.environment.descriptor().name));
-  long port = 8018;
-  if (const auto p = args.flag("port")) {
-    char* end = nullptr;
-    port = std::strtol(p->c_str(), &end, 10);
-    if (p->empty() || *end != '\0' || port < 0 || port > 65535)
-      throw InputError(fmt::format("--port: expected 0 to 65535, got '{}'", *p));
-  }
+  const int port = int_flag(args, "port", 0, 65535, 8018, "a port (0: any free one)");
   const std::string address = args.flag("bind").value_or("127.0.0.1");
   const fs::path ui = args.flag("ui") ? fs::path(*args.flag("ui")) : default_ui_dir();
   if (!fs::exists(ui / "index.html"))

@@ -43,37 +43,6 @@ ReplayEpisode train_and_record(const Point& point, const PointSetup& setup, int 
   return replay;
 }
 
-/// The point named by --point (an id, or an index), or the first.
-const Point& pick_point(const Experiment& experiment, const std::optional<std::string>& name) {
-  if (!name) return experiment.points.front();
-  std::vector<std::string> ids;
-  for (const auto& p : experiment.points) {
-    if (p.id == *name) return p;
-    ids.push_back(p.id);
-  }
-  std::size_t index = 0;
-  const auto [end, ec] = std::from_chars(name->data(), name->data() + name->size(), index);
-  if (ec == std::errc() && end == name->data() + name->size() && index < ids.size())
-    return experiment.points[index];
-  const std::string hint = did_you_mean(*name, ids);
-  throw InputError(fmt::format("--point: experiment '{}' has no point '{}'{}; its points: {}",
-                               experiment.name, *name, hint.empty() ? "" : " (" + hint + ")",
-                               fmt::join(ids, ", ")));
-}
-
-/// An integer flag in [low, high], or `fallback` when absent.
-int int_flag(const Args& args, const std::string& name, int low, int high, int fallback,
-             const std::string& what) {
-  const auto v = args.flag(name);
-  if (!v) return fallback;
-  int n = 0;
-  const auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), n);
-  if (ec != std::errc() || end != v->data() + v->size() || n < low || n > high)
-    throw InputError(
-        fmt::format("--{}: expected {} in [{}, {}], got '{}'", name, what, low, high, *v));
-  return n;
-}
-
 }  // namespace
 
 int replay_command(int argc, char** argv) {

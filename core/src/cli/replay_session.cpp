@@ -35,22 +35,9 @@ int replay_session(const Args& args) {
   const int episodes = static_cast<int>(history.episodes.size());
   if (episodes == 0)
     throw InputError(fmt::format("--session: {} has no finished episode yet", session.string()));
-  int episode = episodes;
-  if (const auto e = args.flag("episode")) {
-    char* end = nullptr;
-    episode = static_cast<int>(std::strtol(e->c_str(), &end, 10));
-    if (e->empty() || *end != '\0' || episode < 1 || episode > episodes)
-      throw InputError(fmt::format("--episode: expected 1 to {} (the session's finished "
-                                   "episodes), got '{}'",
-                                   episodes, *e));
-  }
-  int fps = 12;
-  if (const auto f = args.flag("fps")) {
-    char* end = nullptr;
-    fps = static_cast<int>(std::strtol(f->c_str(), &end, 10));
-    if (f->empty() || *end != '\0' || fps < 1 || fps > 120)
-      throw InputError(fmt::format("--fps: expected 1 to 120, got '{}'", *f));
-  }
+  const int episode = int_flag(args, "episode", 1, episodes, episodes,
+                               "one of the session's finished episodes");
+  const int fps = int_flag(args, "fps", 1, 120, 12, "frames per second");
   const live::LoggedEpisode& logged = history.episodes[static_cast<std::size_t>(episode - 1)];
   ReplayEpisode replay;
   replay.experiment = experiment.name;
