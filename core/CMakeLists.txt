@@ -24,6 +24,7 @@ add_library(irl_core SHARED
   src/plan.cpp
   src/registry.cpp
   src/results.cpp
+  src/returns_file.cpp
   src/runner.cpp
   src/shell.cpp
   src/stats.cpp

@@ -49,6 +49,7 @@ irl_add_test(core_tests SOURCES
   core/interactive_loop_test.cpp
   core/recorded_feedback_test.cpp
   core/registry_test.cpp
+  core/returns_file_test.cpp
   core/rng_stats_test.cpp)
 irl_add_test(plugin_tests SOURCES
   plugins/affordance_test.cpp
@@ -125,6 +126,10 @@ irl_add_fuzz_replay(wav irl_speech)
 add_test(NAME PlotTool.DrawsCurvesAndRefusesBadInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(PlotTool.DrawsCurvesAndRefusesBadInput PROPERTIES TIMEOUT 120)
+
+add_test(NAME NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/npy_returns_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree PROPERTIES TIMEOUT 120)
 
 add_test(NAME ReportTool.TablesFiguresAndRefusesBadInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})

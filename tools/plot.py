@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Learning curves from an irl results folder, as PNG.
 
-Each point's per-agent returns (returns.csv) are smoothed by a trailing moving
+Each point's per-agent returns (returns.csv or returns.npy) are smoothed by a trailing moving
 average (the paper's "convoluted rewards"; the first episodes average what there is),
 then averaged over agents with a 95% confidence band over agents (Student's t).
 
@@ -55,8 +55,34 @@ def t_975(dof):
             + (3 * z**7 + 19 * z**5 + 17 * z**3 - 15 * z) / (384 * n**3))
 
 
+RETURNS_FILES = ("returns.csv", "returns.npy")
+
+
+def returns_file(point_dir):
+    """The point folder's returns file (returns.csv or returns.npy, run.returns_format),
+    or None."""
+    for name in RETURNS_FILES:
+        path = os.path.join(point_dir, name)
+        if os.path.isfile(path):
+            return path
+    return None
+
+
 def read_returns(path):
-    """returns.csv as an agents x episodes array; PlotError names the file and line."""
+    """returns.csv or returns.npy as an agents x episodes array; PlotError names the
+    file and line."""
+    if path.endswith(".npy"):
+        try:
+            values = np.load(path, allow_pickle=False)
+        except (OSError, ValueError) as e:
+            raise PlotError(f"{path}: {e}")
+        if values.ndim != 2 or values.shape[0] < 1 or values.dtype.kind != "f":
+            raise PlotError(f"{path}: expected a float matrix (agents, episodes), "
+                            f"got {values.dtype} of shape {values.shape}")
+        if not np.all(np.isfinite(values)):
+            agent = int(np.argwhere(~np.isfinite(values))[0][0])
+            raise PlotError(f"{path}: agent {agent}: a value is not finite")
+        return values.astype(np.float64)
     try:
         with open(path, newline="") as f:
             rows = list(csv.reader(f))
@@ -145,7 +171,7 @@ def replicate_curve(root, members, window):
     curves = []
     agents = 0
     for q in members:
-        returns = read_returns(os.path.join(root, q, "returns.csv"))
+        returns = read_returns(returns_file(os.path.join(root, q)))
         agents = returns.shape[0]
         curves.append(curve(returns, window))
     if len(curves) == 1:
@@ -383,7 +409,7 @@ FIGURES = {
 
 def list_points(root):
     return sorted(d for d in os.listdir(root)
-                  if not d.startswith(".") and os.path.isfile(os.path.join(root, d, "returns.csv")))
+                  if not d.startswith(".") and returns_file(os.path.join(root, d)))
 
 
 def curve_range(root, points, window):
@@ -418,7 +444,7 @@ def draw(results, points=None, window=10, panels=None, out=None, title=None, x="
     else:
         points = available
     if not points:
-        raise PlotError(f"{root}: no points with returns.csv")
+        raise PlotError(f"{root}: no points with returns.csv or returns.npy")
     name = os.path.basename(os.path.abspath(root))
 
     # (label, point, colour key, sort key) per panel

@@ -14,6 +14,7 @@
 #include "irl/hash.h"
 
 #include "registry.h"
+#include "returns_file.h"
 
 namespace irl {
 
@@ -25,6 +26,7 @@ struct RunSize {
   int threads = 0;  ///< 0: all cores
   int replicates = 1;  ///< runs of the whole pipeline per point (bank draw, recognisers, agents)
   bool save_q = false;  ///< write each agent's final Q table (POINT/q/agent_N.csv)
+  ReturnsFormat returns_format = ReturnsFormat::csv;  ///< returns.csv or returns.npy
 };
 
 /// A plugin picked for one role, with its validated parameters.

@@ -37,6 +37,9 @@ const std::vector<ParamSpec>& run_specs() {
       boolean("save_q", false,
               "write each agent's Q table after its last episode to POINT/q/agent_N.csv "
               "(for the agent_trainer, docs/trainers.md)"),
+      choice("returns_format", {"csv", "npy"}, "csv",
+             "the per-agent returns as returns.csv (text) or returns.npy (float32, for numpy "
+             "and pandas)"),
   };
   return specs;
 }
@@ -92,11 +95,10 @@ const char* const kStructuralKeys[] = {"conditions", "sweep", "include"};
 
 /// The host's own sections and their specifications, for `irl plugins` and docs.
 std::vector<std::pair<std::string, const std::vector<ParamSpec>*>> host_sections() {
-  return {
-      {"(top level)", &top_level_specs()},
-      {"run", &run_specs()},
-      {"feedback", &feedback_specs()},
-      {"live", &live_specs()}};
+  return {{"(top level)", &top_level_specs()},
+          {"run", &run_specs()},
+          {"feedback", &feedback_specs()},
+          {"live", &live_specs()}};
 }
 
 /// The resolved config without the parameters that only say where a plugin writes
@@ -256,12 +258,14 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
         static_cast<int>(run.get_int("replicates"))};
   }
   if (run.has("save_q")) point.run.save_q = run.get_bool("save_q");
-  // save_q is newer than older results: left out of the resolved config unless given,
-  // so that their config hash stays.
+  if (run.has("returns_format"))
+    point.run.returns_format = returns_format(run.get_text("returns_format"));
+  // save_q and returns_format are newer than older results: left out of the resolved
+  // config unless given, so that their config hash stays.
   const ConfigNode* run_section = tree.find("run");
-  if (ConfigNode* resolved_run = resolved.find("run");
-      resolved_run != nullptr && (run_section == nullptr || run_section->find("save_q") == nullptr))
-    resolved_run->erase("save_q");
+  if (ConfigNode* resolved_run = resolved.find("run"); resolved_run != nullptr)
+    for (const char* key : {"save_q", "returns_format"})
+      if (run_section == nullptr || run_section->find(key) == nullptr) resolved_run->erase(key);
   point.environment = resolve_role(tree, kRoles[0], registry, problems, resolved);
   point.learner = resolve_role(tree, kRoles[1], registry, problems, resolved);
   point.trainer = resolve_role(tree, kRoles[2], registry, problems, resolved);
@@ -286,8 +290,7 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
     if (live.has("ask") && live.has("advice_window") && live.has("fusion_window") &&
         live.has("pace") && live.has("paused")) {
       point.live = {live.get_text("ask") == "always", live.get_real("advice_window"),
-                    live.get_real("fusion_window"), live.get_real("pace"),
-                    live.get_bool("paused")};
+                    live.get_real("fusion_window"), live.get_real("pace"), live.get_bool("paused")};
       if (point.live.pace > 0 && point.live.pace < 0.5) {
         const ConfigNode* pace = tree.find("live") ? tree.find("live")->find("pace") : nullptr;
         problems.push_back({pace != nullptr ? pace->origin() : tree.origin(), "live.pace",

@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "returns_file.h"
 #include "shell.h"
 #include "stats.h"
 
@@ -42,41 +43,29 @@ std::string curve_csv(const PointResult& result) {
   std::string csv =
       "episode,mean,std,ci95_low,ci95_high,success,failure,steps,advice_offered,"
       "advice_accepted,advice_correct,bypasses\n";
-  const std::size_t agents = result.agents.size();
-  const std::size_t episodes = agents == 0 ? 0 : result.agents[0].size();
-  std::vector<double> returns(agents);
-  for (std::size_t e = 0; e < episodes; ++e) {
-    double success = 0, failure = 0, steps = 0, offered = 0, accepted = 0, correct = 0,
-           bypasses = 0;
-    for (std::size_t a = 0; a < agents; ++a) {
-      const EpisodeRecord& r = result.agents[a][e];
-      returns[a] = r.ret;
-      success += r.success;
-      failure += r.failure;
-      steps += r.steps;
-      offered += r.advice_offered;
-      accepted += r.advice_accepted;
-      correct += r.advice_correct;
-      bypasses += r.bypasses;
+  const auto agents = static_cast<std::size_t>(result.agents);
+  const auto episodes = static_cast<std::size_t>(result.episodes);
+  // The returns are agent-major; a block of episodes at a time is gathered into columns
+  // so that the matrix is read in order.
+  constexpr std::size_t kBlock = 64;
+  std::vector<double> columns(kBlock * agents);
+  const double n = static_cast<double>(agents);
+  for (std::size_t first = 0; first < episodes; first += kBlock) {
+    const std::size_t block = std::min(kBlock, episodes - first);
+    for (std::size_t a = 0; a < agents; ++a)
+      for (std::size_t j = 0; j < block; ++j)
+        columns[j * agents + a] = result.returns[a * episodes + first + j];
+    for (std::size_t j = 0; j < block; ++j) {
+      const std::size_t e = first + j;
+      const MeanCi m = mean_ci(std::span<const double>(columns.data() + j * agents, agents));
+      const EpisodeTotals& t = result.totals[e];
+      fmt::format_to(
+          std::back_inserter(csv), "{},{},{},{},{},{},{},{},{},{},{},{}\n", e + 1, m.mean, m.std,
+          m.low, m.high, static_cast<double>(t.success) / n, static_cast<double>(t.failure) / n,
+          static_cast<double>(t.steps) / n, static_cast<double>(t.advice_offered) / n,
+          static_cast<double>(t.advice_accepted) / n, static_cast<double>(t.advice_correct) / n,
+          static_cast<double>(t.bypasses) / n);
     }
-    const MeanCi m = mean_ci(returns);
-    const double n = static_cast<double>(agents);
-    fmt::format_to(std::back_inserter(csv), "{},{},{},{},{},{},{},{},{},{},{},{}\n", e + 1, m.mean,
-                   m.std, m.low, m.high, success / n, failure / n, steps / n, offered / n,
-                   accepted / n, correct / n, bypasses / n);
-  }
-  return csv;
-}
-
-std::string returns_csv(const PointResult& result) {
-  std::string csv = "agent";
-  const std::size_t episodes = result.agents.empty() ? 0 : result.agents[0].size();
-  for (std::size_t e = 0; e < episodes; ++e) fmt::format_to(std::back_inserter(csv), ",{}", e + 1);
-  csv += '\n';
-  for (std::size_t a = 0; a < result.agents.size(); ++a) {
-    fmt::format_to(std::back_inserter(csv), "{}", a);
-    for (const auto& r : result.agents[a]) fmt::format_to(std::back_inserter(csv), ",{}", r.ret);
-    csv += '\n';
   }
   return csv;
 }
@@ -134,28 +123,20 @@ Table read_table(const fs::path& file) {
 }  // namespace
 
 PointSummary summarize_point_dir(const fs::path& point_dir, const PlanEntry& entry) {
-  const fs::path curve_file = point_dir / "curve.csv", returns_file = point_dir / "returns.csv";
+  const fs::path curve_file = point_dir / "curve.csv";
   const Table curve = read_table(curve_file);
-  const Table returns = read_table(returns_file);
   PointSummary s;
   s.id = entry.id;
   s.condition = entry.condition;
   s.assignment = entry.assignment;
-  s.agents = static_cast<int>(returns.rows.size());
   s.episodes = static_cast<int>(curve.rows.size());
-  if (s.agents == 0) throw InputError(returns_file.string() + ": no agents (damaged point)");
   if (s.episodes == 0) throw InputError(curve_file.string() + ": no episodes (damaged point)");
-
   s.window = std::min(100, s.episodes);
-  std::vector<double> per_agent;
-  for (const auto& row : returns.rows) {
-    if (row.size() != static_cast<std::size_t>(s.episodes) + 1)
-      throw InputError(returns_file.string() + ": the agents' rows do not match curve.csv");
-    double sum = 0;
-    for (int e = s.episodes - s.window; e < s.episodes; ++e)
-      sum += row[static_cast<std::size_t>(e) + 1];
-    per_agent.push_back(sum / s.window);
-  }
+  const fs::path returns_file = find_returns_file(point_dir);
+  if (returns_file.empty())
+    throw InputError((point_dir / "returns.csv").string() + ": missing (nor returns.npy)");
+  const std::vector<double> per_agent = window_means(returns_file, s.episodes, s.window);
+  s.agents = static_cast<int>(per_agent.size());
   const MeanCi m = mean_ci(per_agent);
   s.return_mean = m.mean;
   s.return_low = m.low;
@@ -178,9 +159,9 @@ PointSummary summarize_point_dir(const fs::path& point_dir, const PlanEntry& ent
 }
 
 bool point_complete(const fs::path& point_dir) {
-  for (const char* f : {"curve.csv", "returns.csv", "config.yaml", "metadata.yaml"})
+  for (const char* f : {"curve.csv", "config.yaml", "metadata.yaml"})
     if (!fs::is_regular_file(point_dir / f)) return false;
-  return true;
+  return !find_returns_file(point_dir).empty();
 }
 
 std::string metadata_value(const fs::path& point_dir, const std::string& key) {
@@ -334,27 +315,42 @@ std::string metadata_yaml(const Experiment& experiment, const Point& point,
   return y + result.feedback_metadata;
 }
 
-void write_point(const fs::path& experiment_dir, const Experiment& experiment, const Point& point,
-                 const PointResult& result) {
+PointWriter::PointWriter(const fs::path& experiment_dir, const Point& point)
+    : experiment_dir_(experiment_dir),
+      tmp_(experiment_dir / fmt::format(".tmp.{}.{}", point.id, temp_suffix())) {
   fs::create_directories(experiment_dir);
-  const fs::path final_dir = experiment_dir / point.id;
-  const fs::path tmp = experiment_dir / fmt::format(".tmp.{}.{}", point.id, temp_suffix());
-  fs::remove_all(tmp);
-  fs::create_directory(tmp);
-  write_text(tmp / "curve.csv", curve_csv(result));
-  write_text(tmp / "returns.csv", returns_csv(result));
-  write_text(tmp / "config.yaml", point.resolved.to_yaml());
-  write_text(tmp / "metadata.yaml", metadata_yaml(experiment, point, result));
+  fs::remove_all(tmp_);
+  fs::create_directory(tmp_);
+  returns_ = std::make_unique<ReturnsWriter>(tmp_ / returns_file_name(point.run.returns_format),
+                                             point.run.returns_format, point.run.agents,
+                                             point.run.episodes);
+}
+
+PointWriter::~PointWriter() {
+  if (finished_) return;
+  returns_.reset();
+  std::error_code ignored;
+  fs::remove_all(tmp_, ignored);
+}
+
+void PointWriter::finish(const Experiment& experiment, const Point& point,
+                         const PointResult& result) {
+  returns_->close();
+  write_text(tmp_ / "curve.csv", curve_csv(result));
+  write_text(tmp_ / "config.yaml", point.resolved.to_yaml());
+  write_text(tmp_ / "metadata.yaml", metadata_yaml(experiment, point, result));
   if (!result.q_tables.empty()) {
-    fs::create_directory(tmp / "q");
+    fs::create_directory(tmp_ / "q");
     for (std::size_t a = 0; a < result.q_tables.size(); ++a)
-      write_text(tmp / "q" / fmt::format("agent_{}.csv", a), result.q_tables[a]);
+      write_text(tmp_ / "q" / fmt::format("agent_{}.csv", a), result.q_tables[a]);
   }
   // Move an older result aside first, then rename the new one into place; a run killed
   // in between leaves the older one in .old.*, which the next run restores.
-  const fs::path old = experiment_dir / fmt::format(".old.{}.{}", point.id, temp_suffix());
+  const fs::path final_dir = experiment_dir_ / point.id;
+  const fs::path old = experiment_dir_ / fmt::format(".old.{}.{}", point.id, temp_suffix());
   if (fs::exists(final_dir)) fs::rename(final_dir, old);
-  fs::rename(tmp, final_dir);
+  fs::rename(tmp_, final_dir);
+  finished_ = true;
   fs::remove_all(old);
 }
 
@@ -375,9 +371,8 @@ void write_summary(const fs::path& experiment_dir, const std::vector<PointSummar
   };
   std::map<std::string, std::vector<double>> replicate_means;
   for (const auto& r : rows) replicate_means[family(r.id)].push_back(r.return_mean);
-  const bool replicated = std::any_of(rows.begin(), rows.end(), [&](const PointSummary& r) {
-    return family(r.id) != r.id;
-  });
+  const bool replicated = std::any_of(rows.begin(), rows.end(),
+                                      [&](const PointSummary& r) { return family(r.id) != r.id; });
   if (replicated) csv += ",replicates,replicate_mean,replicate_ci95_low,replicate_ci95_high";
   csv += "\n";
   auto field = [](const std::string& v) {

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "experiment.h"
 #include "plan.h"
+#include "returns_file.h"
 #include "runner.h"
 
 namespace irl {
@@ -27,8 +29,8 @@ struct PointSummary {
 };
 
 /// Figures over the last min(100, episodes) episodes, 95% intervals over agents, read
-/// from a point folder's curve.csv and returns.csv, so that a local run and a merge of
-/// shards compute them alike. A damaged file is an InputError.
+/// from a point folder's curve.csv and returns file (returns.csv or returns.npy), so that a local
+/// run and a merge of shards compute them alike. A damaged file is an InputError.
 PointSummary summarize_point_dir(const std::filesystem::path& point_dir, const PlanEntry& entry);
 
 /// True when a point folder holds every result file (folders appear only complete).
@@ -58,9 +60,24 @@ void remove_leftovers(const std::filesystem::path& experiment_dir, const std::st
 std::string metadata_yaml(const Experiment& experiment, const Point& point,
                           const PointResult& result);
 
-/// Writes results/<experiment>/<point>/ atomically (replacing an older one).
-void write_point(const std::filesystem::path& experiment_dir, const Experiment& experiment,
-                 const Point& point, const PointResult& result);
+/// results/<experiment>/<point>/ while it is written: a temporary folder beside the
+/// final one, whose returns file fills as agents finish (returns()); finish() writes
+/// the other files and renames the folder into place, replacing an older one. Left
+/// unfinished (a run that failed), it removes the temporary folder.
+class PointWriter {
+ public:
+  PointWriter(const std::filesystem::path& experiment_dir, const Point& point);
+  ~PointWriter();
+  PointWriter(const PointWriter&) = delete;
+  PointWriter& operator=(const PointWriter&) = delete;
+  ReturnsWriter& returns() { return *returns_; }
+  void finish(const Experiment& experiment, const Point& point, const PointResult& result);
+
+ private:
+  std::filesystem::path experiment_dir_, tmp_;
+  std::unique_ptr<ReturnsWriter> returns_;
+  bool finished_ = false;
+};
 
 /// Writes summary.csv for `rows` (atomically), in plan order.
 void write_summary(const std::filesystem::path& experiment_dir,
@@ -68,9 +85,6 @@ void write_summary(const std::filesystem::path& experiment_dir,
 
 /// The per-episode curve of a point as CSV text (episode, mean, std, ci95 ...).
 std::string curve_csv(const PointResult& result);
-
-/// The per-agent returns as CSV text (one row per agent, one column per episode).
-std::string returns_csv(const PointResult& result);
 
 /// Writes `text` to `path` (the folder must exist); an I/O failure throws.
 void write_text(const std::filesystem::path& path, const std::string& text);

@@ -51,8 +51,8 @@ Agent::Agent(const Point& point, const PointSetup& setup, int agent) {
   const AgentSeeds seeds = agent_seeds(point, agent);
   const Environment& env = *setup.environment;
   learner_ = instantiate<Learner>(point.learner, &env, seeds.learner);
-  trainer_ = instantiate<Trainer>(point.trainer, &env, seeds.trainer,
-                                  point.environment.descriptor().name);
+  trainer_ =
+      instantiate<Trainer>(point.trainer, &env, seeds.trainer, point.environment.descriptor().name);
   const LoopParts parts{.environment = env,
                         .learner = *learner_,
                         .trainer = *trainer_,
@@ -103,37 +103,71 @@ PointSetup prepare_point(const Point& point, bool models, const PredictionOption
   return setup;
 }
 
+void EpisodeTotals::add(const EpisodeRecord& r) {
+  success += r.success;
+  failure += r.failure;
+  steps += r.steps;
+  advice_offered += r.advice_offered;
+  advice_accepted += r.advice_accepted;
+  advice_correct += r.advice_correct;
+  bypasses += r.bypasses;
+}
+
+void EpisodeTotals::add(const EpisodeTotals& t) {
+  success += t.success;
+  failure += t.failure;
+  steps += t.steps;
+  advice_offered += t.advice_offered;
+  advice_accepted += t.advice_accepted;
+  advice_correct += t.advice_correct;
+  bypasses += t.bypasses;
+}
+
 PointResult run_point(const Point& point, const PointSetup& setup, int threads,
-                      std::atomic<std::int64_t>& episodes_done) {
+                      std::atomic<std::int64_t>& episodes_done, ReturnsWriter* returns) {
   PointResult result;
   const int agents = point.run.agents;
-  result.agents.resize(static_cast<std::size_t>(agents));
+  const auto episodes = static_cast<std::size_t>(point.run.episodes);
+  result.agents = agents;
+  result.episodes = point.run.episodes;
+  result.returns.resize(static_cast<std::size_t>(agents) * episodes);
+  result.totals.resize(episodes);
   if (point.run.save_q) result.q_tables.resize(static_cast<std::size_t>(agents));
-  std::string unsaved;
   result.threads = std::min(resolve_threads(threads), agents);
 
   const auto start = std::chrono::steady_clock::now();
   std::atomic<int> next{0};
   std::exception_ptr failure;
-  std::mutex failure_mutex;
+  std::mutex mutex;  // guards failure and result.totals
   auto work = [&] {
+    // Each thread sums its agents' counts apart and adds them once at the end.
+    std::vector<EpisodeTotals> totals(episodes);
+    std::vector<EpisodeRecord> records;
+    std::string unsaved;
     for (int a = next.fetch_add(1); a < agents; a = next.fetch_add(1)) {
       try {
         const auto i = static_cast<std::size_t>(a);
-        run_agent(point, setup, a, result.agents[i],
-                  point.run.save_q ? result.q_tables[i] : unsaved, episodes_done);
+        run_agent(point, setup, a, records, point.run.save_q ? result.q_tables[i] : unsaved,
+                  episodes_done);
+        double* row = result.returns.data() + i * episodes;
+        for (std::size_t e = 0; e < episodes; ++e) {
+          row[e] = records[e].ret;
+          totals[e].add(records[e]);
+        }
+        if (returns != nullptr) returns->add(a, {row, episodes});
       } catch (...) {
-        std::lock_guard lock(failure_mutex);
+        std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
         next.store(agents);
       }
     }
+    std::lock_guard lock(mutex);
+    for (std::size_t e = 0; e < episodes; ++e) result.totals[e].add(totals[e]);
   };
   run_on_threads(result.threads, work);
   if (failure) std::rethrow_exception(failure);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (const auto& agent : result.agents)
-    for (const auto& r : agent) result.steps += r.steps;
+  for (const auto& t : result.totals) result.steps += t.steps;
   result.feedback_metadata = setup.channel->metadata_yaml();
   return result;
 }

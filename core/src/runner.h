@@ -11,12 +11,25 @@
 #include "experiment.h"
 #include "interactive_loop.h"
 #include "recorded_feedback.h"
+#include "returns_file.h"
 
 namespace irl {
 
-/// Per agent, per episode records of one point.
+/// Per episode, what a point's agents recorded besides their returns, summed over the
+/// agents. Counts: their sums do not depend on the order the agents finish in.
+struct EpisodeTotals {
+  std::int64_t success = 0, failure = 0, steps = 0, advice_offered = 0, advice_accepted = 0,
+               advice_correct = 0, bypasses = 0;
+  void add(const EpisodeRecord& r);
+  void add(const EpisodeTotals& t);
+};
+
+/// What one point's run keeps in memory: the returns themselves (agents x episodes
+/// doubles) and per-episode totals, not every episode's record.
 struct PointResult {
-  std::vector<std::vector<EpisodeRecord>> agents;
+  int agents = 0, episodes = 0;
+  std::vector<double> returns;        ///< agent-major: agent a's episode e at a * episodes + e
+  std::vector<EpisodeTotals> totals;  ///< per episode
   double seconds = 0;
   std::int64_t steps = 0;
   int threads = 1;
@@ -65,9 +78,10 @@ class Agent final {
 PointSetup prepare_point(const Point& point, bool models = true,
                          const PredictionOptions& options = {});
 
-/// Runs every agent of `point`; `episodes_done` is advanced as episodes finish.
+/// Runs every agent of `point`; `episodes_done` is advanced as episodes finish. With
+/// `returns`, each agent's returns are handed to it as the agent finishes.
 PointResult run_point(const Point& point, const PointSetup& setup, int threads,
-                      std::atomic<std::int64_t>& episodes_done);
+                      std::atomic<std::int64_t>& episodes_done, ReturnsWriter* returns = nullptr);
 
 /// threads, or every core when 0.
 int resolve_threads(int threads);

@@ -82,7 +82,8 @@ TEST(Sweep, AnEarlierRunsPointFoldersAreNamedAndLeftOutOfTheSummary) {
   const fs::path dir = test::temp_dir("stray-points");
   ASSERT_EQ(irl_run(dir, {}).status, 0);
   const fs::path experiment = dir / "results" / "rl_vs_irl";
-  fs::copy(experiment / "irl+learner.alpha=0.3", experiment / "rl_old", fs::copy_options::recursive);
+  fs::copy(experiment / "irl+learner.alpha=0.3", experiment / "rl_old",
+           fs::copy_options::recursive);
   const auto again = irl_run(dir, {});
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_NE(again.err.find("1 folder(s) not of this plan, left alone and not in summary.csv or "
@@ -161,10 +162,21 @@ TEST(Sweep, MergeRefusesWhatIsNotThisExperiment) {
 TEST(Sweep, MergeRefusesDamagedPointFiles) {
   const fs::path cwd = test::temp_dir("merge-damaged");
   ASSERT_EQ(irl_run(cwd, {}).status, 0);
-  test::write_file(cwd / "results/rl_vs_irl/irl+learner.alpha=0.3/returns.csv", "agent,1,2\n");
+  const fs::path returns = cwd / "results/rl_vs_irl/irl+learner.alpha=0.3/returns.csv";
+  const std::string header =
+      test::read_file(returns).substr(0, test::read_file(returns).find('\n') + 1);
+  test::write_file(returns, "agent,1,2\n");
   const auto r = test::run_irl({"merge", "results/rl_vs_irl/"}, cwd);
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("returns.csv: no agents (damaged point)"), std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find("returns.csv:1: expected the header agent,1,...,40 (41 fields), got 3 fields"),
+      std::string::npos)
+      << r.err;
+  test::write_file(returns, header);
+  const auto empty = test::run_irl({"merge", "results/rl_vs_irl/"}, cwd);
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_NE(empty.err.find("returns.csv: no agents (damaged point)"), std::string::npos)
+      << empty.err;
 }
 
 TEST(Sweep, TheLastDecisionOfATruncatedEpisodeIsNotCounted) {

@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "../comparisons.h"
 #include "../experiment.h"
 #include "../plan.h"
-#include "../comparisons.h"
 #include "../results.h"
 #include "../runner.h"
 #include "../stage_inputs.h"
@@ -112,7 +112,7 @@ PreparedRun load_run(const SuiteStage& stage, const Args& args, const Registry& 
   if (fs::is_regular_file(run.dir / "plan.yaml") &&
       read_plan(run.dir).experiment != experiment.name)
     throw InputError(run.dir.string() + " holds another experiment's results");
-  // A run killed between write_point's two renames left a finished point's folder
+  // A run killed between PointWriter::finish's two renames left a finished point's folder
   // aside (.old.): put it back before asking which points are finished.
   if (args.has("resume"))
     for (std::size_t i : run.selected) remove_leftovers(run.dir, experiment.points[i].id);
@@ -153,18 +153,20 @@ void execute_run(PreparedRun& run, const Args& args, int threads_flag) {
     for (std::size_t k = 0; k < run.todo.size(); ++k) {
       const Point& point = experiment.points[run.todo[k]];
       remove_leftovers(dir, point.id);
-      const int threads =
-          resolve_threads(threads_flag >= 0 ? threads_flag : point.run.threads);
-      PointResult result = run_point(point, run.setups[k], threads, progress.episodes());
+      const int threads = resolve_threads(threads_flag >= 0 ? threads_flag : point.run.threads);
+      // The returns reach the point's temporary folder as agents finish.
+      auto folder = std::make_unique<PointWriter>(dir, point);
+      PointResult result =
+          run_point(point, run.setups[k], threads, progress.episodes(), &folder->returns());
       if (writing.valid()) writing.get();
-      auto write = [&, &point = point](PointResult r) {
-        write_point(dir, experiment, point, r);
+      auto write = [&, &point = point](std::unique_ptr<PointWriter> f, PointResult r) {
+        f->finish(experiment, point, r);
         progress.point_done();
       };
       if (threads > 1) {
-        writing = std::async(std::launch::async, write, std::move(result));
+        writing = std::async(std::launch::async, write, std::move(folder), std::move(result));
       } else {
-        write(std::move(result));
+        write(std::move(folder), std::move(result));
       }
     }
     if (writing.valid()) writing.get();
