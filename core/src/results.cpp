@@ -6,6 +6,7 @@
 #include <cerrno>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "returns_file.h"
 #include "shell.h"
@@ -39,10 +41,55 @@ void write_text(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
+namespace {
+
+/// curve.csv's per-episode rates over the agents, in its column order.
+constexpr const char* kRateColumns[] = {"success",        "failure",         "steps",
+                                        "advice_offered", "advice_accepted", "advice_correct",
+                                        "bypasses"};
+constexpr std::size_t kRates = std::size(kRateColumns);
+
+std::array<double, kRates> curve_rates(const EpisodeTotals& t, double agents) {
+  const std::int64_t counts[] = {t.success,         t.failure,        t.steps,   t.advice_offered,
+                                 t.advice_accepted, t.advice_correct, t.bypasses};
+  std::array<double, kRates> rates{};
+  for (std::size_t c = 0; c < kRates; ++c) rates[c] = static_cast<double>(counts[c]) / agents;
+  return rates;
+}
+
+std::array<double*, kRates> rate_fields(PointSummary& s) {
+  return {&s.success,         &s.failure,        &s.steps,   &s.advice_offered,
+          &s.advice_accepted, &s.advice_correct, &s.bypasses};
+}
+
+/// A summary's identity and its window: the last min(100, episodes) episodes.
+PointSummary summary_of(const std::string& id, const std::string& condition,
+                        const std::vector<std::pair<std::string, std::string>>& assignment,
+                        int episodes) {
+  PointSummary s;
+  s.id = id;
+  s.condition = condition;
+  s.assignment = assignment;
+  s.episodes = episodes;
+  s.window = std::min(100, episodes);
+  return s;
+}
+
+/// The return over the window: per agent its mean, then their mean and 95% interval.
+void set_return(PointSummary& s, const std::vector<double>& per_agent) {
+  s.agents = static_cast<int>(per_agent.size());
+  const MeanCi m = mean_ci(per_agent);
+  s.return_mean = m.mean;
+  s.return_low = m.low;
+  s.return_high = m.high;
+}
+
+}  // namespace
+
 std::string curve_csv(const PointResult& result) {
-  std::string csv =
-      "episode,mean,std,ci95_low,ci95_high,success,failure,steps,advice_offered,"
-      "advice_accepted,advice_correct,bypasses\n";
+  std::string csv = "episode,mean,std,ci95_low,ci95_high";
+  for (const char* c : kRateColumns) csv += fmt::format(",{}", c);
+  csv += '\n';
   const auto agents = static_cast<std::size_t>(result.agents);
   const auto episodes = static_cast<std::size_t>(result.episodes);
   // The returns are agent-major; a block of episodes at a time is gathered into columns
@@ -58,13 +105,8 @@ std::string curve_csv(const PointResult& result) {
     for (std::size_t j = 0; j < block; ++j) {
       const std::size_t e = first + j;
       const MeanCi m = mean_ci(std::span<const double>(columns.data() + j * agents, agents));
-      const EpisodeTotals& t = result.totals[e];
-      fmt::format_to(
-          std::back_inserter(csv), "{},{},{},{},{},{},{},{},{},{},{},{}\n", e + 1, m.mean, m.std,
-          m.low, m.high, static_cast<double>(t.success) / n, static_cast<double>(t.failure) / n,
-          static_cast<double>(t.steps) / n, static_cast<double>(t.advice_offered) / n,
-          static_cast<double>(t.advice_accepted) / n, static_cast<double>(t.advice_correct) / n,
-          static_cast<double>(t.bypasses) / n);
+      fmt::format_to(std::back_inserter(csv), "{},{},{},{},{},{}\n", e + 1, m.mean, m.std, m.low,
+                     m.high, fmt::join(curve_rates(result.totals[e], n), ","));
     }
   }
   return csv;
@@ -125,36 +167,45 @@ Table read_table(const fs::path& file) {
 PointSummary summarize_point_dir(const fs::path& point_dir, const PlanEntry& entry) {
   const fs::path curve_file = point_dir / "curve.csv";
   const Table curve = read_table(curve_file);
-  PointSummary s;
-  s.id = entry.id;
-  s.condition = entry.condition;
-  s.assignment = entry.assignment;
-  s.episodes = static_cast<int>(curve.rows.size());
+  PointSummary s = summary_of(entry.id, entry.condition, entry.assignment,
+                              static_cast<int>(curve.rows.size()));
   if (s.episodes == 0) throw InputError(curve_file.string() + ": no episodes (damaged point)");
-  s.window = std::min(100, s.episodes);
   const fs::path returns_file = find_returns_file(point_dir);
   if (returns_file.empty())
     throw InputError((point_dir / "returns.csv").string() + ": missing (nor returns.npy)");
-  const std::vector<double> per_agent = window_means(returns_file, s.episodes, s.window);
-  s.agents = static_cast<int>(per_agent.size());
-  const MeanCi m = mean_ci(per_agent);
-  s.return_mean = m.mean;
-  s.return_low = m.low;
-  s.return_high = m.high;
-  const std::pair<const char*, double*> columns[] = {{"success", &s.success},
-                                                     {"failure", &s.failure},
-                                                     {"steps", &s.steps},
-                                                     {"advice_offered", &s.advice_offered},
-                                                     {"advice_accepted", &s.advice_accepted},
-                                                     {"advice_correct", &s.advice_correct},
-                                                     {"bypasses", &s.bypasses}};
-  for (const auto& [name, value] : columns) {
-    const std::size_t c = curve.column(curve_file, name);
+  set_return(s, window_means(returns_file, s.episodes, s.window));
+  const auto fields = rate_fields(s);
+  for (std::size_t k = 0; k < kRates; ++k) {
+    const std::size_t c = curve.column(curve_file, kRateColumns[k]);
     double sum = 0;
     for (int e = s.episodes - s.window; e < s.episodes; ++e)
       sum += curve.rows[static_cast<std::size_t>(e)][c];
-    *value = s.window == 0 ? 0 : sum / s.window;
+    *fields[k] = sum / s.window;
   }
+  return s;
+}
+
+PointSummary summarize_point(const PointResult& result, const Point& point) {
+  PointSummary s = summary_of(point.id, point.condition, point.assignment, result.episodes);
+  const bool as_float = point.run.returns_format == ReturnsFormat::npy;
+  const auto episodes = static_cast<std::size_t>(result.episodes);
+  std::vector<double> per_agent;
+  for (std::size_t a = 0; a < static_cast<std::size_t>(result.agents); ++a) {
+    double sum = 0;
+    for (std::size_t e = episodes - static_cast<std::size_t>(s.window); e < episodes; ++e) {
+      const double r = result.returns[a * episodes + e];
+      sum += as_float ? static_cast<double>(static_cast<float>(r)) : r;
+    }
+    per_agent.push_back(sum / s.window);
+  }
+  set_return(s, per_agent);
+  std::array<double, kRates> sums{};
+  for (std::size_t e = episodes - static_cast<std::size_t>(s.window); e < episodes; ++e) {
+    const auto rates = curve_rates(result.totals[e], static_cast<double>(result.agents));
+    for (std::size_t k = 0; k < kRates; ++k) sums[k] += rates[k];
+  }
+  const auto fields = rate_fields(s);
+  for (std::size_t k = 0; k < kRates; ++k) *fields[k] = sums[k] / s.window;
   return s;
 }
 

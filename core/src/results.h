@@ -33,6 +33,11 @@ struct PointSummary {
 /// run and a merge of shards compute them alike. A damaged file is an InputError.
 PointSummary summarize_point_dir(const std::filesystem::path& point_dir, const PlanEntry& entry);
 
+/// The same figures from a point's result in memory, as summarize_point_dir computes them
+/// from the files that PointWriter::finish writes of it (for returns.npy, from the
+/// returns rounded to float32 as the file holds them).
+PointSummary summarize_point(const PointResult& result, const Point& point);
+
 /// True when a point folder holds every result file (folders appear only complete).
 bool point_complete(const std::filesystem::path& point_dir);
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "errors.h"
@@ -45,11 +46,13 @@ std::uint32_t little_endian(std::uint32_t v) {
 }
 
 std::string csv_row(int agent, std::span<const double> returns) {
-  std::string row;
-  row.reserve(returns.size() * 10 + 8);
-  fmt::format_to(std::back_inserter(row), "{}", agent);
-  for (double r : returns) fmt::format_to(std::back_inserter(row), ",{}", r);
-  row += '\n';
+  // fmt's shortest round-trip form of a double takes at most 24 characters, the comma one
+  // more; a format compiled in and written straight into the row is the fast path.
+  std::string row(returns.size() * 25 + 16, '\0');
+  char* p = fmt::format_to(row.data(), FMT_COMPILE("{}"), agent);
+  for (double r : returns) p = fmt::format_to(p, FMT_COMPILE(",{}"), r);
+  *p++ = '\n';
+  row.resize(static_cast<std::size_t>(p - row.data()));
   return row;
 }
 

@@ -2,6 +2,7 @@
 // (all, a shard, or a list) and write their results; --resume skips finished points.
 #include <filesystem>
 #include <future>
+#include <map>
 #include <optional>
 
 #include <fmt/format.h>
@@ -141,35 +142,27 @@ void execute_run(PreparedRun& run, const Args& args, int threads_flag) {
   Plan plan = make_plan(experiment, run.overrides);
   plan.cache = args.flag("cache").value_or("");
   write_plan(dir, plan);
+  std::map<std::string, PointSummary> summaries;  // of the points run now, by id
   if (run.todo.size() < run.selected.size())
     fmt::print(stderr, "[irl] --resume: {} of {} points already finished\n",
                run.selected.size() - run.todo.size(), run.selected.size());
   {
     Progress progress(static_cast<int>(run.todo.size()), run.episodes, args.has("quiet"));
-    // With several threads, a point's files are written while the next point runs,
-    // so that formatting the results does not leave cores idle; with one thread
-    // everything stays on one core.
-    std::future<void> writing;
+    // The returns reach the point's temporary folder as agents finish, formatted on
+    // their threads; the point's other files are small and written here, and the
+    // returns matrix is freed before the next point runs.
     for (std::size_t k = 0; k < run.todo.size(); ++k) {
       const Point& point = experiment.points[run.todo[k]];
       remove_leftovers(dir, point.id);
       const int threads = resolve_threads(threads_flag >= 0 ? threads_flag : point.run.threads);
-      // The returns reach the point's temporary folder as agents finish.
-      auto folder = std::make_unique<PointWriter>(dir, point);
-      PointResult result =
-          run_point(point, run.setups[k], threads, progress.episodes(), &folder->returns());
-      if (writing.valid()) writing.get();
-      auto write = [&, &point = point](std::unique_ptr<PointWriter> f, PointResult r) {
-        f->finish(experiment, point, r);
-        progress.point_done();
-      };
-      if (threads > 1) {
-        writing = std::async(std::launch::async, write, std::move(folder), std::move(result));
-      } else {
-        write(std::move(folder), std::move(result));
-      }
+      PointWriter folder(dir, point);
+      const PointResult result =
+          run_point(point, run.setups[k], threads, progress.episodes(), &folder.returns());
+      folder.finish(experiment, point, result);
+      // The summary of what was just written, without reading it back.
+      summaries.emplace(point.id, summarize_point(result, point));
+      progress.point_done();
     }
-    if (writing.valid()) writing.get();
   }
 
   const std::vector<std::string> outside = folders_outside(dir, plan);
@@ -184,12 +177,14 @@ void execute_run(PreparedRun& run, const Args& args, int threads_flag) {
                run.todo.size(), experiment.points.size(), dir.string());
     return;
   }
-  std::vector<PointSummary> summaries;
-  for (const auto& entry : plan.points)
-    summaries.push_back(summarize_point_dir(dir / entry.id, entry));
-  write_summary(dir, summaries);
-  write_comparisons(dir, plan.comparisons, summaries);
-  for (const auto& s : summaries)
+  std::vector<PointSummary> rows;
+  for (const auto& entry : plan.points) {
+    const auto ran = summaries.find(entry.id);
+    rows.push_back(ran != summaries.end() ? ran->second : summarize_point_dir(dir / entry.id, entry));
+  }
+  write_summary(dir, rows);
+  write_comparisons(dir, plan.comparisons, rows);
+  for (const auto& s : rows)
     fmt::print(
         "  {:<40} return over the last {} episodes {:.4f} [{:.4f}, {:.4f}], success {:.3f}\n", s.id,
         s.window, s.return_mean, s.return_low, s.return_high, s.success);
