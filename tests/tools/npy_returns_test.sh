@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # run.returns_format: npy end to end: the same run written as returns.csv and as
 # returns.npy; numpy reads the .npy as the CSV's values rounded to float32; curve.csv
-# is the same file; summary.csv agrees to float32 precision; irl merge, tools/plot.py and
+# is the same file; summary.csv agrees to float32 precision and is what irl merge computes
+# from the files; irl merge, tools/plot.py and
 # tools/report read it; a damaged .npy is refused by merge with status 2 and its name.
 # Usage: npy_returns_test.sh IRL_EXECUTABLE SOURCE_DIR
 set -euo pipefail
@@ -44,11 +45,14 @@ for point in ("rl", "irl"):
         assert sc[point][key] == sn[point][key], (point, key)
 PY
 
-# irl merge recomputes the same summary from the .npy files.
-cp "$n/summary.csv" "$work/summary.before"
-rm "$n/summary.csv"
-"$irl" merge "$n" > /dev/null
-cmp "$work/summary.before" "$n/summary.csv" || { echo "merge: another summary"; exit 1; }
+# irl run summarises a point from memory; irl merge recomputes the same summary from
+# the files, in both formats.
+for d in "$c" "$n"; do
+  cp "$d/summary.csv" "$work/summary.before"
+  rm "$d/summary.csv"
+  "$irl" merge "$d" > /dev/null
+  cmp "$work/summary.before" "$d/summary.csv" || { echo "merge of $d: another summary"; exit 1; }
+done
 
 /usr/bin/python3 "$src/tools/plot.py" "$n" --out "$work/npy.png" > /dev/null
 [[ $(head -c 8 "$work/npy.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] || {
