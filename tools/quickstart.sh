@@ -14,7 +14,9 @@ cd "$(dirname "$0")/.."
 
 ./tools/install-deps.sh
 cmake --preset release
-cmake --build --preset release
+# Only what the quick start runs (the host, every plugin, the gesture bank's tool):
+# the tests are built by the README's second command.
+cmake --build --preset release --target irl irl_make_gesture_bank
 [[ -f banks/speech/manifest.csv ]] || ./tools/make_speech_bank
 [[ -f banks/gestures/manifest.csv ]] || ./tools/make_gesture_bank
 ./build/release/bin/irl run experiments/paper.yaml --results results

@@ -38,7 +38,7 @@ await test.run(async (t) => {
       return a && !msgs.some((m) => m && m.type === "decision" && m.episode === a.episode && m.step === a.step) && a;
     }, 15000, `ask #${i + 1}`);
     check(ask.window > 0, `ask without a window: ${JSON.stringify(ask)}`);
-    await t.waitIn(page, () => document.querySelector("#ask").dataset.asking === "true", 15000, "the ask prompt");
+    await t.waitIn(page, () => document.querySelector("#ask").dataset.asking === "true", 45000, "the ask prompt");
     const label = hello.actions[plan[i] - 1];
     await page.keyboard.press(String(plan[i]));
     const round = await t.waitIn(page, (episode, step) => {

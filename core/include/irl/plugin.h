@@ -34,8 +34,6 @@
 #include <string_view>
 #include <vector>
 
-#include <boost/dll/alias.hpp>
-
 #include "irl/export.h"
 #include "irl/params.h"
 
@@ -129,8 +127,15 @@ inline constexpr AbiStamp kAbiStamp{kAbiMagic, kApiVersion,
 }  // namespace irl
 
 /// Exports `function` (a `const irl::Descriptor& f()`) as this library's plugin, and
-/// this translation unit's AbiStamp beside it.
-#define IRL_PLUGIN(function)                                        \
-  BOOST_DLL_ALIAS(function, irl_plugin)                             \
-  static const ::irl::AbiStamp irl_plugin_abi_stamp = ::irl::kAbiStamp; \
-  BOOST_DLL_ALIAS(irl_plugin_abi_stamp, irl_plugin_abi)
+/// this translation unit's AbiStamp beside it. Each is what Boost.DLL's
+/// `shared_library::get_alias<T>(name)` reads on the host's side, an exported C symbol
+/// `name` holding the address of the thing (what BOOST_DLL_ALIAS defines), written out
+/// here so that a plugin's sources need not parse Boost.DLL's headers (about 450 of
+/// them, a second or more of every translation unit's compile time).
+#define IRL_PLUGIN(function)                                                              \
+  extern "C" IRL_API const void* irl_plugin;                                              \
+  const void* irl_plugin =                                                                \
+      reinterpret_cast<const void*>(reinterpret_cast<std::intptr_t>(&function));         \
+  static const ::irl::AbiStamp irl_plugin_abi_stamp = ::irl::kAbiStamp;                   \
+  extern "C" IRL_API const void* irl_plugin_abi;                                          \
+  const void* irl_plugin_abi = &irl_plugin_abi_stamp;

@@ -3,6 +3,8 @@
 // before it calls anything here, so the descriptor function aborts the process.
 #include <cstdlib>
 
+#include <boost/dll/alias.hpp>  // defines the aliases as Boost.DLL does, unlike IRL_PLUGIN
+
 #include "irl/plugin.h"
 
 namespace {
