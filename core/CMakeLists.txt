@@ -10,6 +10,7 @@ add_library(irl_core SHARED
   src/errors.cpp
   src/experiment_load.cpp
   src/experiment_resolve.cpp
+  src/file_io.cpp
   src/feedback_channel.cpp
   src/feedback_settings.cpp
   src/recorded_feedback.cpp

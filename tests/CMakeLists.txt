@@ -46,6 +46,7 @@ irl_add_test(core_tests SOURCES
   core/experiment_test.cpp
   core/portable_math_test.cpp
   core/feedback_types_test.cpp
+  core/file_io_test.cpp
   core/interactive_loop_test.cpp
   core/recorded_feedback_test.cpp
   core/registry_test.cpp

@@ -156,7 +156,7 @@ void write_comparisons(const fs::path& experiment_dir, const std::vector<Compari
     fs::remove(file);
     return;
   }
-  write_text_atomically(file, comparisons_csv(compare_points(comparisons, rows)));
+  write_file_atomically(file, comparisons_csv(compare_points(comparisons, rows)));
 }
 
 }  // namespace irl

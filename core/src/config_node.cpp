@@ -8,6 +8,8 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include "irl/file_io.h"
+
 namespace irl {
 
 ConfigNode ConfigNode::scalar(std::string value, Origin origin) {
@@ -273,16 +275,6 @@ ConfigNode load_yaml_file(const std::filesystem::path& path, const std::string& 
   return parse_yaml(text.str(), display_name);
 }
 
-std::vector<std::string> split_path(const std::string& path) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    parts.push_back(path.substr(start, dot - start));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  return parts;
-}
+std::vector<std::string> split_path(const std::string& path) { return split(path, '.'); }
 
 }  // namespace irl

@@ -71,7 +71,7 @@ void write_plan(const fs::path& experiment_dir, const Plan& plan) {
     current << in.rdbuf();
     if (in && current.str() == text) return;
   }
-  write_text_atomically(target, text);
+  write_file_atomically(target, text);
 }
 
 std::vector<std::string> folders_outside(const fs::path& experiment_dir, const Plan& plan) {

@@ -250,7 +250,7 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
       for (const auto& [hash, r] : cache)
         body += fmt::format("{}\t{}\t{}\t{}\n", hash, r.prediction.label, r.prediction.confidence,
                             escape(r.detail));
-      write_text_atomically(file, fmt::format("{}{:016x}\n", kCacheHeader, fnv1a(body)) + body);
+      write_file_atomically(file, fmt::format("{}{:016x}\n", kCacheHeader, fnv1a(body)) + body);
     }
   }
   if (stats != nullptr) *stats = s;

@@ -13,6 +13,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include "errors.h"
+#include "irl/file_io.h"
 #include "irl/hash.h"
 
 namespace irl {
@@ -76,8 +77,8 @@ static void check_abi(const boost::dll::shared_library& library, const fs::path&
   const AbiStamp& theirs = library.get_alias<const AbiStamp>("irl_plugin_abi");
   const AbiStamp& ours = kAbiStamp;
   if (theirs.magic != kAbiMagic)
-    throw PluginError(fmt::format("{}: its 'irl_plugin_abi' is no irl ABI stamp (damaged?)",
-                                  file.string()));
+    throw PluginError(
+        fmt::format("{}: its 'irl_plugin_abi' is no irl ABI stamp (damaged?)", file.string()));
   if (theirs.api_version != ours.api_version)
     throw PluginError(fmt::format(
         "{}: built for API {}, host speaks API {} ({}); rebuild the plugin against this host's "
@@ -129,8 +130,8 @@ static const Descriptor& load_descriptor(const fs::path& file) {
 // directory or file can run code as the user: one writable by group or others, or
 // owned by someone other than the user or root, is refused (stat follows symlinks,
 // so a link is judged by what it points to).
-std::string untrusted_because(const fs::path& path, const char* what, unsigned mode,
-                              unsigned owner, unsigned user) {
+std::string untrusted_because(const fs::path& path, const char* what, unsigned mode, unsigned owner,
+                              unsigned user) {
   const unsigned permissions = mode & 07777;
   if ((mode & (S_IWGRP | S_IWOTH)) != 0)
     return fmt::format(
@@ -206,8 +207,8 @@ const fs::path* Registry::file_named(const std::string& name) const {
   for (const auto& file : files_) {
     if (plugin_name_of(file) != name) continue;
     if (match != nullptr)
-      throw PluginError(fmt::format("two plugins named '{}': {} and {}", name, match->string(),
-                                    file.string()));
+      throw PluginError(
+          fmt::format("two plugins named '{}': {} and {}", name, match->string(), file.string()));
     match = &file;
   }
   return match;
@@ -256,14 +257,8 @@ std::string Registry::unknown_message(Kind kind, const std::string& name) const 
 // the current directory. A relative directory written out ("." or "lib") is the user's
 // choice and is kept.
 static void append_paths(std::vector<fs::path>& out, const std::string& list) {
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t colon = list.find(':', start);
-    const std::string part = list.substr(start, colon - start);
+  for (const std::string& part : split(list, ':'))
     if (!part.empty()) out.emplace_back(part);
-    if (colon == std::string::npos) break;
-    start = colon + 1;
-  }
 }
 
 std::vector<fs::path> plugin_search_path(const std::string& cli_paths) {
@@ -290,8 +285,7 @@ std::string file_hash(const fs::path& file) {
       if (f.is_regular_file()) files.push_back(f.path());
     std::sort(files.begin(), files.end());
     Fnv1a h;
-    for (const auto& f : files)
-      h.update(fs::relative(f, file).string() + ":" + file_hash(f) + "|");
+    for (const auto& f : files) h.update(fs::relative(f, file).string() + ":" + file_hash(f) + "|");
     return fmt::format("{:016x}", h.value());
   }
   std::ifstream in(file, std::ios::binary);

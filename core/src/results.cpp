@@ -26,14 +26,6 @@ namespace irl {
 
 namespace fs = std::filesystem;
 
-void write_text_atomically(const fs::path& path, const std::string& text) {
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  const fs::path tmp =
-      path.parent_path() / fmt::format(".{}.{}", path.filename().string(), temp_suffix());
-  write_text(tmp, text);
-  fs::rename(tmp, path);
-}
-
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -133,14 +125,7 @@ Table read_table(const fs::path& file) {
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
-    std::vector<std::string> fields;
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', start);
-      fields.push_back(line.substr(start, comma - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+    const std::vector<std::string> fields = split(line, ',');
     if (number == 1) {
       t.header = fields;
       continue;
@@ -150,12 +135,11 @@ Table read_table(const fs::path& file) {
                                    fields.size(), t.header.size()));
     std::vector<double> row;
     for (const auto& f : fields) {
-      double v = 0;
-      auto [p, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-      if (ec != std::errc() || p != f.data() + f.size() || !std::isfinite(v))
+      const std::optional<double> v = parse_double(f);
+      if (!v)
         throw InputError(
             fmt::format("{}:{}: '{}' is not a finite number", file.string(), number, f));
-      row.push_back(v);
+      row.push_back(*v);
     }
     t.rows.push_back(std::move(row));
   }
@@ -167,8 +151,8 @@ Table read_table(const fs::path& file) {
 PointSummary summarize_point_dir(const fs::path& point_dir, const PlanEntry& entry) {
   const fs::path curve_file = point_dir / "curve.csv";
   const Table curve = read_table(curve_file);
-  PointSummary s = summary_of(entry.id, entry.condition, entry.assignment,
-                              static_cast<int>(curve.rows.size()));
+  PointSummary s =
+      summary_of(entry.id, entry.condition, entry.assignment, static_cast<int>(curve.rows.size()));
   if (s.episodes == 0) throw InputError(curve_file.string() + ": no episodes (damaged point)");
   const fs::path returns_file = find_returns_file(point_dir);
   if (returns_file.empty())
@@ -264,14 +248,6 @@ std::vector<std::string> config_differences(const ConfigNode& before, const Conf
   for (const auto& [k, v] : a)
     if (!value_in(b, k)) lines.push_back(fmt::format("{}: {} -> (absent)", k, v));
   return lines;
-}
-
-std::string temp_suffix() {
-  char host[256] = {};
-  gethostname(host, sizeof host - 1);
-  std::string h = host;
-  std::replace(h.begin(), h.end(), '/', '_');
-  return fmt::format("{}.{}", h.empty() ? "host" : h, getpid());
 }
 
 void remove_leftovers(const fs::path& experiment_dir, const std::string& id) {
@@ -447,7 +423,7 @@ void write_summary(const fs::path& experiment_dir, const std::vector<PointSummar
                      m.high);
     }
   }
-  write_text_atomically(experiment_dir / "summary.csv", csv);
+  write_file_atomically(experiment_dir / "summary.csv", csv);
 }
 
 }  // namespace irl

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiment.h"
+#include "irl/file_io.h"
 #include "plan.h"
 #include "returns_file.h"
 #include "runner.h"
@@ -53,9 +54,6 @@ std::string stored_config_hash(const std::filesystem::path& point_dir);
 /// "learner.alpha: 0.3 -> 0.5" lines: what differs between two resolved configs.
 std::vector<std::string> config_differences(const ConfigNode& before, const ConfigNode& after);
 
-/// "<host>.<pid>": what makes a temporary name unique on a shared file system.
-std::string temp_suffix();
-
 /// Removes the temporary folders a killed run left behind for point `id` (and only
 /// for it: other shards may be writing theirs at the same time).
 void remove_leftovers(const std::filesystem::path& experiment_dir, const std::string& id);
@@ -93,9 +91,5 @@ std::string curve_csv(const PointResult& result);
 
 /// Writes `text` to `path` (the folder must exist); an I/O failure throws.
 void write_text(const std::filesystem::path& path, const std::string& text);
-
-/// Writes `text` to a temporary file beside `path` and renames it into place, so that
-/// readers never see a half-written file; creates the folder.
-void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace irl

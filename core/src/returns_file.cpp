@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "errors.h"
+#include "irl/file_io.h"
 
 namespace irl {
 
@@ -90,11 +91,11 @@ std::vector<double> csv_window_means(const fs::path& file, int episodes, int win
       const char* comma =
           static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(end - p)));
       const char* stop = comma == nullptr ? end : comma;
-      double v = 0;
-      const auto [q, ec] = std::from_chars(p, stop, v);
-      if (ec != std::errc() || q != stop || !std::isfinite(v))
+      const std::optional<double> parsed = parse_double({p, static_cast<std::size_t>(stop - p)});
+      if (!parsed)
         throw InputError(fmt::format("{}:{}: '{}' is not a finite number", file.string(), number,
                                      std::string(p, stop)));
+      const double v = *parsed;
       if (fields == 0 && v != static_cast<double>(number - 2))
         throw InputError(fmt::format("{}:{}: the row of agent {} holds agent '{}'", file.string(),
                                      number, number - 2, std::string(p, stop)));

@@ -1,7 +1,5 @@
 #include "network_file.h"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -10,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "irl/file_io.h"
 #include "irl/hash.h"
 
 namespace irl::mlp {
@@ -84,22 +83,11 @@ void save_network(const std::filesystem::path& path, const NetworkFile& file) {
     text += '\n';
   }
   text += fmt::format("checksum {:016x}\n", fnv1a(text));
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const auto tmp = path.string() + fmt::format(".tmp.{}", getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, text);
 }
 
 NetworkFile load_network(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open the network file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = read_file(path);
 
   const auto mark = text.rfind("checksum ");
   if (text.rfind(kMagic, 0) != 0)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +16,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 #include <opencv2/imgcodecs.hpp>
+
+#include "irl/file_io.h"
 
 namespace irl::gesture {
 
@@ -68,16 +71,11 @@ Intrinsics read_intrinsics(const fs::path& folder) {
     const YAML::Node node = root[kKeys[i]];
     if (!node) fail(fmt::format("{}: missing key '{}' (pixels)", file.string(), kKeys[i]));
     const std::string text = node.IsScalar() ? node.Scalar() : std::string();
-    std::size_t used = 0;
-    double value = 0;
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (!node.IsScalar() || text.empty() || used != text.size() || !std::isfinite(value))
+    const std::optional<double> parsed = parse_double(text);
+    if (!node.IsScalar() || !parsed)
       fail(fmt::format("{}: {} '{}' is not a finite number", at(file, node.Mark()), kKeys[i],
                        node.IsScalar() ? text : "(not a scalar)"));
+    const double value = *parsed;
     if (i < 2 && value <= 0)
       fail(fmt::format("{}: {} is {}; focal lengths are positive (pixels)", at(file, node.Mark()),
                        kKeys[i], text));

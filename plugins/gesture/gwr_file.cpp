@@ -1,8 +1,6 @@
 // Saving and loading a Growing When Required network; the format is in gwr_file.h.
 #include "gwr_file.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -14,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "irl/file_io.h"
 #include "irl/hash.h"
 
 namespace irl::gesture {
@@ -217,17 +216,7 @@ Gwr gwr_from_text(std::string_view text, const std::string& source) {
 
 void save_gwr(const std::filesystem::path& path, const Gwr& net) {
   const std::string text = gwr_to_text(net);
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const auto tmp = path.string() + fmt::format(".tmp.{}", getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("cannot write " + tmp);
-    }
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, text);
 }
 
 Gwr load_gwr(const std::filesystem::path& path) {

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
+
+#include "irl/file_io.h"
 
 namespace irl::gesture {
 
@@ -40,19 +43,9 @@ std::array<std::string_view, 6> fields_of(std::string_view line, const std::file
 
 double number_of(std::string_view field, const char* column, const std::filesystem::path& file,
                  std::size_t line) {
-  const std::string text(field);
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size())
-    fail(file, line, fmt::format("{} '{}' is not a number", column, text));
-  if (!std::isfinite(value))
-    fail(file, line, fmt::format("{} is {}, not a finite number", column, text));
-  return value;
+  const std::optional<double> value = parse_double(field);
+  if (!value) fail(file, line, fmt::format("{} '{}' is not a finite number", column, field));
+  return *value;
 }
 
 int joint_of(std::string_view name, const std::filesystem::path& file, std::size_t line) {

@@ -26,6 +26,7 @@
 #include "gwr_file.h"
 #include "hand_tracker.h"
 #include "irl/environment.h"
+#include "irl/file_io.h"
 #include "irl/hash.h"
 #include "irl/recognizer.h"
 #include "motion_features.h"
@@ -110,17 +111,7 @@ class GestureGwr final : public Recognizer {
     GestureClassifier c(classes_, options_);
     Rng rng(derive_seed(seed_, data_hash));
     c.train(features, labels, rng);
-    if (!file.empty()) {
-      fs::create_directories(file.parent_path());
-      const fs::path tmp = file.string() + fmt::format(".tmp{}", ::getpid());
-      {
-        std::ofstream out(tmp, std::ios::binary);
-        out << c.to_text();
-        if (!out.flush())
-          throw std::runtime_error(tmp.string() + ": cannot write the gesture networks");
-      }
-      fs::rename(tmp, file);
-    }
+    if (!file.empty()) write_file_atomically(file, c.to_text());
     classifier_ = std::move(c);
   }
 

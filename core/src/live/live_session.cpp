@@ -227,7 +227,7 @@ LiveSession::LiveSession(const Experiment& experiment, const Point& point, Sessi
   if (options_.resume) resume_from_log();
   log_ = std::make_unique<SessionLog>(log_file);
   if (!options_.resume) {
-    write_text_atomically(options_.dir / "config.yaml", point.resolved.to_yaml());
+    write_file_atomically(options_.dir / "config.yaml", point.resolved.to_yaml());
     log_->write({{"type", "session"},
                  {"experiment", experiment_.name},
                  {"point", point.id},
@@ -317,7 +317,7 @@ void LiveSession::write_metadata(double seconds) const {
       yaml_quote(options_.name), episodes_done_.load(),
       point_.live.ask_always ? "always" : "probability", point_.live.advice_window,
       point_.live.fusion_window);
-  write_text_atomically(options_.dir / "metadata.yaml", metadata_yaml(experiment_, point_, r));
+  write_file_atomically(options_.dir / "metadata.yaml", metadata_yaml(experiment_, point_, r));
 }
 
 void LiveSession::run() {

@@ -130,7 +130,7 @@ void SessionBank::write_manifest() const {
                                            : "none",
                         e.heard.confidence);
   }
-  write_text_atomically(dir_ / layout_.manifest, text);
+  write_file_atomically(dir_ / layout_.manifest, text);
 }
 
 }  // namespace irl::live

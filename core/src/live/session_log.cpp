@@ -127,8 +127,8 @@ void write_checkpoint(const fs::path& dir, const Environment& env,
   for (int s = 0; s < env.num_states(); ++s)
     for (int a = 0; a < env.num_actions(); ++a)
       q += fmt::format("{},{},{:.17g}\n", s, a, learner.value(s, a));
-  write_text_atomically(dir / "q.csv", q);
-  write_text_atomically(dir / "checkpoint.yaml",
+  write_file_atomically(dir / "q.csv", q);
+  write_file_atomically(dir / "checkpoint.yaml",
                    fmt::format("# The learner after the session's last finished episode; q.csv "
                                "holds its Q table.\nenvironment: {}\nstates: {}\nactions: {}\n"
                                "episodes: {}\n",
