@@ -99,7 +99,7 @@ TEST(AffordanceRun, SavedNetworksAreCheckedAgainstTheEnvironment) {
   const auto missing = run(dir / "r4", {"affordance.plugin=affordance_mlp",
                                         "affordance.load=" + (dir / "nothing.net").string()});
   EXPECT_EQ(missing.status, 2);
-  EXPECT_NE(missing.err.find("nothing.net: cannot open"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("nothing.net: cannot read"), std::string::npos) << missing.err;
 }
 
 TEST(AffordanceCommand, EvaluatesTheOracleAsExact) {

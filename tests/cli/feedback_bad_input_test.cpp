@@ -177,7 +177,7 @@ std::vector<Case> cases() {
        [](const fs::path& b) {
          test::write_file(b / first_test(b, "wipe"), frames_csv(4, 1.0, "nan"));
        },
-       {"_wipe_0.csv:7: y is nan"}},
+       {"_wipe_0.csv:7: y 'nan' is not a finite number"}},
       {"recording_no_tracked_hand",
        experiment(kGestures),
        [](const fs::path& b) { test::write_file(b / first_test(b, "abort"), frames_csv(30, 0.0)); },

@@ -194,7 +194,7 @@ TEST(NetworkFile, RefusesDamagedFiles) {
   EXPECT_NE(load_error(dir / "other.net").find("not a saved affordance network"),
             std::string::npos);
 
-  EXPECT_NE(load_error(dir / "missing.net").find("cannot open"), std::string::npos);
+  EXPECT_NE(load_error(dir / "missing.net").find("missing.net: cannot read"), std::string::npos);
   test::write_file(dir / "empty.net", "");
   EXPECT_FALSE(load_error(dir / "empty.net").empty());
 }
