@@ -103,26 +103,6 @@ PointSetup prepare_point(const Point& point, bool models, const PredictionOption
   return setup;
 }
 
-void EpisodeTotals::add(const EpisodeRecord& r) {
-  success += r.success;
-  failure += r.failure;
-  steps += r.steps;
-  advice_offered += r.advice_offered;
-  advice_accepted += r.advice_accepted;
-  advice_correct += r.advice_correct;
-  bypasses += r.bypasses;
-}
-
-void EpisodeTotals::add(const EpisodeTotals& t) {
-  success += t.success;
-  failure += t.failure;
-  steps += t.steps;
-  advice_offered += t.advice_offered;
-  advice_accepted += t.advice_accepted;
-  advice_correct += t.advice_correct;
-  bypasses += t.bypasses;
-}
-
 PointResult run_point(const Point& point, const PointSetup& setup, int threads,
                       std::atomic<std::int64_t>& episodes_done, ReturnsWriter* returns) {
   PointResult result;

@@ -20,8 +20,17 @@ namespace irl {
 struct EpisodeTotals {
   std::int64_t success = 0, failure = 0, steps = 0, advice_offered = 0, advice_accepted = 0,
                advice_correct = 0, bypasses = 0;
-  void add(const EpisodeRecord& r);
-  void add(const EpisodeTotals& t);
+  /// Adds an episode's record or other totals (both name their counts alike).
+  template <class Counts>
+  void add(const Counts& c) {
+    success += c.success;
+    failure += c.failure;
+    steps += c.steps;
+    advice_offered += c.advice_offered;
+    advice_accepted += c.advice_accepted;
+    advice_correct += c.advice_correct;
+    bypasses += c.bypasses;
+  }
 };
 
 /// What one point's run keeps in memory: the returns themselves (agents x episodes
