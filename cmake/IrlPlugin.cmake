@@ -1,4 +1,7 @@
 # irl_add_plugin(NAME SOURCES ... [LIBRARIES ...] [OUTPUT_DIRECTORY DIR])
+# irl_add_plugin_library(NAME [SHARED] SOURCES ... [LIBRARIES ...] [PRIVATE_LIBRARIES ...])
+#
+# irl_add_plugin:
 # Builds the module irl_<NAME>.so against irl::api with hidden visibility, so that the
 # descriptor and its ABI stamp are its only exported symbols, and installs it into
 # LIBDIR/irl/plugins. The same file serves this repository's plugins and, installed
@@ -39,5 +42,29 @@ function(irl_add_plugin name)
     endif()
   else()
     install(TARGETS irl_${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/irl/plugins)
+  endif()
+endfunction()
+
+# irl_add_plugin_library: code that several plugins share (and tests reach directly),
+# as the library irl_<NAME> whose folder is its public include directory, built
+# against irl::api. Static by default, position-independent with hidden visibility
+# like the plugins that link it, so that nothing of it is exported from them. SHARED
+# when the plugins must share one copy of its state (irl_speech: one lock around
+# espeak-ng's globals); a shared one is installed into LIBDIR beside libirl_core.
+function(irl_add_plugin_library name)
+  cmake_parse_arguments(ARG "SHARED" "" "SOURCES;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
+  if(ARG_SHARED)
+    add_library(irl_${name} SHARED ${ARG_SOURCES})
+    set_target_properties(irl_${name} PROPERTIES INSTALL_RPATH "$ORIGIN")
+    install(TARGETS irl_${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  else()
+    add_library(irl_${name} STATIC ${ARG_SOURCES})
+    set_target_properties(irl_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                          CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  endif()
+  target_include_directories(irl_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(irl_${name} PUBLIC irl::api ${ARG_LIBRARIES} PRIVATE ${ARG_PRIVATE_LIBRARIES})
+  if(COMMAND irl_set_warnings)
+    irl_set_warnings(irl_${name})
   endif()
 endfunction()

@@ -1,5 +1,5 @@
 // MediaPipe Pose's 33 world landmarks -> the 15 joints of the skeleton CSV format
-// (plugins/gesture/skeleton.h; conventions in docs/gestures.md). Plain script for the
+// (plugins/lib/gesture/skeleton.h; conventions in docs/gestures.md). Plain script for the
 // page (window.irlPoseSkeleton) and a CommonJS module for the node tests.
 //
 // Axes. MediaPipe's world landmarks are metres, origin between the hips, x towards the

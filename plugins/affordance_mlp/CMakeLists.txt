@@ -1,28 +1,3 @@
-# The perceptron and its Levenberg-Marquardt trainer as a library of their own, so
-# that the tests can exercise them directly; the plugin adds the affordance wiring.
-add_library(irl_mlp STATIC mlp.cpp levenberg_marquardt.cpp schur_solve.cpp network_file.cpp)
-target_include_directories(irl_mlp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(irl_mlp PUBLIC irl_core Eigen3::Eigen fmt::fmt)
-set_target_properties(irl_mlp PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
-                                         VISIBILITY_INLINES_HIDDEN ON)
-irl_set_warnings(irl_mlp)
+# The contextual-affordance model: the perceptron of plugins/lib/mlp, trained on the
+# environment's transitions.
 irl_add_plugin(affordance_mlp SOURCES affordance_mlp.cpp LIBRARIES irl_mlp)
-
-# The damped solves are dense linear algebra (a 630 x 630 Cholesky factorisation per
-# trial): with AVX2 and FMA (x86-64 CPUs since 2013) Eigen runs them about twice as
-# fast as with x86-64's baseline SSE2 (README "Contextual affordances"). OFF by
-# default: Eigen's AVX2 kernels fuse multiply-adds and sum in another order, so the
-# trained network's weights (and the golden test's hashes) would depend on the
-# machine the project was built on, and the binaries would not run on older CPUs.
-# ON trades that identity for speed.
-option(IRL_MLP_AVX2 "Compile the affordance network's training with AVX2 and FMA (other weights)" OFF)
-include(CheckCXXSourceRuns)
-set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
-check_cxx_source_runs("#include <immintrin.h>
-int main() { __m256d a = _mm256_set1_pd(1.0); a = _mm256_fmadd_pd(a, a, a);
-             return _mm256_cvtsd_f64(a) == 2.0 ? 0 : 1; }" IRL_HAS_AVX2_FMA)
-unset(CMAKE_REQUIRED_FLAGS)
-if(IRL_MLP_AVX2 AND IRL_HAS_AVX2_FMA)
-  # PUBLIC: every user of the library (plugin, tests, benchmark) compiles Eigen alike.
-  target_compile_options(irl_mlp PUBLIC -mavx2 -mfma)
-endif()

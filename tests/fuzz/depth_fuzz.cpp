@@ -1,4 +1,4 @@
-// The depth recording reader (plugins/gesture/depth.h) on arbitrary intrinsics.yaml
+// The depth recording reader (plugins/lib/gesture/depth.h) on arbitrary intrinsics.yaml
 // files beside two fixed valid frames: every problem must be std::invalid_argument, and
 // accepted intrinsics are finite, with positive focal lengths and the principal point
 // inside the image. (The PNG bytes themselves are OpenCV's and libpng's to check.)

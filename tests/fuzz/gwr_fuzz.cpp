@@ -1,4 +1,4 @@
-// The saved GWR network reader (plugins/gesture/gwr_file.h) on arbitrary text (sealed
+// The saved GWR network reader (plugins/lib/gesture/gwr_file.h) on arbitrary text (sealed
 // with a valid checksum unless it carries one): every problem must be
 // std::invalid_argument; an accepted network is written back as the same text.
 #include <cstdlib>

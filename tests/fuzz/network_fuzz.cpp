@@ -1,4 +1,4 @@
-// The saved affordance network reader (plugins/affordance_mlp/network_file.h) on
+// The saved affordance network reader (plugins/lib/mlp/network_file.h) on
 // arbitrary files (sealed with a valid checksum unless they carry one): every problem
 // must be std::runtime_error naming the file; an accepted network has the sizes it
 // declares and is saved and read back unchanged.

@@ -1,4 +1,4 @@
-// The skeleton CSV reader (plugins/gesture/skeleton.h) on arbitrary text: every problem
+// The skeleton CSV reader (plugins/lib/gesture/skeleton.h) on arbitrary text: every problem
 // must be std::invalid_argument; a recording it accepts has complete, finite frames and
 // is read back from what write_skeleton_csv makes of it.
 #include <cstdlib>

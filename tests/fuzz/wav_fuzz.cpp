@@ -1,4 +1,4 @@
-// The WAV reader (plugins/speech/wav.h) on arbitrary bytes: anything but a 16 kHz mono
+// The WAV reader (plugins/lib/speech/wav.h) on arbitrary bytes: anything but a 16 kHz mono
 // 16-bit PCM file must be std::invalid_argument.
 #include <cstdlib>
 

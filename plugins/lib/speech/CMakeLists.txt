@@ -1,4 +1,4 @@
-# Not a plugin: what the speech recognisers share (WAV reading, the pocketsphinx
+# What the speech recognisers share (WAV reading, the pocketsphinx
 # decoder, phonemes, the sentence list). A shared library, so that both speech
 # plugins use one lock around espeak-ng's global state.
 find_package(PkgConfig REQUIRED)
@@ -14,12 +14,10 @@ foreach(dir IN LISTS POCKETSPHINX_INCLUDE_DIRS)
   endif()
 endforeach()
 find_library(ESPEAK_NG_LIBRARY espeak-ng REQUIRED)
-add_library(irl_speech SHARED wav.cpp phonemes.cpp sentences.cpp decoder.cpp docks.cpp
-                              denoise.cpp speech_recognizer.cpp)
-target_include_directories(irl_speech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+irl_add_plugin_library(speech SHARED
+                       SOURCES wav.cpp phonemes.cpp sentences.cpp decoder.cpp docks.cpp denoise.cpp
+                               speech_recognizer.cpp
+                       LIBRARIES fmt::fmt
+                       PRIVATE_LIBRARIES ${POCKETSPHINX_LINK_LIBRARIES} yaml-cpp ${ESPEAK_NG_LIBRARY}
+                                         PkgConfig::SPEEXDSP)
 target_include_directories(irl_speech SYSTEM PRIVATE ${pocketsphinx_includes})
-target_link_libraries(irl_speech PUBLIC irl_core fmt::fmt PRIVATE ${POCKETSPHINX_LINK_LIBRARIES} yaml-cpp
-                                 ${ESPEAK_NG_LIBRARY} PkgConfig::SPEEXDSP)
-set_target_properties(irl_speech PROPERTIES INSTALL_RPATH "$ORIGIN")
-install(TARGETS irl_speech LIBRARY DESTINATION lib)
-irl_set_warnings(irl_speech)
