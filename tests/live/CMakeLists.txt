@@ -1,7 +1,7 @@
 # The live session: the web server in C++ (web_server_test.cpp) and the page in a
 # real headless Chromium (the Live* tests, node scripts driving Debian's chromium
 # through puppeteer-core from web/node_modules).
-irl_add_test(live_server_tests SOURCES web_server_test.cpp)
+irl_add_test(live_server_tests SOURCES web_server_test.cpp web_client.cpp)
 target_link_libraries(live_server_tests PRIVATE irl_live_server)
 
 # The session itself: the fusion step, the page's messages, the log and the bank.

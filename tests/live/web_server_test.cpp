@@ -1,44 +1,37 @@
 // The live session's web server (core/src/live/web_server.h): the token on every
 // request and upgrade, only the UI folder's files by exact name, and the WebSocket
-// clients' messages both ways. The clients here are Beast's, each driving its own
-// io_context with a bound on every wait, so that no test can hang.
+// clients' messages both ways. The clients (web_client.h) bound every wait, so that no
+// test can hang.
 #include "live/web_server.h"
+#include "web_client.h"
 
 #include <gtest/gtest.h>
 
-#include <boost/asio/connect.hpp>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
-#include <boost/beast/websocket.hpp>
-#include <cctype>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
-#include <optional>
 #include <set>
 #include <string>
 #include <thread>
-#include <fstream>
 #include <vector>
 
 #include <unistd.h>
 
 namespace {
 
-namespace asio = boost::asio;
-namespace beast = boost::beast;
-namespace http = beast::http;
-namespace websocket = beast::websocket;
 namespace fs = std::filesystem;
-using tcp = asio::ip::tcp;
 using namespace std::chrono_literals;
 using irl::live::WebServer;
 using irl::live::WebServerHandler;
 using irl::live::WebServerOptions;
+using irl::live::test::IdleConnection;
+using irl::live::test::Reply;
+using irl::live::test::request;
+using irl::live::test::WsClient;
 
 const std::string kToken = "0123456789abcdef0123456789abcdef";
 const std::string kUnauthorized = "401: this page needs the session token printed by irl live";
@@ -57,121 +50,6 @@ void write_file(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
 }
-
-/// Runs one asynchronous operation on `ioc` to its end, at most `limit`; on a timeout
-/// the stream is closed (`close`) and the error is timed_out.
-template <class Start, class Close>
-beast::error_code run_bounded(asio::io_context& ioc, Start start, Close close,
-                              std::chrono::milliseconds limit = 5000ms) {
-  std::optional<beast::error_code> result;
-  ioc.restart();
-  start([&result](beast::error_code ec, auto&&...) { result = ec; });
-  ioc.run_for(limit);
-  if (result) return *result;
-  close();
-  ioc.restart();
-  ioc.run_for(1000ms);
-  return asio::error::timed_out;
-}
-
-struct Reply {
-  beast::error_code ec;
-  unsigned status = 0;
-  std::string body;
-  std::map<std::string, std::string> headers;  // lower-case names
-  std::string header(const std::string& name) const {
-    const auto it = headers.find(name);
-    return it == headers.end() ? std::string() : it->second;
-  }
-};
-
-/// One HTTP request on a fresh connection.
-Reply request(std::uint16_t port, const std::string& target, const std::string& cookie = {},
-              http::verb method = http::verb::get) {
-  asio::io_context ioc;
-  beast::tcp_stream stream(ioc);
-  auto close = [&] { stream.close(); };
-  Reply reply;
-  const tcp::endpoint endpoint(asio::ip::make_address("127.0.0.1"), port);
-  reply.ec = run_bounded(ioc, [&](auto h) { stream.async_connect(endpoint, h); }, close);
-  if (reply.ec) return reply;
-  http::request<http::empty_body> req(method, target, 11);
-  req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
-  if (!cookie.empty()) req.set(http::field::cookie, cookie);
-  reply.ec = run_bounded(ioc, [&](auto h) { http::async_write(stream, req, h); }, close);
-  if (reply.ec) return reply;
-  beast::flat_buffer buffer;
-  http::response_parser<http::string_body> parser;
-  parser.body_limit(64u << 20);
-  if (method == http::verb::head) parser.skip(true);
-  reply.ec = run_bounded(ioc, [&](auto h) { http::async_read(stream, buffer, parser, h); }, close);
-  if (reply.ec) return reply;
-  const auto& res = parser.get();
-  reply.status = res.result_int();
-  reply.body = res.body();
-  for (const auto& field : res) {
-    std::string name(field.name_string());
-    for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    reply.headers[name] = std::string(field.value());
-  }
-  close();
-  return reply;
-}
-
-/// A WebSocket client of the server.
-class WsClient {
- public:
-  /// Connects and upgrades at `target`; ok() says whether the upgrade was accepted.
-  WsClient(std::uint16_t port, const std::string& target) : ws_(ioc_) {
-    const tcp::endpoint endpoint(asio::ip::make_address("127.0.0.1"), port);
-    auto& layer = beast::get_lowest_layer(ws_);
-    ec_ = run_bounded(ioc_, [&](auto h) { layer.async_connect(endpoint, h); }, close_fn());
-    if (ec_) return;
-    ws_.read_message_max(64u << 20);
-    ec_ = run_bounded(
-        ioc_,
-        [&](auto h) { ws_.async_handshake(response_, "127.0.0.1:" + std::to_string(port), target, h); },
-        close_fn());
-  }
-  ~WsClient() { beast::get_lowest_layer(ws_).close(); }
-  WsClient(const WsClient&) = delete;
-  WsClient& operator=(const WsClient&) = delete;
-
-  bool ok() const { return !ec_; }
-  beast::error_code error() const { return ec_; }
-  const websocket::response_type& response() const { return response_; }
-
-  beast::error_code write(const std::string& data, bool binary) {
-    ws_.binary(binary);
-    return run_bounded(ioc_, [&](auto h) { ws_.async_write(asio::buffer(data), h); }, close_fn());
-  }
-
-  struct Message {
-    beast::error_code ec;
-    bool binary = false;
-    std::string data;
-  };
-  Message read(std::chrono::milliseconds limit = 5000ms) {
-    Message m;
-    beast::flat_buffer buffer;
-    m.ec = run_bounded(ioc_, [&](auto h) { ws_.async_read(buffer, h); }, close_fn(), limit);
-    if (!m.ec) {
-      m.binary = ws_.got_binary();
-      m.data = beast::buffers_to_string(buffer.data());
-    }
-    return m;
-  }
-  websocket::close_reason reason() const { return ws_.reason(); }
-
- private:
-  std::function<void()> close_fn() {
-    return [this] { beast::get_lowest_layer(ws_).close(); };
-  }
-  asio::io_context ioc_;
-  websocket::stream<beast::tcp_stream> ws_;
-  websocket::response_type response_;
-  beast::error_code ec_;
-};
 
 /// What the server told its handler, with bounded waits.
 struct Events {
@@ -252,7 +130,7 @@ class WebServerTest : public ::testing::Test {
 };
 
 void expect_refused(const Reply& r) {
-  ASSERT_FALSE(r.ec) << r.ec.message();
+  ASSERT_EQ(r.error, "");
   EXPECT_EQ(r.status, 401u);
   EXPECT_EQ(r.body, kUnauthorized);
   EXPECT_EQ(r.header("set-cookie"), "");
@@ -261,7 +139,7 @@ void expect_refused(const Reply& r) {
 }
 
 void expect_not_found(const Reply& r) {
-  if (r.ec) return;  // a target the HTTP parser refuses: the connection is closed
+  if (!r.error.empty()) return;  // a target the HTTP parser refuses: the connection is closed
   EXPECT_EQ(r.status, 404u);
   EXPECT_EQ(r.body.find(kSecret), std::string::npos);
 }
@@ -271,7 +149,7 @@ TEST_F(WebServerTest, NoTokenIs401WithTheExactBody) {
   expect_refused(request(port(), "/"));
   expect_refused(request(port(), "/index.html"));
   expect_refused(request(port(), "/nothing-here"));
-  expect_refused(request(port(), "/index.html", {}, http::verb::post));
+  expect_refused(request(port(), "/index.html", {}, "POST"));
 }
 
 TEST_F(WebServerTest, WrongTokenIs401) {
@@ -287,7 +165,7 @@ TEST_F(WebServerTest, WrongTokenIs401) {
 TEST_F(WebServerTest, TokenInQueryServesTheFileAndSetsTheCookie) {
   start();
   const Reply r = request(port(), "/index.html?token=" + kToken);
-  ASSERT_FALSE(r.ec) << r.ec.message();
+  ASSERT_EQ(r.error, "");
   EXPECT_EQ(r.status, 200u);
   EXPECT_EQ(r.body, "<!doctype html><title>irl live</title>");
   EXPECT_EQ(r.header("set-cookie"), "irl_token=" + kToken + "; Path=/; HttpOnly; SameSite=Strict");
@@ -304,7 +182,7 @@ TEST_F(WebServerTest, TokenInQueryServesTheFileAndSetsTheCookie) {
 TEST_F(WebServerTest, CookieAloneServes) {
   start();
   const Reply r = request(port(), "/live.js", "a=b; irl_token=" + kToken + "; c=d");
-  ASSERT_FALSE(r.ec) << r.ec.message();
+  ASSERT_EQ(r.error, "");
   EXPECT_EQ(r.status, 200u);
   EXPECT_EQ(r.body, "console.log('live');");
   EXPECT_EQ(r.header("set-cookie"), "");
@@ -322,8 +200,8 @@ TEST_F(WebServerTest, RootServesIndexAndEditsShowOnReload) {
 
 TEST_F(WebServerTest, HeadGivesTheHeadersOnly) {
   start();
-  const Reply r = request(port(), "/live.js?token=" + kToken, {}, http::verb::head);
-  ASSERT_FALSE(r.ec) << r.ec.message();
+  const Reply r = request(port(), "/live.js?token=" + kToken, {}, "HEAD");
+  ASSERT_EQ(r.error, "");
   EXPECT_EQ(r.status, 200u);
   EXPECT_EQ(r.body, "");
   EXPECT_EQ(r.header("content-length"), std::to_string(std::string("console.log('live');").size()));
@@ -392,9 +270,9 @@ TEST_F(WebServerTest, MediaPipePoseFilesAreServedByExactNameOnly) {
 
 TEST_F(WebServerTest, OnlyGetAndHead) {
   start();
-  for (const auto verb : {http::verb::post, http::verb::put, http::verb::delete_, http::verb::options}) {
+  for (const std::string verb : {"POST", "PUT", "DELETE", "OPTIONS"}) {
     const Reply r = request(port(), "/index.html?token=" + kToken, {}, verb);
-    EXPECT_EQ(r.status, 405u) << http::to_string(verb);
+    EXPECT_EQ(r.status, 405u) << verb;
     EXPECT_EQ(r.body.find("<!doctype"), std::string::npos);
   }
 }
@@ -404,13 +282,13 @@ TEST_F(WebServerTest, WebSocketUpgradeWithoutTokenIs401) {
   {
     WsClient c(port(), "/ws");
     EXPECT_FALSE(c.ok());
-    EXPECT_EQ(c.response().result_int(), 401u);
-    EXPECT_EQ(c.response().body(), kUnauthorized);
+    EXPECT_EQ(c.response_status(), 401u);
+    EXPECT_EQ(c.response_body(), kUnauthorized);
   }
   {
     WsClient c(port(), "/ws?token=ffffffffffffffffffffffffffffffff");
     EXPECT_FALSE(c.ok());
-    EXPECT_EQ(c.response().result_int(), 401u);
+    EXPECT_EQ(c.response_status(), 401u);
   }
   {
     WsClient c(port(), "/other?token=" + kToken);  // the token, but not the socket's path
@@ -425,16 +303,16 @@ TEST_F(WebServerTest, WebSocketUpgradeWithoutTokenIs401) {
 TEST_F(WebServerTest, MessagesReachTheHandlerWithClientAndFlag) {
   start();
   WsClient a(port(), ws_target());
-  ASSERT_TRUE(a.ok()) << a.error().message();
+  ASSERT_TRUE(a.ok()) << a.error();
   ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 1; }));
   WsClient b(port(), ws_target());
-  ASSERT_TRUE(b.ok()) << b.error().message();
+  ASSERT_TRUE(b.ok()) << b.error();
   ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 2; }));
   EXPECT_EQ(events_.opened, (std::vector<int>{1, 2}));
 
-  ASSERT_FALSE(a.write(R"({"type":"pause"})", false));
+  ASSERT_EQ(a.write(R"({"type":"pause"})", false), "");
   ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 1; }));  // then in order
-  ASSERT_FALSE(b.write(std::string("RIFF\0\x01", 6), true));
+  ASSERT_EQ(b.write(std::string("RIFF\0\x01", 6), true), "");
   ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 2; }));
   std::lock_guard lock(events_.mutex);
   EXPECT_EQ(events_.messages[0].client, 1);
@@ -447,16 +325,9 @@ TEST_F(WebServerTest, MessagesReachTheHandlerWithClientAndFlag) {
 
 TEST_F(WebServerTest, CookieAloneUpgrades) {
   start();
-  asio::io_context ioc;
-  websocket::stream<beast::tcp_stream> ws(ioc);
-  auto close = [&] { beast::get_lowest_layer(ws).close(); };
-  const tcp::endpoint endpoint(asio::ip::make_address("127.0.0.1"), port());
-  ASSERT_FALSE(run_bounded(ioc, [&](auto h) { beast::get_lowest_layer(ws).async_connect(endpoint, h); }, close));
-  ws.set_option(websocket::stream_base::decorator(
-      [](websocket::request_type& req) { req.set(http::field::cookie, "irl_token=" + kToken); }));
-  ASSERT_FALSE(run_bounded(ioc, [&](auto h) { ws.async_handshake("127.0.0.1", "/ws", h); }, close));
+  WsClient c(port(), "/ws", "irl_token=" + kToken);
+  ASSERT_TRUE(c.ok()) << c.error();
   EXPECT_TRUE(events_.wait([&] { return events_.opened.size() == 1; }));
-  close();
 }
 
 TEST_F(WebServerTest, BroadcastReachesEveryClientAndSendOnlyOne) {
@@ -471,11 +342,11 @@ TEST_F(WebServerTest, BroadcastReachesEveryClientAndSendOnlyOne) {
   server.broadcast(std::string("\xff\xd8jpeg", 6), true);
   for (WsClient* c : {&a, &b}) {
     auto m = c->read();
-    ASSERT_FALSE(m.ec) << m.ec.message();
+    ASSERT_EQ(m.error, "");
     EXPECT_FALSE(m.binary);
     EXPECT_EQ(m.data, R"({"type":"hello"})");
     m = c->read();
-    ASSERT_FALSE(m.ec) << m.ec.message();
+    ASSERT_EQ(m.error, "");
     EXPECT_TRUE(m.binary);
     EXPECT_EQ(m.data, std::string("\xff\xd8jpeg", 6));
   }
@@ -499,12 +370,12 @@ TEST_F(WebServerTest, OversizeMessageClosesThatClientOnly) {
   ASSERT_TRUE(big.ok() && fine.ok());
   ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 2; }));
 
-  ASSERT_FALSE(fine.write(std::string(1024, 'x'), false));  // at the limit: fine
+  ASSERT_EQ(fine.write(std::string(1024, 'x'), false), "");  // at the limit: fine
   ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 1; }));
   (void)big.write(std::string(1025, 'y'), true);
   const auto m = big.read();
-  EXPECT_EQ(m.ec, websocket::error::closed) << m.ec.message();
-  EXPECT_EQ(big.reason().code, websocket::close_code::too_big);
+  EXPECT_TRUE(m.closed) << m.error;
+  EXPECT_EQ(big.close_code(), 1009);  // too big
   EXPECT_TRUE(events_.wait([&] { return events_.closed.size() == 1; }));
   {
     std::lock_guard lock(events_.mutex);
@@ -512,7 +383,7 @@ TEST_F(WebServerTest, OversizeMessageClosesThatClientOnly) {
     EXPECT_EQ(events_.messages.size(), 1u);
   }
 
-  ASSERT_FALSE(fine.write("still here", false));
+  ASSERT_EQ(fine.write("still here", false), "");
   ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 2; }));
   std::lock_guard lock(events_.mutex);
   EXPECT_EQ(events_.messages[1].client, 2);
@@ -537,7 +408,7 @@ TEST_F(WebServerTest, SlowClientLosesOldFramesNeverTextAndDoesNotStallOthers) {
   int quick_frames = 0, quick_texts = 0;
   for (;;) {
     const auto m = quick.read();
-    ASSERT_FALSE(m.ec) << m.ec.message();
+    ASSERT_EQ(m.error, "");
     if (m.data == "end") break;
     (m.binary ? quick_frames : quick_texts)++;
   }
@@ -548,7 +419,7 @@ TEST_F(WebServerTest, SlowClientLosesOldFramesNeverTextAndDoesNotStallOthers) {
   std::vector<std::string> texts;
   for (;;) {
     const auto m = slow.read();
-    ASSERT_FALSE(m.ec) << m.ec.message();
+    ASSERT_EQ(m.error, "");
     if (m.data == "end") break;
     if (m.binary)
       ++frames;
@@ -626,10 +497,7 @@ TEST_F(WebServerTest, StopWithClientsConnectedIsPromptAndIdempotent) {
   ASSERT_TRUE(a.ok() && b.ok());
   ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 2; }));
   // And an idle, half-sent HTTP request.
-  asio::io_context ioc;
-  tcp::socket idle(ioc);
-  idle.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port()));
-  asio::write(idle, asio::buffer(std::string("GET / HTTP/1.1\r\nHost: x\r\n")));
+  const IdleConnection idle(port(), "GET / HTTP/1.1\r\nHost: x\r\n");
   server.broadcast(std::string(4u << 20, 'f'), true);  // a write in flight, unread
 
   const auto begin = std::chrono::steady_clock::now();
