@@ -1,6 +1,7 @@
 // Benchmarks of the affordance network's Levenberg-Marquardt training on the cleaning
 // table's 371 (state, action) pairs (20 inputs, 30 hidden units, 13 outputs, 1,033
-// weights): 100 epochs end to end, and each phase of one epoch on its own: the
+// weights): 100 epochs end to end (wall time; /1 with parallel trials, the default, /0
+// one trial after another), and each phase of one epoch on its own: the
 // Jacobian (forward passes and per-sample derivatives), J^T J, the damped solve (the
 // dense Cholesky of all 1,033 weights, and the Schur solve over the 630 hidden-layer
 // weights), and the trial error.
@@ -36,7 +37,7 @@ struct Fixture {
     }
     start = mlp::Mlp::random(in, 30, out, false, 2018);
     trained = start;
-    mlp::train_levenberg_marquardt(trained, x, t, {20, 1e-3, 10, 1e10});
+    mlp::train_levenberg_marquardt(trained, x, t, {20, 1e-3, 10, 1e10, true});
   }
 };
 
@@ -45,16 +46,18 @@ const Fixture& fixture() {
   return f;
 }
 
+/// Argument 1: parallel trials (the default), 0: one trial after another.
 void BM_Train100Epochs(benchmark::State& state) {
   const Fixture& f = fixture();
   mlp::LmResult r;
   for (auto _ : state) {
     mlp::Mlp net = f.start;
-    r = mlp::train_levenberg_marquardt(net, f.x, f.t, {100, 1e-3, 10, 1e10});
+    r = mlp::train_levenberg_marquardt(net, f.x, f.t, {100, 1e-3, 10, 1e10, state.range(0) != 0});
     benchmark::DoNotOptimize(net.w1.data());
   }
   const double epochs = static_cast<double>(r.mse.size() - 1);
   state.counters["trials_per_epoch"] = static_cast<double>(r.trials) / epochs;
+  state.counters["unused_trials"] = r.unused_trials;
   state.counters["jacobian_ms"] = 1e3 * r.seconds.jacobian;
   state.counters["jtj_ms"] = 1e3 * r.seconds.normal;
   state.counters["solve_ms"] = 1e3 * r.seconds.solve;
@@ -144,7 +147,7 @@ void BM_MeanSquaredError(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(mlp::mean_squared_error(f.trained, f.x, f.t));
 }
 
-BENCHMARK(BM_Train100Epochs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Train100Epochs)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Jacobian)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NormalBlocks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullNormalEquations)->Unit(benchmark::kMillisecond);

@@ -133,7 +133,7 @@ TEST(LevenbergMarquardt, BeatsPlainGradientDescentOnAKnownRegression) {
   const int epochs = 50;
   Mlp lm = Mlp::random(1, 8, 1, false, 11);
   const Mlp start = lm;
-  const LmResult result = train_levenberg_marquardt(lm, x, t, {epochs, 1e-3, 10, 1e10});
+  const LmResult result = train_levenberg_marquardt(lm, x, t, {epochs, 1e-3, 10, 1e10, true});
   const double lm_error = result.mse.back();
   EXPECT_LT(lm_error, 1e-4);
   for (std::size_t e = 1; e < result.mse.size(); ++e) EXPECT_LE(result.mse[e], result.mse[e - 1]);
@@ -197,6 +197,35 @@ TEST(NetworkFile, RefusesDamagedFiles) {
   EXPECT_NE(load_error(dir / "missing.net").find("missing.net: cannot read"), std::string::npos);
   test::write_file(dir / "empty.net", "");
   EXPECT_FALSE(load_error(dir / "empty.net").empty());
+}
+
+TEST(LevenbergMarquardt, ParallelTrialsGiveTheSameBitsAsOneAfterAnother) {
+  // 4 inputs (two one-hot pairs), 6 hidden units, 3 linear outputs: enough refused
+  // trials that the second thread's solves are used, and training to convergence so
+  // that the stop at mu_max is reached both ways.
+  Eigen::MatrixXd x(16, 4), t(16, 3);
+  for (int n = 0; n < 16; ++n) {
+    x.row(n) << n % 2, 1 - n % 2, (n / 2) % 2, 1 - (n / 2) % 2;
+    for (int k = 0; k < 3; ++k) t(n, k) = std::cos(0.7 * n + 2.0 * k);
+  }
+  for (const int epochs : {5, 200}) {
+    Mlp one = Mlp::random(4, 6, 3, false, 5);
+    Mlp two = one;
+    const LmResult a = train_levenberg_marquardt(one, x, t, {epochs, 1e-3, 10, 1e10, false});
+    const LmResult b = train_levenberg_marquardt(two, x, t, {epochs, 1e-3, 10, 1e10, true});
+    EXPECT_EQ(a.mse, b.mse) << epochs;
+    EXPECT_EQ(a.trials, b.trials) << epochs;
+    EXPECT_EQ(a.mu, b.mu) << epochs;
+    EXPECT_EQ(a.unused_trials, 0);
+    EXPECT_TRUE(one.weights() == two.weights()) << epochs;  // bit for bit
+    if (epochs == 200) {
+      // Every path was taken: the stop at mu_max (7 epochs here), refused trials whose
+      // successor came from the second thread, and second-thread solves left unused.
+      EXPECT_LT(a.mse.size(), 200u);
+      EXPECT_GT(a.trials, static_cast<int>(a.mse.size()) - 1);
+      EXPECT_GT(b.unused_trials, 0);
+    }
+  }
 }
 
 }  // namespace

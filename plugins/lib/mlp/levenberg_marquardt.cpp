@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <ctime>
+#include <future>
 #include <iterator>
 
 #include "schur_solve.h"
@@ -197,6 +198,35 @@ void normal_equations(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::Mat
   jte = nb.g;
 }
 
+namespace {
+
+/// One damped trial: the step for `mu` and, if the damped matrix was positive definite,
+/// the error after it, with the CPU time of the thread that ran it.
+struct Trial {
+  double mu = 0;
+  bool solved = false;
+  double mse = 0;
+  Eigen::VectorXd dw;
+  double solve_seconds = 0, error_seconds = 0;
+  SchurWork work;
+  Mlp net;  ///< the trial's weights
+
+  void run(const SchurSolver& solver, const Eigen::VectorXd& w, const Eigen::MatrixXd& x,
+           const Eigen::MatrixXd& t) {
+    auto t0 = Clock::now();
+    solved = solver.solve(mu, dw, work);
+    solve_seconds = since(t0);
+    error_seconds = 0;
+    if (!solved) return;
+    t0 = Clock::now();
+    net.set_weights(w + dw);
+    mse = mean_squared_error(net, x, t);
+    error_seconds = since(t0);
+  }
+};
+
+}  // namespace
+
 LmResult train_levenberg_marquardt(Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
                                    const LmSettings& settings) {
   LmResult result;
@@ -206,7 +236,12 @@ LmResult train_levenberg_marquardt(Mlp& net, const Eigen::MatrixXd& x, const Eig
   SampleDerivatives sd;
   NormalBlocks blocks;
   SchurSolver solver;
-  Eigen::VectorXd dw;
+  Trial trials[2];
+  trials[0].net = trials[1].net = net;
+  auto account = [&result](const Trial& trial) {
+    result.seconds.solve += trial.solve_seconds;
+    result.seconds.error += trial.error_seconds;
+  };
   bool converged = false;
   for (int epoch = 0; epoch < settings.epochs && !converged; ++epoch) {
     auto t0 = Clock::now();
@@ -219,21 +254,34 @@ LmResult train_levenberg_marquardt(Mlp& net, const Eigen::MatrixXd& x, const Eig
     solver.prepare(blocks);  // what every damping of this epoch shares
     result.seconds.solve += since(t0);
     const Eigen::VectorXd w = net.weights();
+    bool next_ready = false;  // trials[1] holds the damping after trials[0]'s, solved
     while (true) {
-      t0 = Clock::now();
-      const bool solved = solver.solve(mu, dw);
-      result.seconds.solve += since(t0);
+      const Trial* trial = &trials[0];
+      if (next_ready) {
+        trial = &trials[1];
+        next_ready = false;
+      } else if (settings.parallel_trials && mu * settings.mu_factor <= settings.mu_max) {
+        // The damping a refusal leads to, on a second thread; decisions stay those of
+        // one trial after another, so the weights are the same bits.
+        trials[0].mu = mu;
+        trials[1].mu = mu * settings.mu_factor;
+        auto next = std::async(std::launch::async, [&] { trials[1].run(solver, w, x, t); });
+        trials[0].run(solver, w, x, t);
+        next.get();
+        account(trials[1]);
+        next_ready = true;
+      } else {
+        trials[0].mu = mu;
+        trials[0].run(solver, w, x, t);
+      }
+      if (trial == &trials[0]) account(trials[0]);
       ++result.trials;
-      if (solved) {
-        t0 = Clock::now();
-        net.set_weights(w + dw);
-        const double trial = mean_squared_error(net, x, t);
-        result.seconds.error += since(t0);
-        if (trial < mse) {
-          mse = trial;
-          mu = std::max(mu / settings.mu_factor, 1e-300);
-          break;
-        }
+      if (trial->solved && trial->mse < mse) {
+        mse = trial->mse;
+        net.set_weights(w + trial->dw);
+        mu = std::max(mu / settings.mu_factor, 1e-300);
+        if (next_ready) ++result.unused_trials;
+        break;
       }
       mu *= settings.mu_factor;
       if (mu > settings.mu_max) {  // no step lowers the error any more

@@ -24,9 +24,14 @@ struct LmSettings {
   double mu = 1e-3;       ///< initial damping
   double mu_factor = 10;  ///< mu is divided or multiplied by this
   double mu_max = 1e10;   ///< training stops when mu would exceed this
+  /// Solve the damping a refusal would try next (mu times the factor) on a second
+  /// thread while mu's trial runs: the same decisions and weights as one trial after
+  /// another, in less wall time when trials are refused (most epochs here).
+  bool parallel_trials = true;
 };
 
-/// Where the training time went, in seconds of the training thread's CPU time.
+/// Where the training time went, in seconds of CPU time of the threads that ran each
+/// phase (parallel trials: both threads, the unused trials included).
 struct LmSeconds {
   double jacobian = 0;  ///< forward passes and per-sample derivatives
   double normal = 0;    ///< assembling J^T J and J^T e
@@ -38,6 +43,7 @@ struct LmResult {
   std::vector<double> mse;  ///< mean squared error after each epoch (index 0: before training)
   double mu = 0;            ///< the damping at the end
   int trials = 0;           ///< damped solves, taken steps and refused ones
+  int unused_trials = 0;    ///< parallel trials solved but not needed (the step before was taken)
   LmSeconds seconds;
 };
 

@@ -24,7 +24,9 @@ void SchurSolver::prepare(const NormalBlocks& blocks) {
   if (blocks.shared) omega_.noalias() = blocks.w2.transpose() * blocks.w2;
 }
 
-bool SchurSolver::solve(double mu, Eigen::VectorXd& dw) {
+bool SchurSolver::solve(double mu, Eigen::VectorXd& dw, SchurWork& work) const {
+  Eigen::MatrixXd &s = work.s, &scaled = work.scaled, &product = work.product;
+  Eigen::VectorXd &rhs = work.rhs, &v = work.v;
   const NormalBlocks& nb = *blocks_;
   const int hidden = nb.hidden, hb = hidden + 1, outputs = nb.outputs;
   const Eigen::Index p1 = nb.b.rows(), inputs = p1 / hidden;
@@ -36,40 +38,39 @@ bool SchurSolver::solve(double mu, Eigen::VectorXd& dw) {
   for (int k = 0; k < outputs; ++k)
     dgamma.col(k) = gamma_.col(k).cwiseQuotient(
         (lambda_[nb.shared ? 0 : static_cast<std::size_t>(k)].array() + mu).matrix());
-  s_ = nb.b;
-  s_.diagonal().array() += mu;
-  rhs_ = nb.g.head(p1);
+  s = nb.b;
+  s.diagonal().array() += mu;
+  rhs = nb.g.head(p1);
   if (nb.shared) {
     // sum_k C_k^T D C_k = (G^T D G) o (1 1^T kron W^T W), G = Q^T E.
     const Eigen::ArrayXd root = (lambda_[0].array() + mu).rsqrt();
-    scaled_.noalias() = root.matrix().asDiagonal() * g_[0];
-    Eigen::MatrixXd k(p1, p1);
-    k.setZero();
-    k.selfadjointView<Eigen::Lower>().rankUpdate(scaled_.transpose());
+    scaled.noalias() = root.matrix().asDiagonal() * g_[0];
+    product.setZero(p1, p1);
+    product.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose());
     for (Eigen::Index c = 0; c < inputs; ++c)
       for (Eigen::Index r = c; r < inputs; ++r)
-        s_.block(r * hidden, c * hidden, hidden, hidden) -=
-            k.block(r * hidden, c * hidden, hidden, hidden).cwiseProduct(omega_);
+        s.block(r * hidden, c * hidden, hidden, hidden) -=
+            product.block(r * hidden, c * hidden, hidden, hidden).cwiseProduct(omega_);
     // G_k^T v = (1 kron w_k) o (G^T v).
     const Eigen::MatrixXd back = g_[0].transpose() * dgamma;  // p1 x outputs
     for (int j = 0; j < outputs; ++j)
       for (Eigen::Index i = 0; i < inputs; ++i)
-        rhs_.segment(i * hidden, hidden) -=
+        rhs.segment(i * hidden, hidden) -=
             back.col(j).segment(i * hidden, hidden).cwiseProduct(nb.w2.row(j).transpose());
   } else {
     for (int k = 0; k < outputs; ++k) {
       const auto kk = static_cast<std::size_t>(k);
       const Eigen::ArrayXd root = (lambda_[kk].array() + mu).rsqrt();
-      scaled_.noalias() = root.matrix().asDiagonal() * g_[kk];
-      s_.selfadjointView<Eigen::Lower>().rankUpdate(scaled_.transpose(), -1);
-      rhs_.noalias() -= g_[kk].transpose() * dgamma.col(k);
+      scaled.noalias() = root.matrix().asDiagonal() * g_[kk];
+      s.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose(), -1);
+      rhs.noalias() -= g_[kk].transpose() * dgamma.col(k);
     }
   }
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(s_);
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(s);
   if (llt.info() != Eigen::Success) return false;
-  dw.head(p1) = llt.solve(rhs_);
+  dw.head(p1) = llt.solve(rhs);
   // dw2_k = Q_k D_k (gamma_k - G_k dw1).
-  Eigen::VectorXd v(p1);
+  v.resize(p1);
   for (int k = 0; k < outputs; ++k) {
     const auto kk = static_cast<std::size_t>(nb.shared ? 0 : k);
     if (nb.shared) {

@@ -17,6 +17,13 @@
 
 namespace irl::mlp {
 
+/// What one damped solve writes: the Schur complement and work space. Two solves with
+/// their own SchurWork may run at once on one prepared SchurSolver.
+struct SchurWork {
+  Eigen::MatrixXd s, scaled, product;
+  Eigen::VectorXd rhs, v;
+};
+
 class SchurSolver final {
  public:
   /// Decomposes the output blocks and projects the coupling: once per J^T J. The
@@ -24,7 +31,9 @@ class SchurSolver final {
   void prepare(const NormalBlocks& blocks);
   /// dw for damping mu (W1's weights, then W2's); false when the damped matrix is not
   /// positive definite (Levenberg-Marquardt then raises mu).
-  bool solve(double mu, Eigen::VectorXd& dw);
+  bool solve(double mu, Eigen::VectorXd& dw) { return solve(mu, dw, work_); }
+  /// The same with the caller's work space: reads only what prepare() made.
+  bool solve(double mu, Eigen::VectorXd& dw, SchurWork& work) const;
 
  private:
   const NormalBlocks* blocks_ = nullptr;
@@ -33,8 +42,7 @@ class SchurSolver final {
   std::vector<Eigen::MatrixXd> g_;       ///< Q_k^T C_k (one Q^T E when shared)
   Eigen::MatrixXd gamma_;                ///< column k: Q_k^T g2_k
   Eigen::MatrixXd omega_;                ///< shared: W^T W
-  Eigen::MatrixXd s_, scaled_;           ///< the Schur complement and a work matrix
-  Eigen::VectorXd rhs_;
+  SchurWork work_;                       ///< for solve(mu, dw)
 };
 
 }  // namespace irl::mlp
