@@ -9,10 +9,23 @@
 // model), nbest (10), silence_rms (30: quieter recordings get confidence 0), dither,
 // remove_noise, and the noise-suppression front end: denoise (speexdsp's preprocessor on
 // the samples before decoding), denoise_attenuation_db (15, in [1, 60]),
-// denoise_warmup (1 pass, in [0, 4]), denoise_agc (false); docs/speech.md.
+// denoise_warmup (1 pass, in [0, 4]), denoise_agc (false); docs/speech.md; and
+// pocketsphinx's search settings, with narrower beams than pocketsphinx's own defaults.
 #include "speech_recognizer.h"
 
 namespace irl::speech_docks {
+
+/// The fastest setting of `tools/speech_speed` whose accuracy on the default bank is
+/// within 1 point of pocketsphinx's defaults (README "Decoding speed"): beams of 1e-40
+/// (word exits 1e-24) halve the decoding time for 5 of 630 utterances fewer right;
+/// 1e-35 loses 7.
+speech::DecoderSettings decoder_defaults() {
+  speech::DecoderSettings s;
+  s.beam = 1e-40;
+  s.pbeam = 1e-40;
+  s.wbeam = 1e-24;
+  return s;
+}
 
 static const Descriptor& describe_plugin() {
   static const Descriptor d{
@@ -23,7 +36,7 @@ static const Descriptor& describe_plugin() {
       .doc =
           "pocketsphinx 10-best with DOCKS phonetic matching to a sentence list (Twiefel et al. "
           "2014)",
-      .params = speech::speech_params(),
+      .params = speech::speech_params(decoder_defaults()),
       .create = [](const CreateArgs& args) -> std::unique_ptr<Plugin> {
         return std::make_unique<speech::SpeechRecognizer>(args, false);
       },

@@ -16,40 +16,37 @@ namespace irl::speech {
 
 // Measured in docs/speech.md: on the noisy speech bank, with and without.
 constexpr bool kDenoiseByDefault = false;
-// pocketsphinx's own defaults; README "Decoding speed" measures the alternatives.
-const DecoderSettings kDefaultDecoder;
-
-std::vector<ParamSpec> speech_params() {
+std::vector<ParamSpec> speech_params(const DecoderSettings& defaults) {
   return {
       text("sentences", "configs/speech/sentences.yaml", "the in-domain sentence list"),
-      text("model_dir", kDefaultDecoder.model_dir.string(),
+      text("model_dir", defaults.model_dir.string(),
            "pocketsphinx's en-us model: acoustic model, language model, CMU dictionary"),
       integer("nbest", 10, "hypotheses kept from the decoder").at_least(1).at_most(100),
       real("silence_rms", 30, "recordings quieter than this RMS get confidence 0").at_least(0),
       boolean("dither", false, "add 1/2-bit noise before decoding (pocketsphinx -dither)"),
       boolean("remove_noise", true, "pocketsphinx's noise tracking (-remove_noise)"),
-      real("beam", kDefaultDecoder.beam,
+      real("beam", defaults.beam,
            "pocketsphinx -beam: HMMs kept within this ratio of the best")
           .above(0)
           .at_most(1),
-      real("wbeam", kDefaultDecoder.wbeam, "pocketsphinx -wbeam: word exits kept within this ratio")
+      real("wbeam", defaults.wbeam, "pocketsphinx -wbeam: word exits kept within this ratio")
           .above(0)
           .at_most(1),
-      real("pbeam", kDefaultDecoder.pbeam,
+      real("pbeam", defaults.pbeam,
            "pocketsphinx -pbeam: phone transitions kept within this ratio")
           .above(0)
           .at_most(1),
-      integer("ds", kDefaultDecoder.ds, "pocketsphinx -ds: acoustic scores every ds-th frame")
+      integer("ds", defaults.ds, "pocketsphinx -ds: acoustic scores every ds-th frame")
           .at_least(1)
           .at_most(4),
-      integer("topn", kDefaultDecoder.topn, "pocketsphinx -topn: Gaussians scored per codebook")
+      integer("topn", defaults.topn, "pocketsphinx -topn: Gaussians scored per codebook")
           .at_least(1)
           .at_most(64),
-      integer("pl_window", kDefaultDecoder.pl_window,
+      integer("pl_window", defaults.pl_window,
               "pocketsphinx -pl_window: phone lookahead frames, 0 for none (language model only)")
           .at_least(0)
           .at_most(25),
-      boolean("fwdflat", kDefaultDecoder.fwdflat,
+      boolean("fwdflat", defaults.fwdflat,
               "pocketsphinx -fwdflat: the second, flat-lexicon search pass (language model only)"),
       boolean("denoise", kDenoiseByDefault,
               "speexdsp's noise suppression on the 16 kHz samples before decoding "

@@ -15,8 +15,8 @@
 
 namespace irl::speech {
 
-/// The parameters both speech plugins take.
-std::vector<ParamSpec> speech_params();
+/// The parameters both speech plugins take, the decoder's with `defaults` as defaults.
+std::vector<ParamSpec> speech_params(const DecoderSettings& defaults = {});
 
 class SpeechRecognizer : public Recognizer {
  public:
