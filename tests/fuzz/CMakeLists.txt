@@ -5,16 +5,16 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "IRL_FUZZ needs clang's libFuzzer: cmake --preset fuzz")
 endif()
 
-# The readers alone, from the plugins' support folders: the fuzz build need not compile
-# (with ASan, on two cores) the depth tracker, the decoder or the GWR recogniser.
-set(src ${PROJECT_SOURCE_DIR}/plugins)
+# The readers alone, from the plugins' support libraries (plugins/lib): the fuzz build
+# need not compile (with ASan, on two cores) the depth tracker, the decoder or the GWR
+# recogniser.
+set(src ${PROJECT_SOURCE_DIR}/plugins/lib)
 add_library(irl_fuzz_readers STATIC
   ${src}/speech/wav.cpp
   ${src}/gesture/skeleton.cpp ${src}/gesture/depth.cpp ${src}/gesture/gwr.cpp
   ${src}/gesture/gwr_file.cpp
-  ${src}/affordance_mlp/mlp.cpp ${src}/affordance_mlp/network_file.cpp)
-target_include_directories(irl_fuzz_readers PUBLIC ${src}/speech ${src}/gesture
-                                                   ${src}/affordance_mlp)
+  ${src}/mlp/mlp.cpp ${src}/mlp/network_file.cpp)
+target_include_directories(irl_fuzz_readers PUBLIC ${src}/speech ${src}/gesture ${src}/mlp)
 target_link_libraries(irl_fuzz_readers PUBLIC irl_host Eigen3::Eigen fmt::fmt opencv_core
                                               opencv_imgcodecs yaml-cpp)
 irl_set_warnings(irl_fuzz_readers)
