@@ -17,13 +17,14 @@ namespace irl::speech_docks {
 
 /// The fastest setting of `tools/speech_speed` whose accuracy on the default bank is
 /// within 1 point of pocketsphinx's defaults (README "Decoding speed"): beams of 1e-40
-/// (word exits 1e-24) halve the decoding time for 5 of 630 utterances fewer right;
-/// 1e-35 loses 7.
+/// (word exits 1e-24) without the second, flat-lexicon pass decode 3.7 times as fast
+/// for 3 of 630 utterances fewer right; beams of 1e-35 alone lose 7.
 speech::DecoderSettings decoder_defaults() {
   speech::DecoderSettings s;
   s.beam = 1e-40;
   s.pbeam = 1e-40;
   s.wbeam = 1e-24;
+  s.fwdflat = false;
   return s;
 }
 
