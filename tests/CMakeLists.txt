@@ -4,6 +4,9 @@ include(GoogleTest)
 function(irl_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  # Not in unity builds (the asan preset's): test files of one suite each have their
+  # own file-local fixtures and helpers of the same names (kBase, experiment(), Case).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   target_link_libraries(${name} PRIVATE irl_host GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
@@ -106,6 +109,9 @@ function(irl_add_fuzz_replay name)
   add_executable(${name}_replay fuzz/${name}_fuzz.cpp fuzz/replay_main.cpp)
   target_link_libraries(${name}_replay PRIVATE ${ARGN})
   target_include_directories(${name}_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  # Not in a unity source: GCC then warns that the weak LLVMFuzzerInitialize's address
+  # "will never be NULL" (-Waddress), which is what replay_main.cpp tests.
+  set_target_properties(${name}_replay PROPERTIES UNITY_BUILD OFF)
   irl_set_warnings(${name}_replay)
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${name})

@@ -6,7 +6,9 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(irl_live_server STATIC web_server.cpp)
 target_include_directories(irl_live_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(irl_live_server PUBLIC Boost::boost Threads::Threads)
-set_target_properties(irl_live_server PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# UNITY_BUILD OFF: one file, and inside a unity source GCC reports its Impl's fields of
+# anonymous-namespace types (-Wsubobject-linkage).
+set_target_properties(irl_live_server PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD OFF)
 irl_set_warnings(irl_live_server)
 
 # The session: the live delivery, the page's messages, the log, the session's bank and
