@@ -67,7 +67,7 @@
     pendingKey: null,      // {t, label}: a key or button waiting for its decision
     pendingSpeech: null,   // {t, label}: an utterance's end waiting for its decision
     predictionCards: new Map(),
-    utterances: new Map(), // id -> {li, select, label}
+    recordings: new Map(), // "utterance:N" or "gesture:N" -> {li, select, label, state}
     pendingUtterances: [], // list items of utterances sent and not yet recognised
   };
 
@@ -288,7 +288,8 @@
 
     prediction(m) {
       showPrediction(m);
-      if (m.utterance !== undefined && m.utterance !== null) addUtterance(m);
+      if (m.utterance !== undefined && m.utterance !== null) addRecording(m, "utterance");
+      if (m.gesture !== undefined && m.gesture !== null) addRecording(m, "gesture");
     },
 
     fused(m) {
@@ -296,7 +297,8 @@
     },
 
     corrected(m) {
-      const entry = session.utterances.get(String(m.utterance));
+      const kind = m.gesture !== undefined && m.gesture !== null ? "gesture" : "utterance";
+      const entry = session.recordings.get(`${kind}:${m[kind]}`);
       if (!entry) return;
       entry.select.value = m.label;
       const changed = m.label !== entry.label;
@@ -826,14 +828,20 @@
     session.pendingUtterances.push(li);
   }
 
-  function addUtterance(m) {
-    const key = String(m.utterance);
-    const known = session.utterances.get(key);
-    const li = known?.li ?? session.pendingUtterances.shift() ?? document.createElement("li");
+  // One of the session's recordings, utterance or gesture (`kind`), with what was
+  // recognised and a choice of what the person meant (a correction of the session's bank).
+  function addRecording(m, kind) {
+    const n = m[kind];
+    const key = `${kind}:${n}`;
+    const known = session.recordings.get(key);
+    const li = known?.li ?? (kind === "utterance" ? session.pendingUtterances.shift() : null) ??
+      document.createElement("li");
     li.className = "utt";
+    li.dataset.kind = kind;
     const id = document.createElement("span");
     id.className = "utt-id";
-    id.textContent = typeof m.utterance === "number" ? String(m.utterance).padStart(4, "0") : key;
+    const number = typeof n === "number" ? String(n).padStart(4, "0") : String(n);
+    id.textContent = kind === "gesture" ? `gesture ${number}` : number;
     const heard = document.createElement("span");
     heard.className = "utt-heard";
     const label = m.label ?? null;
@@ -844,8 +852,8 @@
     heard.append(conf);
     heard.title = typeof m.detail === "string" ? m.detail : "";
     const select = document.createElement("select");
-    select.setAttribute("aria-label", `what utterance ${key} meant`);
-    select.dataset.utterance = key;
+    select.setAttribute("aria-label", `what ${kind} ${n} meant`);
+    select.dataset[kind] = String(n);
     if (label === null) {
       const placeholder = new Option("meant…", "", true, true);
       placeholder.disabled = true;
@@ -859,14 +867,14 @@
     state.textContent = label === null ? "what did you mean?" : "";
     select.addEventListener("change", () => {
       if (!select.value) return;
-      sendJson({ type: "correct", utterance: m.utterance, label: select.value });
+      sendJson({ type: "correct", [kind]: n, label: select.value });
       state.textContent = "…";
       select.blur();  // keys 1-7 and space advise again
     });
     li.replaceChildren(id, heard, select, state);
     if (!li.parentNode) ui.utterances.prepend(li);
     ui.uttEmpty.hidden = true;
-    session.utterances.set(key, { li, select, label, state });
+    session.recordings.set(key, { li, select, label, state });
   }
 
   // ---------------------------------------------------------------- microphone

@@ -144,6 +144,16 @@ await test.run(async (t) => {
     if (round.fused.accepted) check(round.decision.advised, "accepted advice did not advise the decision");
   }
   await t.screenshot(page, "gestures-injected");
+  // The person says what gesture 2 meant (as for utterances): the bank's class changes,
+  // what was recognised stays.
+  await t.waitIn(page, () => document.querySelector('.utt select[data-gesture="2"]'), 5000, "gesture 2 in the list");
+  await page.select('.utt select[data-gesture="2"]', "grasp");
+  const state = await t.waitIn(page, () => {
+    const s = document.querySelector('.utt[data-kind="gesture"] select[data-gesture="2"]');
+    const text = s && s.parentNode.querySelector(".utt-state").textContent;
+    return /corrected/.test(text) && text;
+  }, 5000, "the page to show gesture 2 corrected");
+  check(state === "corrected to grasp", `gesture 2's state: ${state}`);
   // 2. The real MediaPipe path on the fake camera, lite then full.
   const fps = {};
   // The full model too with IRL_LIVE_POSE_FULL=1 (minutes on a loaded machine).
@@ -183,7 +193,9 @@ await test.run(async (t) => {
     const f = path.join(irl.session, "manifest_gestures.csv");
     return fs.existsSync(f) && fs.readFileSync(f, "utf8").trim().split("\n").length >= 3 && fs.readFileSync(f, "utf8");
   }, 5000, "manifest_gestures.csv");
-  check(/gestures\/0001\.csv,go_left/.test(listed) && /gestures\/0002\.csv,go_right/.test(listed), `manifest_gestures.csv:\n${listed}`);
+  // Gesture 2 was corrected to grasp; what was recognised stays in `recognized`.
+  check(/gestures\/0001\.csv,go_left,.*,go_left,/.test(listed) && /gestures\/0002\.csv,grasp,.*,go_right,/.test(listed),
+    `manifest_gestures.csv:\n${listed}`);
   const steps = readLog(irl.session).filter((l) => l.type === "step" && l.modalities.some((m) => m.gesture));
   check(steps.length >= 1, "no step line names a gesture");
   t.log(`pose fps: ${JSON.stringify(fps)} (headless chromium, software WebGL, 2 shared cores)`);

@@ -41,6 +41,14 @@ TEST(PageMessage, RefusesWhatIsNotAKnownMessage) {
             std::string::npos);
   EXPECT_NE(refusal(R"({"type":"correct","utterance":0,"label":"wipe"})").find("utterance"),
             std::string::npos);
+  EXPECT_NE(refusal(R"({"type":"correct","gesture":0,"label":"wipe"})").find("'gesture'"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"type":"correct","gesture":"2","label":"wipe"})").find("'gesture'"),
+            std::string::npos);
+  // Both numbers: which recording is meant is unclear.
+  EXPECT_NE(refusal(R"({"type":"correct","gesture":2,"utterance":2,"label":"wipe"})")
+                .find("one of them"),
+            std::string::npos);
   EXPECT_NE(refusal(std::string(5000, ' ')).find("5000 bytes"), std::string::npos);
   // Deeply nested text is refused by its size before it is parsed.
   EXPECT_NE(refusal(std::string(4097, '[')).find("4097 bytes"), std::string::npos);
@@ -53,8 +61,13 @@ TEST(PageMessage, TakesEveryKnownMessage) {
   auto pace = parse_page_message(R"({"type":"pace","steps_per_second":0})", kClasses);
   EXPECT_EQ(std::get<SetPace>(std::get<PageMessage>(pace)).steps_per_second, 0);
   auto c = parse_page_message(R"({"type":"correct","utterance":4,"label":"go_right"})", kClasses);
-  EXPECT_EQ(std::get<Correction>(std::get<PageMessage>(c)).utterance, 4);
+  EXPECT_EQ(std::get<Correction>(std::get<PageMessage>(c)).recording, 4);
   EXPECT_EQ(std::get<Correction>(std::get<PageMessage>(c)).label, 1);
+  EXPECT_FALSE(std::get<Correction>(std::get<PageMessage>(c)).gesture);
+  auto g = parse_page_message(R"({"type":"correct","gesture":2,"label":"grasp"})", kClasses);
+  EXPECT_EQ(std::get<Correction>(std::get<PageMessage>(g)).recording, 2);
+  EXPECT_EQ(std::get<Correction>(std::get<PageMessage>(g)).label, 3);
+  EXPECT_TRUE(std::get<Correction>(std::get<PageMessage>(g)).gesture);
   auto step = parse_page_message(R"({"type":"step"})", kClasses);
   EXPECT_EQ(std::get<Control>(std::get<PageMessage>(step)), Control::step);
 }

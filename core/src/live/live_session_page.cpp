@@ -105,10 +105,12 @@ void LiveSession::on_message(int client, bool binary, std::string_view data) {
   if (const auto* frame = std::get_if<SkeletonFrameMessage>(&message))
     return on_skeleton(client, *frame);
   if (const auto* c = std::get_if<Correction>(&message)) {
-    if (!bank_->correct(c->utterance, c->label))
-      return error(client, fmt::format("refused a correction: no utterance {}", c->utterance));
+    const char* kind = c->gesture ? "gesture" : "utterance";
+    SessionBank* bank = c->gesture ? gesture_bank_.get() : bank_.get();
+    if (!bank || !bank->correct(c->recording, c->label))
+      return error(client, fmt::format("refused a correction: no {} {}", kind, c->recording));
     send(0, {{"type", "corrected"},
-             {"utterance", c->utterance},
+             {kind, c->recording},
              {"label", classes_[static_cast<std::size_t>(c->label)]}});
     return;
   }

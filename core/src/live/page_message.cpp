@@ -81,10 +81,13 @@ Result parse_page_message(std::string_view text, const std::vector<std::string>&
       return fmt::format("refused a correction to '{}': not a class; the classes are {}",
                          j.contains("label") ? j["label"].dump() : "(none)",
                          known_classes(classes));
-    if (!j.contains("utterance") || !j["utterance"].is_number_integer() ||
-        j["utterance"].get<long long>() < 1 || j["utterance"].get<long long>() > 1000000)
-      return std::string("refused a correction without a valid 'utterance' number");
-    return PageMessage{Correction{j["utterance"].get<int>(), label}};
+    const bool gesture = j.contains("gesture");
+    const char* key = gesture ? "gesture" : "utterance";
+    if (!j.contains(key) || !j[key].is_number_integer() || j[key].get<long long>() < 1 ||
+        j[key].get<long long>() > 1000000 || (gesture && j.contains("utterance")))
+      return std::string(
+          "refused a correction without a valid 'utterance' or 'gesture' number (one of them)");
+    return PageMessage{Correction{j[key].get<int>(), label, gesture}};
   }
   if (type == "pace") {
     if (!j.contains("steps_per_second") || !j["steps_per_second"].is_number())

@@ -21,9 +21,11 @@ struct KeyAdvice {
 };
 struct SpeechBegin {};
 struct SpeechCancel {};
+/// What the person meant by one of the session's recordings: utterance N, or gesture N.
 struct Correction {
-  int utterance;
+  int recording;  ///< its number in its bank, from 1
   int label;
+  bool gesture = false;  ///< a gesture (the camera's bank), else an utterance
 };
 struct SetPace {
   double steps_per_second;  ///< 0: as fast as possible, else 0.5 .. 50
