@@ -17,6 +17,8 @@ packages=(
   # the speech bank's Festival voices (tools/make_speech_bank --families) and the
   # recognisers' noise-suppression front end (speexdsp's preprocessor)
   festival festvox-kallpc16k festvox-kdlpc16k festvox-us-slt-hts libspeexdsp-dev
+  # irl live's depth camera (OpenNI2; irl builds without it, and then has none)
+  libopenni2-dev
   # plots and reports
   python3 python3-matplotlib python3-numpy
   # the cluster path: a real single-node Slurm for the tests (tools/slurm-local.sh)

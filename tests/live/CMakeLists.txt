@@ -42,6 +42,10 @@ endif()
 irl_add_test(live_gesture_tests SOURCES live_gestures_test.cpp)
 target_link_libraries(live_gesture_tests PRIVATE irl_live irl_gesture_synth)
 target_compile_definitions(live_gesture_tests PRIVATE IRL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The depth camera: depth recordings through the streaming tracker, OpenNI2's Dummy device.
+irl_add_test(live_depth_tests SOURCES live_depth_test.cpp)
+target_link_libraries(live_depth_tests PRIVATE irl_live irl_gesture_synth)
+target_compile_definitions(live_depth_tests PRIVATE IRL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME Live.PoseSkeletonMapping
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/pose_skeleton_test.mjs ${PROJECT_SOURCE_DIR}/web/pose_skeleton.js)
 

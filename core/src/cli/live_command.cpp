@@ -20,11 +20,14 @@
 
 #include "../experiment.h"
 #include "../instantiate.h"
+#include "../live/depth_camera.h"
 #include "../live/live_session.h"
 #include "../live/web_server.h"
 #include "../stage_inputs.h"
-#include "skeleton.h"
 #include "commands.h"
+#include "depth.h"
+#include "depth_skeleton.h"
+#include "skeleton.h"
 #include "replay_media.h"
 #include "table_renderer.h"
 
@@ -37,7 +40,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: irl live FILE [key.path=value ...] [--port N] [--bind ADDR] [--results DIR]\n"
     "                [--resume SESSION] [--point ID] [--ui DIR] [--exit-when-done] [--headless]\n"
-    "                [--sensor FILE]\n"
+    "                [--sensor FILE|FOLDER | --depth-camera URI]\n"
     "\n"
     "Runs agent 0 of the experiment's point in real time and serves a page on which a\n"
     "person advises it by keys, voice and gestures (feedback.delivery: live; docs/live.md,\n"
@@ -53,7 +56,52 @@ constexpr const char* kUsage =
     "  --headless        start the agent at once (default: when the first page connects)\n"
     "  --sensor FILE     play a skeleton CSV (the gesture banks' format) as the camera,\n"
     "                    once, when the agent starts (needs a modality of source camera)\n"
+    "  --sensor FOLDER   the same with a depth recording (depth PNGs and intrinsics.yaml),\n"
+    "                    through the depth hand tracker\n"
+    "  --depth-camera URI  an OpenNI2 depth camera as the camera (URI 'any': the first\n"
+    "                    found), through the depth hand tracker; untested with a device\n"
     "The first line printed is the page's address with its session token.\n";
+
+/// What --sensor or --depth-camera make the camera, or nothing; everything that can be
+/// refused (a file the readers refuse, no device, no camera modality) is refused here,
+/// before a session folder is made.
+live::LiveSession::CameraSource camera_source(const Args& args, const Point& point) {
+  const auto sensor = args.flag("sensor");
+  const auto device = args.flag("depth-camera");
+  if (!sensor && !device) return {};
+  const char* option = sensor ? "--sensor" : "--depth-camera";
+  if (sensor && device) throw InputError("--sensor and --depth-camera: one camera at a time");
+  const auto& ms = point.feedback.modalities;
+  if (std::none_of(ms.begin(), ms.end(), [](const Modality& m) { return m.source == "camera"; }))
+    throw InputError(
+        fmt::format("{}: point '{}' has no modality of source camera", option, point.id));
+  if (device) {
+    std::shared_ptr<live::DepthCamera> camera;
+    try {
+      camera = live::DepthCamera::open(*device);
+    } catch (const std::runtime_error& e) {
+      throw InputError(fmt::format("--depth-camera: {}", e.what()));
+    }
+    fmt::print(stderr, "[irl] depth camera {}\n", camera->description());
+    return [camera](live::LiveGestures& gestures, const std::atomic<bool>& stop) {
+      live::stream_depth_camera(*camera, gestures, stop, stderr);
+    };
+  }
+  gesture::SkeletonRecording recording;
+  try {
+    // A folder is a depth recording, turned into skeletons as a depth camera's frames are.
+    recording = fs::is_directory(*sensor)
+                    ? gesture::track_skeleton(gesture::read_depth_recording(*sensor), *sensor)
+                    : gesture::read_skeleton_csv(*sensor);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("--sensor: {}", e.what()));
+  }
+  // Half a second of standing still before and after, as a person in front of a camera
+  // would: the segmenter learns the rest pose from it.
+  return [r = std::move(recording)](live::LiveGestures& gestures, const std::atomic<bool>& stop) {
+    gestures.play(r, 0.5, stop);
+  };
+}
 
 /// Frames per second of the table view at most.
 constexpr double kFramesPerSecond = 25;
@@ -198,7 +246,8 @@ const char* live_usage() { return kUsage; }
 int live_command(int argc, char** argv) {
   const Args args =
       parse_args(argc, argv, 2,
-                 {"plugin-path", "port", "bind", "results", "resume", "point", "ui", "sensor"},
+                 {"plugin-path", "port", "bind", "results", "resume", "point", "ui", "sensor",
+                  "depth-camera"},
                  {"exit-when-done", "headless"});
   if (args.positional.size() != 1) throw InputError(kUsage);
   const fs::path file = experiment_file(args, "live");
@@ -221,18 +270,7 @@ int live_command(int argc, char** argv) {
   if (!fs::exists(ui / "index.html"))
     throw InputError(fmt::format("--ui: {} holds no index.html (the page's folder)", ui.string()));
 
-  std::optional<gesture::SkeletonRecording> sensor;
-  if (const auto sensor_file = args.flag("sensor")) {
-    const auto& ms = point.feedback.modalities;
-    if (std::none_of(ms.begin(), ms.end(), [](const Modality& m) { return m.source == "camera"; }))
-      throw InputError(fmt::format("--sensor: point '{}' has no modality of source camera",
-                                   point.id));
-    try {
-      sensor = gesture::read_skeleton_csv(*sensor_file);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(fmt::format("--sensor: {}", e.what()));
-    }
-  }
+  live::LiveSession::CameraSource sensor = camera_source(args, point);
 
   live::SessionOptions options;
   options.wait_for_page = !args.has("headless");
@@ -280,7 +318,7 @@ int live_command(int argc, char** argv) {
     if (!options.resume) fs::remove_all(options.dir);
     throw;
   }
-  if (sensor) session->play_sensor(std::move(*sensor));
+  if (sensor) session->play_sensor(std::move(sensor));
   server->start();
   if (address != "127.0.0.1" && address != "::1" && address != "localhost")
     fmt::print(stderr,

@@ -11,9 +11,28 @@ target_link_libraries(irl_live_server PUBLIC Boost::boost Threads::Threads)
 set_target_properties(irl_live_server PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD OFF)
 irl_set_warnings(irl_live_server)
 
+# The depth camera (depth_camera.h) through OpenNI2, when pkg-config finds Debian's
+# libopenni2-dev (tools/install-deps.sh installs it); without it irl says so when asked
+# for a depth camera. IRL_WITH_OPENNI2=OFF builds without it on purpose.
+option(IRL_WITH_OPENNI2 "irl live's depth camera through OpenNI2, if found" ON)
+set(irl_depth_camera no_openni_camera.cpp)
+if(IRL_WITH_OPENNI2)
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(OPENNI2 IMPORTED_TARGET libopenni2)
+  endif()
+  if(OPENNI2_FOUND)
+    set(irl_depth_camera openni_camera.cpp)
+  else()
+    message(STATUS "OpenNI2 (libopenni2-dev) not found: irl live has no depth camera")
+  endif()
+endif()
+
 # The session: the live delivery, the page's messages, the log, the session's bank and
 # the agent's real-time run. Linked into the irl executable and the tests.
 add_library(irl_live STATIC
+  depth_camera.cpp
+  ${irl_depth_camera}
   gesture_segmenter.cpp
   live_delivery.cpp
   live_gestures.cpp
@@ -26,4 +45,9 @@ add_library(irl_live STATIC
 target_include_directories(irl_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # irl_gesture for the skeleton format: the camera's gestures are saved as skeleton CSVs.
 target_link_libraries(irl_live PUBLIC irl_host irl_gesture nlohmann_json::nlohmann_json)
+if(OPENNI2_FOUND)
+  target_link_libraries(irl_live PRIVATE PkgConfig::OPENNI2)
+  # What the tests ask to know whether the Dummy device can be opened.
+  target_compile_definitions(irl_live INTERFACE IRL_HAVE_OPENNI2)
+endif()
 irl_set_warnings(irl_live)

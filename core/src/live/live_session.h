@@ -72,9 +72,12 @@ class LiveSession final {
   void run();
   /// Makes run() return soon (from any thread).
   void stop();
-  /// Plays `recording` as the camera (`irl live --sensor`) on a thread of its own, once
-  /// the agent has started; false if the experiment has no camera modality.
-  bool play_sensor(gesture::SkeletonRecording recording);
+  /// What feeds the camera modality from the server's side (`irl live --sensor`, a depth
+  /// camera): run on a thread of its own once the agent has started, with the session's
+  /// gestures; it returns when `stop` is set (or when it has nothing more to play).
+  using CameraSource = std::function<void(LiveGestures& gestures, const std::atomic<bool>& stop)>;
+  /// Starts `source`; false if the experiment has no camera modality.
+  bool play_sensor(CameraSource source);
 
   /// A page connected: it is sent `hello`.
   void on_open(int client);

@@ -1,5 +1,5 @@
-// The camera side of a live session (docs/gestures.md): skeleton frames from the pages
-// or from a recording played as the camera, segmented and recognised by LiveGestures,
+// The camera side of a live session (docs/gestures.md): skeleton frames from the pages,
+// from a recording played as the camera or from a depth camera, segmented and recognised by LiveGestures,
 // delivered to the fusion step as the camera modality's advice.
 #include <fmt/format.h>
 
@@ -48,18 +48,16 @@ void LiveSession::on_skeleton(int client, const SkeletonFrameMessage& message) {
   gestures_->frame(message.t, frame);
 }
 
-bool LiveSession::play_sensor(gesture::SkeletonRecording recording) {
+bool LiveSession::play_sensor(CameraSource source) {
   if (!gestures_) return false;
-  sensor_ = std::thread([this, r = std::move(recording)] {
+  sensor_ = std::thread([this, source = std::move(source)] {
     {
       std::unique_lock lock(control_mutex_);
       control_changed_.wait(lock,
                             [&] { return stopping_ || page_seen_ || !options_.wait_for_page; });
       if (stopping_) return;
     }
-    // Half a second of standing still before and after, as a person in front of a
-    // camera would: the segmenter learns the rest pose from it.
-    gestures_->play(r, 0.5, sensor_stop_);
+    source(*gestures_, sensor_stop_);
   });
   return true;
 }
