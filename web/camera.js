@@ -29,6 +29,7 @@
     fps: 0,               // results per second, over the last 30
     gesture: null,        // {label, confidence, gesture} of the last recognised gesture
     gesturing: false,
+    held: false,          // the hold button (or the g key) is down
     filesLoaded: [],      // MediaPipe files asked for through locateFile
     // Test hook: one frame of landmarks as MediaPipe would report it, through the same path.
     // Without image landmarks the skeleton is drawn from the world ones, front view.
@@ -41,6 +42,7 @@
   const ui = {
     card: $("camera-card"), status: $("camera-status"), video: $("camera-video"),
     canvas: $("camera-canvas"), segs: Array.from(document.querySelectorAll(".cam-seg")),
+    hold: $("gesture-hold"),
   };
   const ctx = ui.canvas.getContext("2d");
   let pose = null, stream = null, running = false, cameraName = null, times = [], lastT = 0;
@@ -67,6 +69,31 @@
   });
 
   for (const seg of ui.segs) seg.addEventListener("click", () => choose(seg.dataset.model));
+
+  // Held while gesturing: the server cuts the gesture from the press to the release
+  // (docs/gestures.md, "Segmentation"), without waiting for the hand to rest.
+  function hold(down) {
+    if (down === camera.held || !cameraName) return;
+    camera.held = down;
+    ui.hold.classList.toggle("recording", down);
+    live.sendRaw(JSON.stringify({ type: "gesture_hold", down }));
+  }
+  ui.hold.addEventListener("pointerdown", (event) => {
+    event.preventDefault();
+    ui.hold.setPointerCapture(event.pointerId);
+    hold(true);
+  });
+  for (const type of ["pointerup", "pointercancel", "lostpointercapture"]) {
+    ui.hold.addEventListener(type, () => hold(false));
+  }
+  document.addEventListener("keydown", (event) => {
+    if (event.key !== "g" || event.repeat || event.ctrlKey || event.metaKey || event.altKey ||
+        live.typing(event.target)) return;
+    event.preventDefault();
+    hold(true);
+  });
+  document.addEventListener("keyup", (event) => { if (event.key === "g") hold(false); });
+  window.addEventListener("blur", () => hold(false));
 
   function setStatus(text) { ui.status.textContent = text; }
 

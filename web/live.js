@@ -27,6 +27,7 @@
     mic: { mode: "off", ready: false, recording: false, samples: 0, level: -100, error: null },
     hello: null,
     sendRaw: (data) => send(data),
+    typing: (target) => typing(target),  // a key pressed into a form field (camera.js)
     listeners: [],       // functions told every parsed text message (camera.js)
   };
   window.irlLive = irlLive;

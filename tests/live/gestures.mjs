@@ -63,7 +63,10 @@ await test.run(async (t) => {
   const manifest = fs.readFileSync(path.join(bank, "manifest.csv"), "utf8").trim().split("\n").slice(1)
     .map((l) => l.split(","));
   const pick = (cls) => manifest.find((r) => r[1] === cls && r[4] === "test");
-  const plays = ["go_left", "go_right"].map((cls) => ({ cls, file: path.join(bank, pick(cls)[0]) }));
+  // The third gesture is cut by the hold button (the g key), released when the hand is
+  // back at rest: the decision then does not wait for the segmenter's rest confirmation.
+  const plays = [["go_left", false], ["go_right", false], ["go_left", true]]
+    .map(([cls, hold]) => ({ cls, hold, file: path.join(bank, pick(cls)[0]) }));
 
   const irl = await t.startIrl({
     experiment: "experiments/live_gestures.yaml",
@@ -107,7 +110,8 @@ await test.run(async (t) => {
       const a = asks[asks.length - 1];
       return a && !msgs.some((m) => m && m.type === "decision" && m.episode === a.episode && m.step === a.step) && a;
     }, 20000, "the agent to ask");
-    const played = await page.evaluate(async (fs_, gestureEnd) => {
+    const played = await page.evaluate(async (fs_, gestureEnd, holdFrom) => {
+      const key = (type) => document.dispatchEvent(new KeyboardEvent(type, { key: "g", bubbles: true }));
       // When the next decision arrives, on the page's clock.
       window.irlLive.decidedAt = null;
       window.irlLive.listeners.push((m) => {
@@ -118,11 +122,15 @@ await test.run(async (t) => {
       for (let i = 0; i < fs_.length; i += 1) {
         const due = start + (i * 1000) / 30;
         while (performance.now() < due) await new Promise((r) => setTimeout(r, 2));
+        if (i === holdFrom) key("keydown");
         window.irlLive.camera.inject(fs_[i]);
-        if (i === gestureEnd) end = performance.now();
+        if (i === gestureEnd) {
+          if (holdFrom >= 0) key("keyup");
+          end = performance.now();
+        }
       }
       return { end, bytes: window.irlLive.camera.lastFrameBytes };
-    }, frames, still + backAtRest(joints));
+    }, frames, still + backAtRest(joints), play.hold ? still - 5 : -1);
     const round = await t.waitIn(page, (episode, step) => {
       const msgs = window.irlLive.messages;
       const d = msgs.find((m) => m && m.type === "decision" && m.episode === episode && m.step === step);
@@ -132,12 +140,15 @@ await test.run(async (t) => {
     }, 20000, `the gesture's decision (${play.cls})`, ask.episode, ask.step);
     round.latencyMs = round.at - played.end;
     round.cls = play.cls;
+    round.hold = play.hold;
     round.bytes = played.bytes;
     results.push(round);
     t.log(`${play.cls}: recognised ${round.prediction.label} ${round.prediction.confidence} ` +
           `(recognition ${(round.prediction.seconds * 1000).toFixed(0)} ms); fused ${round.fused.label} ` +
           `${round.fused.confidence.toFixed(2)} accepted ${round.fused.accepted}; action ${round.decision.action}; ` +
-          `hand back at rest -> decision ${round.latencyMs.toFixed(0)} ms (0.4 s of it confirms the rest); frame message ${round.bytes} bytes`);
+          (play.hold ? `hold button released with the hand back at rest -> decision ${round.latencyMs.toFixed(0)} ms`
+            : `hand back at rest -> decision ${round.latencyMs.toFixed(0)} ms (0.4 s of it confirms the rest)`) +
+          `; frame message ${round.bytes} bytes`);
     check(round.prediction.label === play.cls, `${play.cls} was recognised as ${round.prediction.label}`);
     const g = round.fused.modalities.find((m) => m.name === "gestures");
     check(g && g.label === play.cls, `the fusion saw gestures ${JSON.stringify(g)}`);
@@ -191,10 +202,11 @@ await test.run(async (t) => {
   // The session's gesture bank: one skeleton CSV per gesture, listed with its label.
   const listed = await until(() => {
     const f = path.join(irl.session, "manifest_gestures.csv");
-    return fs.existsSync(f) && fs.readFileSync(f, "utf8").trim().split("\n").length >= 3 && fs.readFileSync(f, "utf8");
+    return fs.existsSync(f) && fs.readFileSync(f, "utf8").trim().split("\n").length >= 4 && fs.readFileSync(f, "utf8");
   }, 5000, "manifest_gestures.csv");
   // Gesture 2 was corrected to grasp; what was recognised stays in `recognized`.
-  check(/gestures\/0001\.csv,go_left,.*,go_left,/.test(listed) && /gestures\/0002\.csv,grasp,.*,go_right,/.test(listed),
+  check(/gestures\/0001\.csv,go_left,.*,go_left,/.test(listed) && /gestures\/0002\.csv,grasp,.*,go_right,/.test(listed) &&
+    /gestures\/0003\.csv,go_left,.*,go_left,/.test(listed),
     `manifest_gestures.csv:\n${listed}`);
   const steps = readLog(irl.session).filter((l) => l.type === "step" && l.modalities.some((m) => m.gesture));
   check(steps.length >= 1, "no step line names a gesture");

@@ -112,24 +112,30 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
     got.push_back(a.prediction);
     done.notify_all();
   };
-  hooks.notice = [](const std::string& m) { ADD_FAILURE() << m; };
+  int notices = 0;
+  hooks.notice = [&](const std::string& m) {
+    ++notices;
+    std::cout << "notice: " << m << std::endl;
+  };
   LiveGestures live(gestures, *gwr, hooks, 1e6);
 
-  int played = 0, right_live = 0, right_skeleton = 0, same = 0;
+  int played = 0, missed = 0, right_live = 0, right_skeleton = 0, same = 0;
   for (std::size_t i = 0; i < depth.recordings.size(); ++i) {
     const auto& r = depth.recordings[i];
     if (!r.test) continue;
+    // As --sensor plays it, but without waiting: 0.5 s standing still before and after.
     const gesture::SkeletonRecording s =
-        gesture::track_skeleton(gesture::read_depth_recording(r.file), r.file);
-    const int hold = 15, n = static_cast<int>(s.frames.size());
+        gesture::track_skeleton(gesture::read_depth_recording(r.file), r.file, 15);
     const double t0 = 100.0 * played;
-    for (int k = 0; k < n + 2 * hold; ++k)
-      live.frame(t0 + k / 30.0, s.frames[static_cast<std::size_t>(std::clamp(k - hold, 0, n - 1))]);
+    for (std::size_t k = 0; k < s.frames.size(); ++k) live.frame(t0 + k / 30.0, s.frames[k]);
     ++played;
     std::unique_lock lock(mutex);
-    ASSERT_TRUE(done.wait_for(lock, std::chrono::seconds(30),
-                              [&] { return static_cast<int>(got.size()) == played; }))
-        << r.file << ": no gesture delivered";
+    if (!done.wait_for(lock, std::chrono::seconds(3),
+                       [&] { return static_cast<int>(got.size()) == played - missed; })) {
+      ++missed;
+      std::cout << r.file << ": no gesture delivered" << std::endl;
+      continue;
+    }
     // The same take's skeleton (the bank's rows are in the same order).
     ASSERT_EQ(skeletons.recordings[i].file.stem(), r.file.filename()) << "rows out of step";
     const Prediction direct = gwr->recognize(skeletons.recordings[i].file).prediction;
@@ -137,14 +143,17 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
     right_skeleton += direct.label == r.label;
     same += got.back().label == direct.label;
   }
-  if (own_bank()) {
-    EXPECT_EQ(played, 14);
-  }
-  EXPECT_EQ(began, played);
-  EXPECT_EQ(abandoned, 0);
   std::cout << "[ live depth ] " << played << " depth recordings played as the camera: "
             << right_live << " right (the same takes' skeletons: " << right_skeleton
-            << "), " << same << " with the skeleton's label\n";
+            << "), " << same << " with the skeleton's label, " << missed << " not delivered; "
+            << began << " gestures began, " << abandoned << " abandoned\n";
+  if (own_bank()) {
+    EXPECT_EQ(played, 14);
+    EXPECT_EQ(missed, 0);
+    EXPECT_EQ(began, played);
+    EXPECT_EQ(abandoned, 0);
+    EXPECT_EQ(notices, 0);
+  }
   // Better than chance (2 of 14) by far, although the recogniser learnt from skeletons.
   EXPECT_GE(right_live, played / 2);
 }

@@ -62,6 +62,10 @@ TEST(SkeletonMessage, TakesSixtyNumbersAndRefusesTheRest) {
   EXPECT_NE(refusal(frame_json(bad_confidence)).find("confidence"), std::string::npos);
   EXPECT_NE(refusal(frame_json(numbers(60, "0"), "-1")).find("'t'"), std::string::npos);
   EXPECT_NE(refusal(R"({"type":"skeleton","joints":[]})").find("'t'"), std::string::npos);
+  EXPECT_NE(refusal(R"({"type":"gesture_hold","down":1})").find("boolean 'down'"), std::string::npos);
+  auto hold = parse_page_message(R"({"type":"gesture_hold","down":true})", kClasses);
+  ASSERT_TRUE(std::holds_alternative<PageMessage>(hold));
+  EXPECT_TRUE(std::get<GestureHold>(std::get<PageMessage>(hold)).down);
 }
 
 /// A person standing 2.5 m in front of the sensor, the right hand (at -x) at `hand`
@@ -138,6 +142,46 @@ TEST(GestureSegmenter, TruncatesAtTenSecondsAndWaitsForRest) {
   events = feed(s, t, 1.0, 30, [](double) { return Eigen::Vector3d(0, 0.5, -0.3); });
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].event, GestureSegmenter::Event::began);
+}
+
+// The hold button: the gesture is what happens between press and release, whatever the
+// hand does (a pause at rest in the middle ends nothing); the release ends it at once.
+TEST(GestureSegmenter, AHeldButtonCutsTheGestureFromPressToRelease) {
+  GestureSegmenter s;
+  double t = 0;
+  const auto still = [](double) { return Eigen::Vector3d::Zero(); };
+  EXPECT_TRUE(feed(s, t, 1.0, 30, still).empty());
+  EXPECT_EQ(s.hold(true).event, GestureSegmenter::Event::began);
+  EXPECT_TRUE(s.in_gesture());
+  EXPECT_EQ(s.hold(true).event, GestureSegmenter::Event::none);  // a repeat changes nothing
+  // Out, 0.6 s back at rest (the hand alone would end the gesture here), out again.
+  EXPECT_TRUE(feed(s, t, 0.4, 30, [](double) { return Eigen::Vector3d(-0.6, 0.2, 0); }).empty());
+  EXPECT_TRUE(feed(s, t, 0.6, 30, still).empty());
+  EXPECT_TRUE(feed(s, t, 0.4, 30, [](double) { return Eigen::Vector3d(0, 0.5, -0.3); }).empty());
+  EXPECT_TRUE(s.in_gesture());
+  const auto released = s.hold(false);
+  ASSERT_EQ(released.event, GestureSegmenter::Event::ended);
+  // The 15 rest frames before the press, then 1.4 s held.
+  EXPECT_NEAR(static_cast<double>(released.recording.frames.size()), 15 + 42, 1);
+  EXPECT_NEAR(released.recording.frames.back()[Joint::right_hand].position.z(), 2.2, 1e-9);
+  EXPECT_FALSE(s.in_gesture());
+  // The hand still away after the release begins nothing; once back at rest, it does.
+  EXPECT_TRUE(feed(s, t, 0.5, 30, [](double) { return Eigen::Vector3d(0, 0.5, -0.3); }).empty());
+  EXPECT_TRUE(feed(s, t, 0.5, 30, still).empty());
+  const auto events = feed(s, t, 0.3, 30, [](double) { return Eigen::Vector3d(-0.6, 0.2, 0); });
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].event, GestureSegmenter::Event::began);
+  // A gesture the hand began is ended by the release too, even mid-movement.
+  EXPECT_EQ(s.hold(true).event, GestureSegmenter::Event::none);
+  feed(s, t, 0.3, 30, [](double) { return Eigen::Vector3d(-0.6, 0.2, 0); });
+  EXPECT_EQ(s.hold(false).event, GestureSegmenter::Event::ended);
+  // A press shorter than min_frames is dropped with a reason.
+  feed(s, t, 1.0, 30, still);
+  EXPECT_EQ(s.hold(true).event, GestureSegmenter::Event::began);
+  feed(s, t, 0.2, 30, still);
+  const auto tap = s.hold(false);
+  EXPECT_EQ(tap.event, GestureSegmenter::Event::none);
+  EXPECT_NE(tap.why.find("less than 0.4 s"), std::string::npos) << tap.why;
 }
 
 TEST(GestureSegmenter, LostTrackingAbandonsAndOldFramesAreRefused) {

@@ -8,7 +8,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
+
 #include <ctime>
 #include <filesystem>
 #include <mutex>
@@ -87,19 +89,23 @@ live::LiveSession::CameraSource camera_source(const Args& args, const Point& poi
       live::stream_depth_camera(*camera, gestures, stop, stderr);
     };
   }
+  // Half a second of standing still before and after, as a person in front of a camera
+  // would: the segmenter learns the rest pose from it. A folder is a depth recording,
+  // turned into skeletons as a depth camera's frames are (standing still in depth).
+  constexpr double kStill = 0.5;
+  const bool depth = fs::is_directory(*sensor);
   gesture::SkeletonRecording recording;
   try {
-    // A folder is a depth recording, turned into skeletons as a depth camera's frames are.
-    recording = fs::is_directory(*sensor)
-                    ? gesture::track_skeleton(gesture::read_depth_recording(*sensor), *sensor)
-                    : gesture::read_skeleton_csv(*sensor);
+    recording = depth ? gesture::track_skeleton(
+                            gesture::read_depth_recording(*sensor), *sensor,
+                            static_cast<int>(std::lround(kStill * gesture::kFramesPerSecond)))
+                      : gesture::read_skeleton_csv(*sensor);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("--sensor: {}", e.what()));
   }
-  // Half a second of standing still before and after, as a person in front of a camera
-  // would: the segmenter learns the rest pose from it.
-  return [r = std::move(recording)](live::LiveGestures& gestures, const std::atomic<bool>& stop) {
-    gestures.play(r, 0.5, stop);
+  return [r = std::move(recording), still = depth ? 0.0 : kStill](
+             live::LiveGestures& gestures, const std::atomic<bool>& stop) {
+    gestures.play(r, still, stop);
   };
 }
 

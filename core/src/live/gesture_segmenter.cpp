@@ -93,7 +93,7 @@ GestureSegmenter::Result GestureSegmenter::step(const SkeletonFrame& frame) {
     }
     lost_ = 0;
     const double distance = ((*hands)[static_cast<std::size_t>(hand_)] - rest_[static_cast<std::size_t>(hand_)]).norm();
-    back_ = distance < o_.rest_distance ? back_ + 1 : 0;
+    back_ = distance < o_.rest_distance && !held_ ? back_ + 1 : 0;
     const int length = static_cast<int>(current_.frames.size());
     if (back_ >= o_.rest_frames) {
       const int moving = length - departure_ - back_;
@@ -137,6 +137,7 @@ GestureSegmenter::Result GestureSegmenter::step(const SkeletonFrame& frame) {
       rest_count_ = 1;
     } else if (++rest_count_ >= kRestLearning) {
       state_ = State::idle;
+      rest_known_ = true;
     }
     for (int h = 0; h < 2; ++h)
       rest_[static_cast<std::size_t>(h)] += kRestFollow * ((*hands)[static_cast<std::size_t>(h)] - rest_[static_cast<std::size_t>(h)]);
@@ -161,6 +162,37 @@ GestureSegmenter::Result GestureSegmenter::step(const SkeletonFrame& frame) {
       rest_[static_cast<std::size_t>(k)] += kRestFollow * ((*hands)[static_cast<std::size_t>(k)] - rest_[static_cast<std::size_t>(k)]);
   preroll_.push_back(frame);
   if (static_cast<int>(preroll_.size()) > o_.preroll_frames) preroll_.pop_front();
+  return r;
+}
+
+GestureSegmenter::Result GestureSegmenter::hold(bool down) {
+  Result r;
+  if (down == held_) return r;
+  held_ = down;
+  if (down) {
+    if (state_ == State::gesture) return r;  // begun by the hand: the release ends it
+    state_ = State::gesture;
+    back_ = lost_ = 0;
+    current_.frames.assign(preroll_.begin(), preroll_.end());
+    departure_ = static_cast<int>(current_.frames.size());
+    r.event = Event::began;
+    return r;
+  }
+  if (state_ != State::gesture) return r;  // abandoned or truncated while held
+  // The hand may still be away: no new gesture begins before it has rested (or, if no
+  // rest pose was learned yet, before one is).
+  state_ = rest_known_ ? State::wait_for_rest : State::learning_rest;
+  rest_count_ = 0;
+  preroll_.clear();
+  if (static_cast<int>(current_.frames.size()) - departure_ < o_.min_frames) {
+    current_.frames.clear();
+    r.why = fmt::format("gesture held for less than {:.1f} s: dropped",
+                        o_.min_frames / gesture::kFramesPerSecond);
+    return r;
+  }
+  r.event = Event::ended;
+  r.recording = std::move(current_);
+  current_ = {};
   return r;
 }
 

@@ -2,8 +2,8 @@
 // at the page's rate and clock; they are resampled to the skeleton format's 30 frames
 // per second, and a gesture is cut out where a hand leaves its rest pose and comes
 // back, with rest frames before and after as the gesture banks' recordings have (the
-// recogniser finds its active segment from them). A hand's rest pose is where it
-// stays while no gesture is made, relative to the torso in shoulder widths, as the
+// recogniser finds its active segment from them), or between the press and the release
+// of the page's hold button. A hand's rest pose is where it stays while no gesture is made, relative to the torso in shoulder widths, as the
 // recogniser's features measure it. Not thread-safe: one caller.
 #pragma once
 
@@ -41,6 +41,12 @@ class GestureSegmenter final {
   /// most one gesture ends per frame at 30 fps or less; faster frames are resampled).
   /// A frame not later than the previous one is refused with `why` set and nothing changed.
   Result add(double t, const gesture::SkeletonFrame& frame);
+  /// The page's button held while gesturing (docs/gestures.md, "Segmentation"): pressed,
+  /// it begins a gesture at once (with the rest frames before, as the hand's departure
+  /// does; a gesture the hand has begun goes on), and while it is held the hand's return
+  /// to rest ends nothing; released, it ends the gesture at once. A gesture held for
+  /// less than min_frames is dropped with `why` set. Returns began, ended or none.
+  Result hold(bool down);
   /// A gesture is being made.
   bool in_gesture() const { return state_ == State::gesture; }
   /// Frames processed at 30 fps since the start (for tests and rates).
@@ -59,6 +65,7 @@ class GestureSegmenter final {
   gesture::SkeletonRecording current_;
   std::array<Eigen::Vector3d, 2> rest_{};
   int rest_count_ = 0, back_ = 0, lost_ = 0, hand_ = 0, departure_ = 0;
+  bool held_ = false, rest_known_ = false;
   long frames_ = 0;
 };
 

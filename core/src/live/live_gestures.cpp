@@ -40,6 +40,19 @@ void LiveGestures::frame(double t, const gesture::SkeletonFrame& frame) {
       r = segmenter_.add(t, frame);
     }
   }
+  handle(std::move(r));
+}
+
+void LiveGestures::hold(bool down) {
+  GestureSegmenter::Result r;
+  {
+    std::lock_guard lock(frame_mutex_);
+    r = segmenter_.hold(down);
+  }
+  handle(std::move(r));
+}
+
+void LiveGestures::handle(GestureSegmenter::Result r) {
   switch (r.event) {
     case GestureSegmenter::Event::began:
       if (hooks_.began) hooks_.began();

@@ -47,6 +47,8 @@ class LiveGestures final {
   /// One frame at source time `t` (seconds); thread-safe. Over the rate limit the frame
   /// is dropped (a notice at most once a second says so).
   void frame(double t, const gesture::SkeletonFrame& frame);
+  /// The page's hold button pressed or released (GestureSegmenter::hold); thread-safe.
+  void hold(bool down);
   /// Plays `recording` as the camera at 30 fps, standing still for `still` seconds
   /// before and after it, on the calling thread; returns early when `stop` is set.
   void play(const gesture::SkeletonRecording& recording, double still,
@@ -56,6 +58,7 @@ class LiveGestures final {
 
  private:
   void recognise();  // the worker
+  void handle(GestureSegmenter::Result r);  // a segmenter's event, outside frame_mutex_
   void deliver(gesture::SkeletonRecording recording);
 
   SessionBank& bank_;

@@ -104,6 +104,10 @@ void LiveSession::on_message(int client, bool binary, std::string_view data) {
   }
   if (const auto* frame = std::get_if<SkeletonFrameMessage>(&message))
     return on_skeleton(client, *frame);
+  if (const auto* hold = std::get_if<GestureHold>(&message)) {
+    if (!gestures_) return error(client, "refused gesture_hold: this experiment has no camera modality");
+    return gestures_->hold(hold->down);
+  }
   if (const auto* c = std::get_if<Correction>(&message)) {
     const char* kind = c->gesture ? "gesture" : "utterance";
     SessionBank* bank = c->gesture ? gesture_bank_.get() : bank_.get();

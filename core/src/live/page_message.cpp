@@ -89,6 +89,11 @@ Result parse_page_message(std::string_view text, const std::vector<std::string>&
           "refused a correction without a valid 'utterance' or 'gesture' number (one of them)");
     return PageMessage{Correction{j[key].get<int>(), label, gesture}};
   }
+  if (type == "gesture_hold") {
+    if (!j.contains("down") || !j["down"].is_boolean())
+      return std::string("refused a gesture_hold without a boolean 'down'");
+    return PageMessage{GestureHold{j["down"].get<bool>()}};
+  }
   if (type == "pace") {
     if (!j.contains("steps_per_second") || !j["steps_per_second"].is_number())
       return std::string("refused a pace without 'steps_per_second'");
@@ -104,7 +109,7 @@ Result parse_page_message(std::string_view text, const std::vector<std::string>&
   if (type == "finish_episode") return PageMessage{Control::finish_episode};
   return fmt::format(
       "refused a message of unknown type '{}'; known: advice, speech_begin, speech_cancel, "
-      "correct, pace, pause, play, step, finish_episode, skeleton",
+      "correct, pace, pause, play, step, finish_episode, skeleton, gesture_hold",
       type.substr(0, 40));
 }
 

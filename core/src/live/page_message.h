@@ -27,6 +27,10 @@ struct Correction {
   int label;
   bool gesture = false;  ///< a gesture (the camera's bank), else an utterance
 };
+/// The page's button held while gesturing: pressed (down) or released.
+struct GestureHold {
+  bool down;
+};
 struct SetPace {
   double steps_per_second;  ///< 0: as fast as possible, else 0.5 .. 50
 };
@@ -42,7 +46,7 @@ inline constexpr double kMaxJointDistance = 20;
 enum class Control { pause, play, step, finish_episode };
 
 using PageMessage = std::variant<KeyAdvice, SpeechBegin, SpeechCancel, Correction, SetPace, Control,
-                                 SkeletonFrameMessage>;
+                                 SkeletonFrameMessage, GestureHold>;
 
 /// The message in `text`, or the reason it is refused (`error` set, result unset).
 /// `classes` are the advice classes by label.

@@ -17,7 +17,10 @@ namespace {
 
 using namespace tracker;
 
-constexpr std::size_t kWindow = 90;  // frames (3 s at 30 fps) of the running medians
+// Frames of the running medians: the trunk width over 10 s (an arm out of the trunk
+// narrows the silhouette, and a gesture of a few seconds must not move the body's scale),
+// the head's top over 3 s.
+constexpr std::size_t kScaleWindow = 300, kHeadWindow = 90;
 constexpr double kInferred = 0.5;    // confidence of a joint from the body model
 constexpr double kHeadBelowTop = 0.1;  // the head joint lies this far under the head's top, m
 // Half the shoulder width in trunk widths. The silhouette's trunk is wider than the
@@ -27,10 +30,19 @@ constexpr double kHeadBelowTop = 0.1;  // the head joint lies this far under the
 // none of which is in the default bank or the tests' bank; 10% to 90%: 0.62 to 0.77).
 // Real bodies and clothes will differ.
 constexpr double kShoulderHalfWidth = 0.35;
+// A hand this far out of the trunk (trunk radii) is out; nearer, it rests. Hanging arms
+// touch the trunk's cylinder, and their ends flicker between hand and elbow from frame
+// to frame (an elbow that sticks out is up to 1.5 radii out), which the segmenter would
+// take for movement. Chosen on the default bank's training subjects (s00 to s03, 112
+// recordings): of the arm ends of resting bodies (outside the gesture and 5 frames
+// either side), 0.13% of 4,530 are out at 1.5, 2.6% at 1.4, 11% at 1.2; of the
+// gesturing hand's in the gesture's middle, 6.6% of 6,830 rest at 1.5 (a hand near the
+// chest), 4.0% at 1.4.
+constexpr double kHandOut = 1.5;
 
-void keep(std::deque<double>& window, double value) {
+void keep(std::deque<double>& window, double value, std::size_t size) {
   window.push_back(value);
-  if (window.size() > kWindow) window.pop_front();
+  if (window.size() > size) window.pop_front();
 }
 
 /// The value at `fraction` of the sorted window (0.5: the median).
@@ -64,16 +76,16 @@ SkeletonFrame DepthSkeletonTracker::add(const cv::Mat& depth) {
   // The body model from the last frames: the trunk width's median, the head's top as
   // the low tenth of the frames' tops (a raised hand hides it in some), and where this
   // frame sees the head, the torso centre under its crown (as track_hand does).
-  keep(scales_, body.scale);
+  keep(scales_, body.scale, kScaleWindow);
   const double s = quantile(scales_, 0.5);
-  if (!std::isnan(body.head_top)) keep(tops_, body.head_top);
+  if (!std::isnan(body.head_top)) keep(tops_, body.head_top, kHeadWindow);
   double top = kHeadTop * s;  // above the torso centre
   if (!tops_.empty()) {
     const double head_top = quantile(tops_, 0.1);
     const bool seen = !std::isnan(body.head_x) && std::abs(body.head_top - head_top) < kHeadSeen &&
                       std::abs(body.head_x - body.centre.x()) < kHeadSeen * 2;
     if (seen) {
-      keep(below_, head_top - body.centre.y());
+      keep(below_, head_top - body.centre.y(), kHeadWindow);
       body.centre.x() = body.head_x;
       body.centre.y() = head_top - quantile(below_, 0.5);
     }
@@ -103,7 +115,8 @@ SkeletonFrame DepthSkeletonTracker::add(const cv::Mat& depth) {
     hands[side] = arm_end(cloud, depth, k_, body, t, t.shoulder(side), o_, [&](const Eigen::Vector3d& r) {
       return (r.x() < 0) == (side == 0) || t.in_front(r);
     });
-    if (!(hands[side].ok && hands[side].extension >= o_.min_extension)) hands[side].ok = false;
+    if (!(hands[side].ok && hands[side].extension >= std::max(kHandOut, o_.min_extension)))
+      hands[side].ok = false;
   }
   // One hand in front of the body is both sides' arm end: it is the hand of the side whose
   // hand was nearer to it in the last frame; the other hand stays where it was.
@@ -129,13 +142,20 @@ SkeletonFrame DepthSkeletonTracker::add(const cv::Mat& depth) {
 }
 
 SkeletonRecording track_skeleton(const DepthRecording& recording,
-                                 const std::filesystem::path& folder,
+                                 const std::filesystem::path& folder, int still_frames,
                                  const HandTrackerOptions& options) {
   const std::string name = folder.empty() ? std::string("depth recording") : folder.string();
   SkeletonRecording out;
   try {
     DepthSkeletonTracker tracker(recording.intrinsics, options);
-    for (const cv::Mat& frame : recording.frames) out.frames.push_back(tracker.add(frame));
+    const int n = static_cast<int>(recording.frames.size());
+    // A camera has seen the person before the gesture: the tracker's medians first settle
+    // on the recording's first second (not output).
+    if (still_frames > 0)
+      for (int i = 0; i < std::min(n, static_cast<int>(kFramesPerSecond)); ++i)
+        tracker.add(recording.frames[static_cast<std::size_t>(i)]);
+    for (int i = n ? -still_frames : 0; i < n + (n ? still_frames : 0); ++i)
+      out.frames.push_back(tracker.add(recording.frames[static_cast<std::size_t>(std::clamp(i, 0, n - 1))]));
     if (tracker.person_frames() == 0)
       throw std::invalid_argument(
           fmt::format("no person found in any of the {} frames", recording.frames.size()));

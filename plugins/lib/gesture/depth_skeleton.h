@@ -12,9 +12,10 @@
 //     above the centre; 0.70 trunk widths apart, the ratio measured on synthetic bodies
 //     of another seed than the banks'); head under the head's top; hips from the model. All but the torso
 //     are estimates (confidence 0.5), as a skeleton tracker marks inferred joints.
-//   - hands: each side's arm end where it is out of the trunk (min_extension), with
-//     confidence 1; otherwise (an arm hanging at the side is inside the trunk's
-//     cylinder) the model's resting hand below the shoulder, confidence 0.5. One hand in
+//   - hands: each side's arm end where it is well out of the trunk (1.5 trunk radii), with
+//     confidence 1; otherwise (a hanging arm touches the trunk's cylinder, and its end
+//     flickers between hand and elbow) the model's resting hand below the shoulder,
+//     confidence 0.5. One hand in
 //     front of the body is the arm end of both sides: it goes to the side whose hand was
 //     nearer in the last frame, and the other hand is held where it was (0.5).
 //   - elbows, knees, feet: not tracked (confidence 0).
@@ -59,10 +60,12 @@ class DepthSkeletonTracker final {
 };
 
 /// A depth recording as the tracker streams it, frame by frame (what `irl live --sensor
-/// FOLDER` plays). A recording in which no frame has a person is std::invalid_argument
-/// naming `folder`.
+/// FOLDER` plays), with its first and last frame shown `still_frames` times more before
+/// and after it (a person standing still: the tracker's medians settle, the segmenter
+/// learns the rest pose). A recording in which no frame has a person is
+/// std::invalid_argument naming `folder`.
 SkeletonRecording track_skeleton(const DepthRecording& recording,
-                                 const std::filesystem::path& folder = {},
+                                 const std::filesystem::path& folder = {}, int still_frames = 0,
                                  const HandTrackerOptions& options = {});
 
 }  // namespace irl::gesture
