@@ -1,7 +1,7 @@
 // Benchmarks of the gesture recogniser on the default bank (tools/make_gesture_bank):
 // training (features of the chosen recordings, both GWR layers; nothing saved) with 4
-// recordings per class and with all, and recognising one 3 s skeleton recording
-// (reading the CSV, the features, both layers, the vote).
+// recordings per class and with all, recognising one 3 s skeleton recording (reading
+// the CSV, the features, both layers, the vote), and the depth trackers.
 //   build/release/bin/gesture_bench [--benchmark_repetitions=5]
 #include <benchmark/benchmark.h>
 
@@ -9,7 +9,11 @@
 
 #include "irl/environment.h"
 #include "irl/recognizer.h"
+#include "depth_renderer.h"
+#include "depth_skeleton.h"
+#include "hand_tracker.h"
 #include "recording_bank.h"
+#include "skeleton.h"
 #include "test_support.h"
 
 namespace irl {
@@ -80,9 +84,48 @@ void BM_RecognizeThreeSecondSkeleton(benchmark::State& state) {
   state.SetLabel(pick->file.filename().string());
 }
 
+// The live depth camera's cost per frame: one 320x240 depth frame through the streaming
+// tracker to skeleton joints (gesture::DepthSkeletonTracker), the frames rendered from
+// the default bank's test recording nearest to 3 s, cycled; beside it, the recording's
+// tracker (track_hand) over the whole recording.
+const gesture::DepthRecording& depth_recording() {
+  static const gesture::DepthRecording r = [] {
+    const Fixture& f = fixture();
+    const Recording* pick = nullptr;
+    for (const auto& rec : f.bank.recordings)
+      if (rec.test && (!pick || rec.file.filename() < pick->file.filename())) pick = &rec;
+    return gesture::synth::render_depth_recording(gesture::read_skeleton_csv(pick->file));
+  }();
+  return r;
+}
+void BM_DepthSkeletonFrame(benchmark::State& state) {
+  if (!fs::exists(kBank)) {
+    state.SkipWithError("no default bank: run tools/make_gesture_bank");
+    return;
+  }
+  const gesture::DepthRecording& r = depth_recording();
+  gesture::DepthSkeletonTracker tracker(r.intrinsics);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracker.add(r.frames[i]));
+    i = (i + 1) % r.frames.size();
+  }
+}
+void BM_TrackHandRecording(benchmark::State& state) {
+  if (!fs::exists(kBank)) {
+    state.SkipWithError("no default bank: run tools/make_gesture_bank");
+    return;
+  }
+  const gesture::DepthRecording& r = depth_recording();
+  for (auto _ : state) benchmark::DoNotOptimize(gesture::track_hand(r));
+  state.SetLabel(std::to_string(r.frames.size()) + " frames");
+}
+
 BENCHMARK(BM_TrainFourPerClass)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_TrainAllTraining)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_RecognizeThreeSecondSkeleton)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DepthSkeletonFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackHandRecording)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace irl

@@ -119,7 +119,7 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
   };
   LiveGestures live(gestures, *gwr, hooks, 1e6);
 
-  int played = 0, missed = 0, right_live = 0, right_skeleton = 0, same = 0;
+  int played = 0, missed = 0, split = 0, right_live = 0, right_skeleton = 0, same = 0;
   for (std::size_t i = 0; i < depth.recordings.size(); ++i) {
     const auto& r = depth.recordings[i];
     if (!r.test) continue;
@@ -127,15 +127,22 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
     const gesture::SkeletonRecording s =
         gesture::track_skeleton(gesture::read_depth_recording(r.file), r.file, 15);
     const double t0 = 100.0 * played;
+    const std::size_t before = [&] {
+      std::lock_guard lock(mutex);
+      return got.size();
+    }();
     for (std::size_t k = 0; k < s.frames.size(); ++k) live.frame(t0 + k / 30.0, s.frames[k]);
     ++played;
+    // Whatever the recording made is recognised once nothing waits for recognition (the
+    // recording ends standing still, so a gesture has ended by then, or never will).
+    for (int k = 0; k < 3000 && live.busy(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::unique_lock lock(mutex);
-    if (!done.wait_for(lock, std::chrono::seconds(3),
-                       [&] { return static_cast<int>(got.size()) == played - missed; })) {
+    if (got.size() == before) {
       ++missed;
       std::cout << r.file << ": no gesture delivered" << std::endl;
       continue;
     }
+    if (got.size() > before + 1) ++split;
     // The same take's skeleton (the bank's rows are in the same order).
     ASSERT_EQ(skeletons.recordings[i].file.stem(), r.file.filename()) << "rows out of step";
     const Prediction direct = gwr->recognize(skeletons.recordings[i].file).prediction;
@@ -145,11 +152,13 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
   }
   std::cout << "[ live depth ] " << played << " depth recordings played as the camera: "
             << right_live << " right (the same takes' skeletons: " << right_skeleton
-            << "), " << same << " with the skeleton's label, " << missed << " not delivered; "
+            << "), " << same << " with the skeleton's label, " << missed << " not delivered, "
+            << split << " cut in two or more (the last part counted); "
             << began << " gestures began, " << abandoned << " abandoned\n";
   if (own_bank()) {
     EXPECT_EQ(played, 14);
     EXPECT_EQ(missed, 0);
+    EXPECT_EQ(split, 0);
     EXPECT_EQ(began, played);
     EXPECT_EQ(abandoned, 0);
     EXPECT_EQ(notices, 0);

@@ -47,6 +47,8 @@ target_include_directories(irl_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(irl_live PUBLIC irl_host irl_gesture nlohmann_json::nlohmann_json)
 if(OPENNI2_FOUND)
   target_link_libraries(irl_live PRIVATE PkgConfig::OPENNI2)
+  # OpenNI2's headers define TRUE and FALSE: kept out of the unity sources of the others.
+  set_source_files_properties(openni_camera.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   # What the tests ask to know whether the Dummy device can be opened.
   target_compile_definitions(irl_live INTERFACE IRL_HAVE_OPENNI2)
 endif()
