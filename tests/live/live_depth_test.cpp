@@ -61,8 +61,19 @@ class LiveDepthBank : public ::testing::Test {
 };
 fs::path* LiveDepthBank::dir_ = nullptr;
 
-TEST_F(LiveDepthBank, StreamedSkeletonsHaveTheTorsoShouldersAndBothHands) {
-  const Bank depth = read_bank(bank() / "manifest_depth.csv", kClasses);
+// One go_left of one subject (not the suite's bank: ctest runs each test in a process of
+// its own, and the bank takes seconds, more under the sanitizers).
+TEST(DepthSkeletonTracker, StreamedSkeletonsHaveTheTorsoShouldersAndBothHands) {
+  const fs::path dir = test::temp_dir("depth_skeleton");
+  gesture::synth::BankOptions o;
+  o.out = dir / "bank";
+  o.subjects = 2;
+  o.train_subjects = 1;
+  o.takes = 1;
+  o.classes = {gesture::synth::Gesture::go_left};
+  o.depth = true;
+  gesture::synth::write_bank(o);
+  const Bank depth = read_bank(dir / "bank" / "manifest_depth.csv", kClasses);
   const fs::path folder = depth.recordings.front().file;
   const gesture::DepthRecording recording = gesture::read_depth_recording(folder);
   const gesture::SkeletonRecording s = gesture::track_skeleton(recording, folder);
@@ -81,7 +92,7 @@ TEST_F(LiveDepthBank, StreamedSkeletonsHaveTheTorsoShouldersAndBothHands) {
   EXPECT_GT(hands_out, 0) << folder << ": no frame with a hand out of the trunk";
   // The stored skeleton reads back through the skeleton reader unchanged (to the format's
   // precision).
-  const fs::path csv = *dir_ / "tracked.csv";
+  const fs::path csv = dir / "tracked.csv";
   gesture::write_skeleton_csv(csv, s);
   const gesture::SkeletonRecording back = gesture::read_skeleton_csv(csv);
   ASSERT_EQ(back.frames.size(), s.frames.size());
