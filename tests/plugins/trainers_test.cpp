@@ -25,6 +25,33 @@ struct Table {
   }
 };
 
+// Value iteration is shared between environments of the same model (every agent has
+// its own instance): the same model gives the same values, another model or another
+// discount its own.
+TEST(OptimalPolicy, SharedOnlyBetweenTheSameModelAndDiscount) {
+  Table t;
+  const OptimalPolicy again(*t.env, 0.9), other_gamma(*t.env, 0.5);
+  auto harsh_env = test::make_plugin<Environment>(Kind::environment, "cleaning_table",
+                                                  {"reward_step=-0.2"});
+  const OptimalPolicy harsh(*harsh_env, 0.9);
+  bool gamma_differs = false, model_differs = false;
+  for (int s : t.states)
+    for (int a = 0; a < t.env->num_actions(); ++a) {
+      EXPECT_EQ(again.value(s, a), t.optimal.value(s, a));
+      gamma_differs |= other_gamma.value(s, a) != t.optimal.value(s, a);
+      model_differs |= harsh.value(s, a) != t.optimal.value(s, a);
+    }
+  EXPECT_TRUE(gamma_differs);
+  EXPECT_TRUE(model_differs);
+  // Gamma 0.5 from scratch: the first state's best action is worth
+  // reward_step + 0.5 * V(next) along the optimal path, as value iteration gives.
+  const int s0 = t.states.front();
+  const Outcome o = t.env->step(s0, other_gamma.best(s0));
+  ASSERT_FALSE(o.terminal);
+  double v_next = other_gamma.value(o.next, other_gamma.best(o.next));
+  EXPECT_NEAR(other_gamma.value(s0, other_gamma.best(s0)), o.reward + 0.5 * v_next, 1e-12);
+}
+
 /// |count - n p| within four standard deviations of a binomial(n, p).
 void expect_binomial(int count, int n, double p) {
   EXPECT_NEAR(count, n * p, 4 * std::sqrt(n * p * (1 - p)) + 1e-9) << "p " << p;
