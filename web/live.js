@@ -842,7 +842,8 @@
     const id = document.createElement("span");
     id.className = "utt-id";
     const number = typeof n === "number" ? String(n).padStart(4, "0") : String(n);
-    id.textContent = kind === "gesture" ? `gesture ${number}` : number;
+    id.textContent = kind === "gesture" ? `G${number}` : number;  // G: a gesture
+    id.title = `${kind} ${n}`;
     const heard = document.createElement("span");
     heard.className = "utt-heard";
     const label = m.label ?? null;
