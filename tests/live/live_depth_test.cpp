@@ -42,14 +42,12 @@ class LiveDepthBank : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new fs::path(test::temp_dir("live_depth"));
     if (!own_bank()) return;
-    gesture::synth::BankOptions o;
-    o.out = *dir_ / "bank";
-    o.subjects = 3;
-    o.train_subjects = 2;
-    o.takes = 2;
-    o.threads = 2;
-    o.depth = true;
-    gesture::synth::write_bank(o);
+    gesture::synth::write_bank({.out = *dir_ / "bank",
+                                .subjects = 3,
+                                .train_subjects = 2,
+                                .takes = 2,
+                                .depth = true,
+                                .threads = 2});
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);  // 400 MB of depth frames
@@ -65,14 +63,12 @@ fs::path* LiveDepthBank::dir_ = nullptr;
 // its own, and the bank takes seconds, more under the sanitizers).
 TEST(DepthSkeletonTracker, StreamedSkeletonsHaveTheTorsoShouldersAndBothHands) {
   const fs::path dir = test::temp_dir("depth_skeleton");
-  gesture::synth::BankOptions o;
-  o.out = dir / "bank";
-  o.subjects = 2;
-  o.train_subjects = 1;
-  o.takes = 1;
-  o.classes = {gesture::synth::Gesture::go_left};
-  o.depth = true;
-  gesture::synth::write_bank(o);
+  gesture::synth::write_bank({.out = dir / "bank",
+                              .subjects = 2,
+                              .train_subjects = 1,
+                              .takes = 1,
+                              .classes = {gesture::synth::Gesture::go_left},
+                              .depth = true});
   const Bank depth = read_bank(dir / "bank" / "manifest_depth.csv", kClasses);
   const fs::path folder = depth.recordings.front().file;
   const gesture::DepthRecording recording = gesture::read_depth_recording(folder);
@@ -96,7 +92,8 @@ TEST(DepthSkeletonTracker, StreamedSkeletonsHaveTheTorsoShouldersAndBothHands) {
   gesture::write_skeleton_csv(csv, s);
   const gesture::SkeletonRecording back = gesture::read_skeleton_csv(csv);
   ASSERT_EQ(back.frames.size(), s.frames.size());
-  EXPECT_NEAR(back.frames[10][Joint::torso].position.z(), s.frames[10][Joint::torso].position.z(), 5e-4);
+  EXPECT_NEAR(back.frames[10][Joint::torso].position.z(), s.frames[10][Joint::torso].position.z(),
+              5e-4);
 }
 
 TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
@@ -109,8 +106,9 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
     if (!r.test) training.push_back(r);
   gwr->train(training);
 
-  SessionBank gestures(*dir_ / "session", "tester", kClasses,
-                       {.folder = "gestures", .extension = "csv", .manifest = "manifest_gestures.csv"});
+  SessionBank gestures(
+      *dir_ / "session", "tester", kClasses,
+      {.folder = "gestures", .extension = "csv", .manifest = "manifest_gestures.csv"});
   std::mutex mutex;
   std::condition_variable done;
   std::vector<Prediction> got;
@@ -146,7 +144,8 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
     ++played;
     // Whatever the recording made is recognised once nothing waits for recognition (the
     // recording ends standing still, so a gesture has ended by then, or never will).
-    for (int k = 0; k < 3000 && live.busy(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int k = 0; k < 3000 && live.busy(); ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::unique_lock lock(mutex);
     if (got.size() == before) {
       ++missed;
@@ -161,11 +160,12 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
     right_skeleton += direct.label == r.label;
     same += got.back().label == direct.label;
   }
-  std::cout << "[ live depth ] " << played << " depth recordings played as the camera: "
-            << right_live << " right (the same takes' skeletons: " << right_skeleton
-            << "), " << same << " with the skeleton's label, " << missed << " not delivered, "
-            << split << " cut in two or more (the last part counted); "
-            << began << " gestures began, " << abandoned << " abandoned\n";
+  std::cout << "[ live depth ] " << played
+            << " depth recordings played as the camera: " << right_live
+            << " right (the same takes' skeletons: " << right_skeleton << "), " << same
+            << " with the skeleton's label, " << missed << " not delivered, " << split
+            << " cut in two or more (the last part counted); " << began << " gestures began, "
+            << abandoned << " abandoned\n";
   if (own_bank()) {
     EXPECT_EQ(played, 14);
     EXPECT_EQ(missed, 0);
@@ -183,16 +183,18 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
 TEST(LiveDepthCamera, IrlLiveRefusesBadDepthSourcesWithStatus2) {
   const fs::path dir = test::temp_dir("live_depth_cli");
   fs::create_directories(dir / "empty");
-  const std::string experiment = std::string(IRL_TEST_SOURCE_DIR) + "/experiments/live_gestures.yaml";
+  const std::string experiment =
+      std::string(IRL_TEST_SOURCE_DIR) + "/experiments/live_gestures.yaml";
   auto live = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args = {"live", experiment, "--port", "0", "--results",
-                                     (dir / "results").string()};
+    std::vector<std::string> args = {"live", experiment,  "--port",
+                                     "0",    "--results", (dir / "results").string()};
     args.insert(args.end(), extra.begin(), extra.end());
     return test::run_irl(args, dir);
   };
   const auto folder = live({"--sensor", (dir / "empty").string()});
   EXPECT_EQ(folder.status, 2) << folder.err;
-  EXPECT_NE(folder.err.find("--sensor: " + (dir / "empty").string()), std::string::npos) << folder.err;
+  EXPECT_NE(folder.err.find("--sensor: " + (dir / "empty").string()), std::string::npos)
+      << folder.err;
   const auto device = live({"--depth-camera", "no-such-device"});
   EXPECT_EQ(device.status, 2) << device.err;
   EXPECT_NE(device.err.find("--depth-camera: depth camera 'no-such-device'"), std::string::npos)

@@ -11,8 +11,8 @@
 
 namespace irl::live {
 
-void stream_depth_camera(DepthCamera& camera, LiveGestures& gestures,
-                         const std::atomic<bool>& stop, std::FILE* log, double report_every) {
+void stream_depth_camera(DepthCamera& camera, LiveGestures& gestures, const std::atomic<bool>& stop,
+                         std::FILE* log, double report_every) {
   using Clock = std::chrono::steady_clock;
   using Seconds = std::chrono::duration<double>;
   gesture::DepthSkeletonTracker tracker(camera.intrinsics());
@@ -30,7 +30,8 @@ void stream_depth_camera(DepthCamera& camera, LiveGestures& gestures,
         people += skeleton[gesture::Joint::torso].tracked();
         gestures.frame(t, skeleton);
       } catch (const std::invalid_argument& e) {
-        if (refused++ == 0) fmt::print(log, "[irl] depth camera: frame {} skipped: {}\n", frames, e.what());
+        if (refused++ == 0)
+          fmt::print(log, "[irl] depth camera: frame {} skipped: {}\n", frames, e.what());
       }
     }
     if (t >= next_report) {

@@ -41,7 +41,7 @@ class DepthCamera {
 /// time it arrived. Reports to `log` after its first second and then every `report_every`
 /// seconds how many frames came and in how many a person was found; a frame the tracker
 /// refuses is reported and skipped.
-void stream_depth_camera(DepthCamera& camera, LiveGestures& gestures,
-                         const std::atomic<bool>& stop, std::FILE* log, double report_every = 10);
+void stream_depth_camera(DepthCamera& camera, LiveGestures& gestures, const std::atomic<bool>& stop,
+                         std::FILE* log, double report_every = 10);
 
 }  // namespace irl::live

@@ -68,7 +68,8 @@ class OpenNiCamera final : public DepthCamera {
     k_.fy = height_ / 2.0 / std::tan(v / 2);
     k_.cx = (width_ - 1) / 2.0;
     k_.cy = (height_ - 1) / 2.0;
-    if (stream_.start() != openni::STATUS_OK) fail(fmt::format("the depth stream did not start ({})", reason()));
+    if (stream_.start() != openni::STATUS_OK)
+      fail(fmt::format("the depth stream did not start ({})", reason()));
     const openni::DeviceInfo& info = device_.getDeviceInfo();
     std::string device = fmt::format("{} {}", info.getVendor(), info.getName());
     while (!device.empty() && device.back() == ' ') device.pop_back();

@@ -21,7 +21,7 @@ using namespace tracker;
 // narrows the silhouette, and a gesture of a few seconds must not move the body's scale),
 // the head's top over 3 s.
 constexpr std::size_t kScaleWindow = 300, kHeadWindow = 90;
-constexpr double kInferred = 0.5;    // confidence of a joint from the body model
+constexpr double kInferred = 0.5;      // confidence of a joint from the body model
 constexpr double kHeadBelowTop = 0.1;  // the head joint lies this far under the head's top, m
 // Half the shoulder width in trunk widths. The silhouette's trunk is wider than the
 // shoulders (arms hanging at its sides widen it): on the synthetic gesture bank's bodies
@@ -48,7 +48,8 @@ void keep(std::deque<double>& window, double value, std::size_t size) {
 /// The value at `fraction` of the sorted window (0.5: the median).
 double quantile(const std::deque<double>& window, double fraction) {
   std::vector<double> v(window.begin(), window.end());
-  const auto at = v.begin() + static_cast<std::ptrdiff_t>(fraction * static_cast<double>(v.size() - 1));
+  const auto at =
+      v.begin() + static_cast<std::ptrdiff_t>(fraction * static_cast<double>(v.size() - 1));
   std::nth_element(v.begin(), at, v.end());
   return *at;
 }
@@ -65,8 +66,7 @@ SkeletonFrame DepthSkeletonTracker::add(const cv::Mat& depth) {
   if (depth.type() != CV_16UC1 || depth.empty())
     throw std::invalid_argument("a frame that is not a 16-bit one-channel image");
   if (frames_ == 0) size_ = depth.size();
-  if (depth.size() != size_)
-    throw std::invalid_argument("a frame of another size than the first");
+  if (depth.size() != size_) throw std::invalid_argument("a frame of another size than the first");
   ++frames_;
   SkeletonFrame out;  // every joint untracked
   Body body;
@@ -108,13 +108,13 @@ SkeletonFrame DepthSkeletonTracker::add(const cv::Mat& depth) {
   Candidate hands[2];
   Eigen::Vector3d shoulders[2];
   for (int side = 0; side < 2; ++side) {
-    shoulders[side] =
-        t.centre + Eigen::Vector3d((side == 0 ? -1 : 1) * kShoulderHalfWidth * s, kShoulders * s, 0);
+    shoulders[side] = t.centre + Eigen::Vector3d((side == 0 ? -1 : 1) * kShoulderHalfWidth * s,
+                                                 kShoulders * s, 0);
     set(kShoulder[side], shoulders[side], kInferred);
     set(kHip[side], shoulders[side] - (kShoulders + kHips) * s * up, kInferred);
-    hands[side] = arm_end(cloud, depth, k_, body, t, t.shoulder(side), o_, [&](const Eigen::Vector3d& r) {
-      return (r.x() < 0) == (side == 0) || t.in_front(r);
-    });
+    hands[side] = arm_end(
+        cloud, depth, k_, body, t, t.shoulder(side), o_,
+        [&](const Eigen::Vector3d& r) { return (r.x() < 0) == (side == 0) || t.in_front(r); });
     if (!(hands[side].ok && hands[side].extension >= std::max(kHandOut, o_.min_extension)))
       hands[side].ok = false;
   }
@@ -122,7 +122,8 @@ SkeletonFrame DepthSkeletonTracker::add(const cv::Mat& depth) {
   // hand was nearer to it in the last frame; the other hand stays where it was.
   if (hands[0].ok && hands[1].ok && (hands[0].hand - hands[1].hand).norm() < 2 * o_.hand_radius_m &&
       have_last_) {
-    const int other = (hands[0].hand - last_hand_[0]).norm() <= (hands[1].hand - last_hand_[1]).norm();
+    const int other =
+        (hands[0].hand - last_hand_[0]).norm() <= (hands[1].hand - last_hand_[1]).norm();
     hands[other].ok = false;
     hands[other].hand = last_hand_[other] - last_centre_ + t.centre;
     hands[other].extension = -1;  // held, not seen
@@ -155,7 +156,8 @@ SkeletonRecording track_skeleton(const DepthRecording& recording,
       for (int i = 0; i < std::min(n, static_cast<int>(kFramesPerSecond)); ++i)
         tracker.add(recording.frames[static_cast<std::size_t>(i)]);
     for (int i = n ? -still_frames : 0; i < n + (n ? still_frames : 0); ++i)
-      out.frames.push_back(tracker.add(recording.frames[static_cast<std::size_t>(std::clamp(i, 0, n - 1))]));
+      out.frames.push_back(
+          tracker.add(recording.frames[static_cast<std::size_t>(std::clamp(i, 0, n - 1))]));
     if (tracker.person_frames() == 0)
       throw std::invalid_argument(
           fmt::format("no person found in any of the {} frames", recording.frames.size()));

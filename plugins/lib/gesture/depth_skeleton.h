@@ -10,8 +10,8 @@
 // taken over the frames of the last few seconds. The joints:
 //   - torso: the torso centre; neck and shoulders from the body model (0.7 trunk widths
 //     above the centre; 0.70 trunk widths apart, the ratio measured on synthetic bodies
-//     of another seed than the banks'); head under the head's top; hips from the model. All but the torso
-//     are estimates (confidence 0.5), as a skeleton tracker marks inferred joints.
+//     of another seed than the banks'); head under the head's top; hips from the model. All but the
+//     torso are estimates (confidence 0.5), as a skeleton tracker marks inferred joints.
 //   - hands: each side's arm end where it is well out of the trunk (1.5 trunk radii), with
 //     confidence 1; otherwise (a hanging arm touches the trunk's cylinder, and its end
 //     flickers between hand and elbow) the model's resting hand below the shoulder,
@@ -53,7 +53,7 @@ class DepthSkeletonTracker final {
   Intrinsics k_;
   HandTrackerOptions o_;
   cv::Size size_;
-  std::deque<double> scales_, tops_, below_;  // the last frames' trunk widths, head tops, ...
+  std::deque<double> scales_, tops_, below_;    // the last frames' trunk widths, head tops, ...
   Eigen::Vector3d last_hand_[2], last_centre_;  // the last frame with a person
   bool have_last_ = false;
   long frames_ = 0, person_frames_ = 0;
