@@ -46,6 +46,12 @@ target_compile_definitions(live_gesture_tests PRIVATE IRL_TEST_SOURCE_DIR="${PRO
 irl_add_test(live_depth_tests SOURCES live_depth_test.cpp)
 target_link_libraries(live_depth_tests PRIVATE irl_live irl_gesture_synth)
 target_compile_definitions(live_depth_tests PRIVATE IRL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+get_property(have_openni2 GLOBAL PROPERTY IRL_HAVE_OPENNI2)
+if(have_openni2)
+  add_test(NAME Live.DepthCameraDummyDeviceStopsCleanly
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/depth_camera_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Live.DepthCameraDummyDeviceStopsCleanly PROPERTIES TIMEOUT 300)
+endif()
 add_test(NAME Live.PoseSkeletonMapping
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/pose_skeleton_test.mjs ${PROJECT_SOURCE_DIR}/web/pose_skeleton.js)
 

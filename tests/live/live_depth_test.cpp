@@ -222,43 +222,44 @@ TEST(LiveDepthCamera, ADeviceThatIsNotThereIsRefusedByName) {
 
 #ifdef IRL_HAVE_OPENNI2
 // OpenNI2's Dummy device (a driver Debian's libopenni2-0 ships): a real OpenNI2 stream,
-// of 320x240 frames without a person, through the same streaming as a camera's.
-TEST(LiveDepthCamera, OpenNiDummyDeviceStreamsFramesWithoutAPerson) {
+// of 320x240 frames without a person, through the same streaming as a camera's. Opened,
+// read and streamed for 1.5 s; what it saw goes to stderr, and the process ends with
+// _Exit (the driver's threads outlive everything: openni_camera.cpp).
+[[noreturn]] void stream_dummy_device() {
   auto camera = DepthCamera::open("Dummy");
-  EXPECT_NE(camera->description().find("320x240 at 30 fps"), std::string::npos)
-      << camera->description();
-  EXPECT_GT(camera->intrinsics().fx, 0);
+  std::fprintf(stderr, "description: %s\nfx: %g\n", camera->description().c_str(),
+               camera->intrinsics().fx);
   cv::Mat frame;
-  ASSERT_TRUE(camera->read(frame, 2000));
-  EXPECT_EQ(frame.type(), CV_16UC1);
-  EXPECT_EQ(frame.cols, 320);
-  EXPECT_EQ(frame.rows, 240);
-
+  const bool read = camera->read(frame, 2000);
+  std::fprintf(stderr, "first frame: %d %dx%d type %d\n", read, frame.cols, frame.rows,
+               frame.type());
   auto env = test::make_plugin<Environment>(Kind::environment, "cleaning_table");
   auto gwr = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr", {}, env.get());
-  const fs::path dir = test::temp_dir("live_dummy");
-  SessionBank gestures(dir, "tester", kClasses,
+  SessionBank gestures(test::temp_dir("live_dummy"), "tester", kClasses,
                        {.folder = "gestures", .extension = "csv", .manifest = "m.csv"});
-  int began = 0;
+  std::atomic<int> began{0};
   LiveGestures::Hooks hooks;
   hooks.began = [&] { ++began; };
-  LiveGestures live(gestures, *gwr, hooks);
-  std::atomic<bool> stop{false};
-  std::FILE* log = std::tmpfile();
-  std::thread stopper([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-    stop = true;
-  });
-  stream_depth_camera(*camera, live, stop, log, 10);
-  stopper.join();
-  std::rewind(log);
-  char line[512] = {};
-  ASSERT_NE(std::fgets(line, sizeof line, log), nullptr);
-  std::fclose(log);
-  // After its first second: frames came, none with a person.
-  EXPECT_NE(std::string(line).find("a person in 0"), std::string::npos) << line;
-  EXPECT_EQ(std::string(line).find(" 0 frames"), std::string::npos) << line;
-  EXPECT_EQ(began, 0);
+  {
+    LiveGestures live(gestures, *gwr, hooks);
+    std::atomic<bool> stop{false};
+    std::thread stopper([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      stop = true;
+    });
+    stream_depth_camera(*camera, live, stop, stderr, 10);
+    stopper.join();
+  }
+  std::fprintf(stderr, "gestures begun: %d\n", began.load());
+  std::fflush(stderr);
+  std::_Exit(0);
+}
+
+TEST(LiveDepthCamera, OpenNiDummyDeviceStreamsFramesWithoutAPerson) {
+  // After its first second the stream reports frames (not 0), none with a person.
+  EXPECT_EXIT(stream_dummy_device(), ::testing::ExitedWithCode(0),
+              "320x240 at 30 fps.*fx: [1-9].*first frame: 1 320x240 type 2\n.*: [1-9][0-9]* "
+              "frames in 1 s, a person in 0\n.*gestures begun: 0\n");
 }
 #endif
 

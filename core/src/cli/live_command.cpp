@@ -11,6 +11,7 @@
 #include <cmath>
 #include <condition_variable>
 
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <mutex>
@@ -276,6 +277,9 @@ int live_command(int argc, char** argv) {
   if (!fs::exists(ui / "index.html"))
     throw InputError(fmt::format("--ui: {} holds no index.html (the page's folder)", ui.string()));
 
+  // Signals are blocked before any thread starts (a depth camera's driver starts its own
+  // when it opens): the signal thread below turns them into a clean stop.
+  SignalWatch::block();
   live::LiveSession::CameraSource sensor = camera_source(args, point);
 
   live::SessionOptions options;
@@ -287,7 +291,6 @@ int live_command(int argc, char** argv) {
       throw InputError(fmt::format("--resume: {} is no live session (no log.jsonl)", *resume));
   }
   // Everything that can be refused is refused before a session folder is made.
-  SignalWatch::block();
   live::WebServer* server_ptr = nullptr;
   std::unique_ptr<live::LiveSession> session;
   live::WebServerHandler handler;
@@ -359,6 +362,14 @@ int live_command(int argc, char** argv) {
   }
   server->stop();
   session.reset();
+  server.reset();
+  if (args.has("depth-camera")) {
+    // OpenNI2 2.2's drivers run threads to the end of the process (openni_camera.cpp):
+    // the static destructors of a normal exit race with them. Everything is written.
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::_Exit(0);
+  }
   return 0;
 }
 

@@ -52,4 +52,5 @@ if(OPENNI2_FOUND)
   # What the tests ask to know whether the Dummy device can be opened.
   target_compile_definitions(irl_live INTERFACE IRL_HAVE_OPENNI2)
 endif()
+set_property(GLOBAL PROPERTY IRL_HAVE_OPENNI2 "${OPENNI2_FOUND}")
 irl_set_warnings(irl_live)

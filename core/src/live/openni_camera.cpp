@@ -2,8 +2,10 @@
 // tests open OpenNI2's own "Dummy" device (a driver Debian's libopenni2-0 ships, whose
 // depth stream has no person in it) and play depth recordings through the same tracker.
 #include <cmath>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include <OpenNI.h>
 #include <fmt/format.h>
@@ -78,11 +80,8 @@ class OpenNiCamera final : public DepthCamera {
                         flip_ ? ", mirrored by the device and flipped back" : "");
   }
 
-  ~OpenNiCamera() override {
-    stream_.stop();
-    stream_.destroy();
-    device_.close();
-  }
+  // Stops the stream and keeps OpenNI2's objects (see handles()).
+  ~OpenNiCamera() override { stream_.stop(); }
 
   const gesture::Intrinsics& intrinsics() const override { return k_; }
   std::string description() const override { return name_; }
@@ -134,9 +133,26 @@ class OpenNiCamera final : public DepthCamera {
       fail(fmt::format("the depth stream refused a mode in millimetres ({})", reason()));
   }
 
+  struct Handles {
+    openni::Device device;
+    openni::VideoStream stream;
+  };
+  /// A device and its stream that live until the process exits: OpenNI2 2.2's Dummy
+  /// driver goes on running its stream's thread after the stream is stopped, and a
+  /// destroyed stream (or a closed device, or OpenNI::shutdown) makes that thread crash
+  /// (seen under AddressSanitizer, at exit). irl opens one camera per process; the
+  /// handles stay reachable, so they are no leak.
+  static Handles& handles() {
+    static auto* kept = new std::vector<std::unique_ptr<Handles>>;
+    static std::mutex mutex;
+    std::lock_guard lock(mutex);
+    return *kept->emplace_back(std::make_unique<Handles>());
+  }
+
   std::string uri_, name_;
-  openni::Device device_;
-  openni::VideoStream stream_;
+  Handles& handles_ = handles();
+  openni::Device& device_ = handles_.device;
+  openni::VideoStream& stream_ = handles_.stream;
   gesture::Intrinsics k_;
   int width_ = 0, height_ = 0, fps_ = 0;
   bool flip_ = false, nominal_ = false;
