@@ -49,7 +49,8 @@ target_compile_definitions(live_depth_tests PRIVATE IRL_TEST_SOURCE_DIR="${PROJE
 get_property(have_openni2 GLOBAL PROPERTY IRL_HAVE_OPENNI2)
 if(have_openni2)
   add_test(NAME Live.DepthCameraDummyDeviceStopsCleanly
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/depth_camera_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/depth_camera_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:irl_make_gesture_bank>)
   set_tests_properties(Live.DepthCameraDummyDeviceStopsCleanly PROPERTIES TIMEOUT 300)
 endif()
 add_test(NAME Live.PoseSkeletonMapping
