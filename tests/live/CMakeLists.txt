@@ -51,7 +51,13 @@ if(have_openni2)
   add_test(NAME Live.DepthCameraDummyDeviceStopsCleanly
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/depth_camera_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:irl_make_gesture_bank>)
-  set_tests_properties(Live.DepthCameraDummyDeviceStopsCleanly PROPERTIES TIMEOUT 300)
+  # In the build folder, with the Live tests' affordance network (no training here), and
+  # never beside a browser test: a loaded machine starves headless Chromium.
+  set_tests_properties(Live.DepthCameraDummyDeviceStopsCleanly PROPERTIES TIMEOUT 300
+                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR} RESOURCE_LOCK chromium)
+  if(NOT IRL_SANITIZE)
+    set_tests_properties(Live.DepthCameraDummyDeviceStopsCleanly PROPERTIES FIXTURES_REQUIRED live_network)
+  endif()
 endif()
 add_test(NAME Live.PoseSkeletonMapping
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/pose_skeleton_test.mjs ${PROJECT_SOURCE_DIR}/web/pose_skeleton.js)
