@@ -2,12 +2,19 @@
 // the edge, the fusion step's timing (asked, unprompted, a modality in progress), the
 // session log read back after a kill, and the session's bank.
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "errors.h"
+#include "experiment.h"
 #include "live/live_delivery.h"
+#include "live/live_session.h"
 #include "live/page_message.h"
 #include "live/session_bank.h"
 #include "live/session_log.h"
@@ -315,6 +322,82 @@ TEST(SessionBank, RefusesRecordingsTheRecognisersCannotTake) {
   EXPECT_NE(message(junk).find("not a WAV"), std::string::npos);
   EXPECT_EQ(bank.size(), 0);
   EXPECT_FALSE(std::filesystem::exists(dir / "utterances" / "0001.wav"));
+}
+
+// At full pace (pace 0) the pages are sent at most one step in 33 ms, but a decision
+// the agent asked about always reaches them: a person who answers at once (here the
+// answer goes back as soon as the ask is seen) is waiting to see what came of it. (A
+// page that answered within 33 ms of the previous step's message never saw its
+// decision: Live.Keyboard timed out so in a CI run.)
+TEST(LiveSession, EveryAskedDecisionReachesThePagesAtFullPace) {
+  const auto dir = test::temp_dir("live_full_pace");
+  test::write_file(dir / "e.yaml", R"(name: t
+environment: {plugin: cleaning_table}
+learner: {plugin: sarsa}
+trainer: {plugin: oracle}
+run: {agents: 1, episodes: 2, max_steps: 25}
+feedback:
+  delivery: live
+  integration: {plugin: cruz2018}
+  theta_min: 0.25
+  modalities:
+    keyboard: {source: keys}
+live: {ask: always, advice_window: 10, fusion_window: 1.0, pace: 0}
+)");
+  const Experiment e = load_experiment(dir / "e.yaml", {}, test::built_plugins());
+  ASSERT_EQ(e.points.size(), 1u);
+  std::filesystem::create_directories(dir / "session");
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<nlohmann::json> asks;
+  std::set<std::pair<int, int>> asked, decided;
+  Outbox outbox;
+  outbox.text = [&](int, std::string text) {
+    const auto m = nlohmann::json::parse(text);
+    const auto type = m.value("type", "");
+    if (type != "ask" && type != "decision") return;
+    std::lock_guard lock(mutex);
+    const std::pair<int, int> at{m["episode"].get<int>(), m["step"].get<int>()};
+    if (type == "ask") {
+      asks.push_back(m);
+      asked.insert(at);
+    } else {
+      decided.insert(at);
+    }
+    changed.notify_all();
+  };
+  LiveSession session(e, e.points[0], {.dir = dir / "session", .name = "t", .wait_for_page = false},
+                      outbox);
+  bool finished = false;
+  std::thread agent([&] {
+    session.run();
+    std::lock_guard lock(mutex);
+    finished = true;
+    changed.notify_all();
+  });
+  const auto end = std::chrono::steady_clock::now() + 60s;
+  int answered = 0;
+  for (;;) {
+    std::unique_lock lock(mutex);
+    if (!changed.wait_until(lock, end, [&] { return !asks.empty() || finished; })) break;
+    if (asks.empty()) break;
+    asks.pop_front();
+    lock.unlock();
+    session.on_message(1, false, R"({"type":"advice","label":"go_home"})");
+    ++answered;
+  }
+  session.stop();
+  agent.join();
+  EXPECT_EQ(session.episodes_done(), 2);
+  EXPECT_GT(answered, 10);
+  std::lock_guard lock(mutex);
+  // The ask after a truncated episode's last step (step 26 of 25) chooses the action
+  // SARSA bootstraps on, which is never executed: no decision is shown for it.
+  for (const auto& at : asked) {
+    if (at.second > 25) continue;
+    EXPECT_TRUE(decided.count(at)) << "no decision sent for the ask at episode " << at.first
+                                   << " step " << at.second;
+  }
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ class LiveSession::Observer final : public StepObserver {
       std::lock_guard lock(s_.control_mutex_);
       s_.ask_.reset();
     }
-    if (s_.show_step(false))
+    if (s_.show_step(decided.advice_offered))
       s_.send(0, {{"type", "decision"},
                 {"episode", episode_},
                 {"step", step_},
@@ -66,7 +66,7 @@ class LiveSession::Observer final : public StepObserver {
               {"reward", step.reward},  {"return", ret_},          {"terminal", step.terminal},
               {"failed", step.next == kFailedState}};
     if (step.next != kFailedState) m["state"] = s_.environment_->describe(step.next);
-    if (s_.show_step(step.terminal)) s_.send(0, m);
+    if (s_.show_step(step.terminal || step.advice_offered)) s_.send(0, m);
     s_.show(step, true, ret_, episode_, step_);
   }
 
@@ -406,9 +406,9 @@ void LiveSession::pace_step() {
   last_step_ = Clock::now();
 }
 
-bool LiveSession::show_step(bool terminal) {
+bool LiveSession::show_step(bool always) {
   std::lock_guard lock(control_mutex_);
-  if (terminal || (pace_ > 0 && !finishing_)) return true;
+  if (always || (pace_ > 0 && !finishing_)) return true;
   const auto now = Clock::now();
   if (now - last_shown_ < std::chrono::milliseconds(33)) return false;
   last_shown_ = now;

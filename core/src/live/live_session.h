@@ -111,8 +111,10 @@ class LiveSession final {
   nlohmann::json hello() const;
   /// Waits before executing a decided step: pace, pause, single steps.
   void pace_step();
-  /// True if the pages should be sent this step (always but at full pace).
-  bool show_step(bool terminal);
+  /// True if the pages should be sent this step: always but at full pace, where steps
+  /// are thinned to one in 33 ms unless `always` (a terminal step, or one that took
+  /// advice: the person who gave it is waiting to see the decision).
+  bool show_step(bool always);
   /// Sets the table view to a step being decided or just executed.
   void show(const StepRecord& step, bool executed, double ret, int episode, int n);
   void resume_from_log();
