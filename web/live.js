@@ -279,6 +279,9 @@
     },
 
     episode(m) {
+      // An episode cut at its step limit may have asked for the action it bootstraps
+      // on, never executed: no decision answers that ask, the episode's end does.
+      if (session.asking && session.asking.episode === m.episode) endAsk();
       session.curve.push(Number(m.return));
       const verdict = m.success ? "reached the goal" : m.failure ? "failed" : "cut off";
       later.text.set(ui.lastStep, `episode ${m.episode}: return ${formatNumber(m.return)} in ${m.steps} steps, ${verdict}`);
