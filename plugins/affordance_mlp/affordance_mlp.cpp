@@ -115,6 +115,7 @@ class AffordanceMlp final : public Affordance {
     hash.update(fmt::format("|{} {} {} {} {} {} {}", settings.hidden, settings.sigmoid_output,
                             settings.lm.epochs, settings.lm.mu, settings.lm.mu_factor,
                             settings.lm.mu_max, settings.seed));
+    hash.update(fmt::format("|lm {}", mlp::kTrainerRevision));
     const std::string key = fmt::format("{:016x}", hash.value());
     const fs::path cache = settings.cache_dir.empty()
                                ? fs::path()

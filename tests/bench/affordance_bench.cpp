@@ -12,6 +12,7 @@
 #include "irl/environment.h"
 #include "levenberg_marquardt.h"
 #include "schur_solve.h"
+#include "cholesky.h"
 #include "test_support.h"
 
 namespace irl {
@@ -142,6 +143,33 @@ void BM_SchurSolve(benchmark::State& state) {
   }
 }
 
+/// The 630 x 630 factorisation alone, on the damped J^T J's hidden-layer block: Eigen's
+/// LLT (/0), cholesky.h's baseline path (/1) and its AVX2 path (/2, where the CPU has it).
+void BM_Cholesky630(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Eigen::MatrixXd jtj, a;
+  Eigen::VectorXd jte;
+  mlp::normal_equations(f.trained, f.x, f.t, jtj, jte);
+  const Eigen::MatrixXd s = jtj.topLeftCorner(630, 630) + 1e-3 * Eigen::MatrixXd::Identity(630, 630);
+  const auto path = state.range(0);
+  if (path == 2 && mlp::resolved_isa() != mlp::Isa::avx2) {
+    state.SkipWithError("no AVX2 on this CPU");
+    return;
+  }
+  for (auto _ : state) {
+    a = s;
+    if (path == 0) {
+      Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(a);
+      benchmark::DoNotOptimize(llt.info());
+    } else {
+      benchmark::DoNotOptimize(mlp::cholesky_lower(a.data(), 630, 630,
+                                                   path == 1 ? mlp::Isa::baseline : mlp::Isa::avx2));
+    }
+    benchmark::DoNotOptimize(a.data());
+  }
+  state.counters["GFLOPs"] = benchmark::Counter(630.0 * 630 * 630 / 3, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void BM_MeanSquaredError(benchmark::State& state) {
   const Fixture& f = fixture();
   for (auto _ : state) benchmark::DoNotOptimize(mlp::mean_squared_error(f.trained, f.x, f.t));
@@ -154,6 +182,7 @@ BENCHMARK(BM_FullNormalEquations)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DenseDampedSolve)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SchurPrepare)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SchurSolve)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cholesky630)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MeanSquaredError)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -9,7 +9,8 @@
 #   golden_test.sh IRL_EXECUTABLE SOURCE_DIR --update   # rewrite expected.txt
 #
 # It also runs everything a second time as on a CPU without FMA and AVX2 (glibc's
-# GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA) and requires the same hashes: the
+# GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA, and IRL_MLP_BASELINE for the affordance
+# trainer's own AVX2 path, plugins/lib/mlp/cholesky.h) and requires the same hashes: the
 # cross-machine identity that one machine can check. And once more on 4 threads
 # instead of 1 (recognition, and one agent per thread), from a cache of its own:
 # recorded delivery and the affordance network must not depend on threads either.
@@ -74,7 +75,7 @@ mv gestures gestures.native
 GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA IRL_BUILD_DIR=$(dirname "$(dirname "$irl")") \
   "$src/tools/make_gesture_bank" --out gestures --subjects 3 --train-subjects 2 --takes 2 \
   --threads 1 > /dev/null 2>&1
-GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA stages masked > masked.txt
+GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA IRL_MLP_BASELINE=1 stages masked > masked.txt
 if ! diff -u --label "this machine" --label "as without FMA and AVX2" got.txt masked.txt; then
   echo "golden_test: the numbers depend on the CPU's FMA and AVX2 (above): a libm" \
        "function's result differs between glibc's builds; see core/include/irl/portable_math.h" >&2

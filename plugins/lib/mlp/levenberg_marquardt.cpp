@@ -67,7 +67,7 @@ void sample_derivatives(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::M
 }
 
 void normal_blocks(const Mlp& net, const Eigen::MatrixXd& x, const SampleDerivatives& sd,
-                   NormalBlocks& out) {
+                   NormalBlocks& out, int threads, double* helper_seconds) {
   // Weight (j, i) of W1 is parameter i * hidden + j: the W1 x W1 block for inputs
   // (i, i') is then one contiguous hidden x hidden block of B. Every piece is a
   // product over the samples where the inputs involved are not zero (one-hot codes
@@ -129,15 +129,30 @@ void normal_blocks(const Mlp& net, const Eigen::MatrixXd& x, const SampleDerivat
   out.b.setZero(p1, p1);
   if (out.shared) {
     const Eigen::MatrixXd omega = w2.transpose() * w2;
-    std::vector<Eigen::Index> both;
-    Eigen::MatrixXd left, right;
+    // The blocks (r, c) with samples in common, split in two halves of about equal work
+    // for two threads; each block is one thread's alone, so the bits do not depend on it.
+    struct Pair {
+      int r, c;
+      std::vector<Eigen::Index> both;
+    };
+    std::vector<Pair> pairs;
+    std::size_t work = 0;
     for (int c = 0; c < inputs; ++c)
       for (int r = c; r < inputs; ++r) {
         const auto& rr = nonzero[static_cast<std::size_t>(r)];
         const auto& cc = nonzero[static_cast<std::size_t>(c)];
-        both.clear();
-        std::set_intersection(rr.begin(), rr.end(), cc.begin(), cc.end(), std::back_inserter(both));
-        if (both.empty()) continue;
+        Pair pair{r, c, {}};
+        std::set_intersection(rr.begin(), rr.end(), cc.begin(), cc.end(),
+                              std::back_inserter(pair.both));
+        if (pair.both.empty()) continue;
+        work += pair.both.size();
+        pairs.push_back(std::move(pair));
+      }
+    auto assemble = [&](std::size_t from, std::size_t to) {
+      const double t0 = Clock::now();
+      Eigen::MatrixXd left, right;
+      for (std::size_t p = from; p < to; ++p) {
+        const auto& [r, c, both] = pairs[p];
         const auto m = static_cast<Eigen::Index>(both.size());
         left.resize(hidden, m);
         right.resize(hidden, m);
@@ -149,6 +164,20 @@ void normal_blocks(const Mlp& net, const Eigen::MatrixXd& x, const SampleDerivat
         out.b.block(r * hidden, c * hidden, hidden, hidden).noalias() =
             (left * right.transpose()).cwiseProduct(omega);
       }
+      return since(t0);
+    };
+    std::size_t half = 0;
+    if (threads > 1)
+      for (std::size_t sum = 0; half < pairs.size() && 2 * sum < work; ++half)
+        sum += pairs[half].both.size();
+    if (half > 0) {
+      auto second = std::async(std::launch::async, assemble, half, pairs.size());
+      assemble(0, half);
+      const double helper = second.get();
+      if (helper_seconds != nullptr) *helper_seconds += helper;
+    } else {
+      assemble(0, pairs.size());
+    }
   } else {
     Eigen::MatrixXd u(outputs, hidden), m(hidden, hidden);
     std::vector<int> nz;
@@ -248,7 +277,7 @@ LmResult train_levenberg_marquardt(Mlp& net, const Eigen::MatrixXd& x, const Eig
     sample_derivatives(net, x, t, sd);
     result.seconds.jacobian += since(t0);
     t0 = Clock::now();
-    normal_blocks(net, x, sd, blocks);
+    normal_blocks(net, x, sd, blocks, settings.parallel_trials ? 2 : 1, &result.seconds.normal);
     result.seconds.normal += since(t0);
     t0 = Clock::now();
     solver.prepare(blocks);  // what every damping of this epoch shares

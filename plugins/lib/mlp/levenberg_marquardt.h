@@ -19,6 +19,11 @@
 
 namespace irl::mlp {
 
+/// The trainer's arithmetic: raised whenever the same inputs would give other bits (2:
+/// the damped solve through cholesky.h instead of Eigen's LLT). Part of the names of
+/// cached networks, so that a cache never holds another trainer's weights.
+constexpr int kTrainerRevision = 2;
+
 struct LmSettings {
   int epochs = 100;
   double mu = 1e-3;       ///< initial damping
@@ -26,7 +31,8 @@ struct LmSettings {
   double mu_max = 1e10;   ///< training stops when mu would exceed this
   /// Solve the damping a refusal would try next (mu times the factor) on a second
   /// thread while mu's trial runs: the same decisions and weights as one trial after
-  /// another, in less wall time when trials are refused (most epochs here).
+  /// another, in less wall time when trials are refused (most epochs here). The second
+  /// thread also assembles half of J^T J's hidden-layer blocks.
   bool parallel_trials = true;
 };
 
@@ -82,9 +88,11 @@ struct NormalBlocks {
   Eigen::VectorXd g;                 ///< J^T e, all weights
 };
 
-/// The blocks of J^T J and J^T e from the per-sample derivatives.
+/// The blocks of J^T J and J^T e from the per-sample derivatives; with `threads` 2 (linear
+/// outputs), B's blocks are shared with a second thread, whose CPU seconds are added to
+/// `helper_seconds`. The same bits either way.
 void normal_blocks(const Mlp& net, const Eigen::MatrixXd& x, const SampleDerivatives& sd,
-                   NormalBlocks& out);
+                   NormalBlocks& out, int threads = 1, double* helper_seconds = nullptr);
 
 /// The whole J^T J and J^T e at the current weights (for the tests, which compare them
 /// with a dense Jacobian, and the Schur solve with the dense one).

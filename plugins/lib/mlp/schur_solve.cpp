@@ -1,5 +1,7 @@
 #include "schur_solve.h"
 
+#include "cholesky.h"
+
 namespace irl::mlp {
 
 void SchurSolver::prepare(const NormalBlocks& blocks) {
@@ -43,14 +45,19 @@ bool SchurSolver::solve(double mu, Eigen::VectorXd& dw, SchurWork& work) const {
   rhs = nb.g.head(p1);
   if (nb.shared) {
     // sum_k C_k^T D C_k = (G^T D G) o (1 1^T kron W^T W), G = Q^T E.
+    // product = -(G^T D G), lower triangle, in cholesky.h's fixed order.
     const Eigen::ArrayXd root = (lambda_[0].array() + mu).rsqrt();
-    scaled.noalias() = root.matrix().asDiagonal() * g_[0];
-    product.setZero(p1, p1);
-    product.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose());
-    for (Eigen::Index c = 0; c < inputs; ++c)
-      for (Eigen::Index r = c; r < inputs; ++r)
-        s.block(r * hidden, c * hidden, hidden, hidden) -=
+    scaled.noalias() = g_[0].transpose() * root.matrix().asDiagonal();  // p1 x hb
+    product.resize(p1, p1);
+    subtract_gram_lower(scaled.data(), static_cast<int>(p1), hb, static_cast<int>(p1),
+                        product.data(), static_cast<int>(p1), true);
+    for (Eigen::Index c = 0; c < inputs; ++c) {
+      s.block(c * hidden, c * hidden, hidden, hidden).triangularView<Eigen::Lower>() +=
+          product.block(c * hidden, c * hidden, hidden, hidden).cwiseProduct(omega_);
+      for (Eigen::Index r = c + 1; r < inputs; ++r)
+        s.block(r * hidden, c * hidden, hidden, hidden) +=
             product.block(r * hidden, c * hidden, hidden, hidden).cwiseProduct(omega_);
+    }
     // G_k^T v = (1 kron w_k) o (G^T v).
     const Eigen::MatrixXd back = g_[0].transpose() * dgamma;  // p1 x outputs
     for (int j = 0; j < outputs; ++j)
@@ -61,14 +68,17 @@ bool SchurSolver::solve(double mu, Eigen::VectorXd& dw, SchurWork& work) const {
     for (int k = 0; k < outputs; ++k) {
       const auto kk = static_cast<std::size_t>(k);
       const Eigen::ArrayXd root = (lambda_[kk].array() + mu).rsqrt();
-      scaled.noalias() = root.matrix().asDiagonal() * g_[kk];
-      s.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose(), -1);
+      scaled.noalias() = g_[kk].transpose() * root.matrix().asDiagonal();  // p1 x hb
+      subtract_gram_lower(scaled.data(), static_cast<int>(p1), hb, static_cast<int>(p1),
+                          s.data(), static_cast<int>(s.outerStride()), false);
       rhs.noalias() -= g_[kk].transpose() * dgamma.col(k);
     }
   }
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(s);
-  if (llt.info() != Eigen::Success) return false;
-  dw.head(p1) = llt.solve(rhs);
+  if (!cholesky_lower(s.data(), static_cast<int>(p1), static_cast<int>(s.outerStride())))
+    return false;
+  dw.head(p1) = rhs;
+  s.triangularView<Eigen::Lower>().solveInPlace(dw.head(p1));
+  s.triangularView<Eigen::Lower>().adjoint().solveInPlace(dw.head(p1));
   // dw2_k = Q_k D_k (gamma_k - G_k dw1).
   v.resize(p1);
   for (int k = 0; k < outputs; ++k) {

@@ -1,0 +1,14 @@
+// cholesky.h's kernels with AVX2's four-double vectors (this file alone is compiled with
+// -mavx2, and without FMA); called only on CPUs that have AVX2 (cholesky.cpp).
+#include "cholesky_kernel.h"
+
+namespace irl::mlp::detail {
+
+bool cholesky_lower_avx2(double* a, int n, int ld) { return factor<4>(a, n, ld); }
+
+void subtract_gram_lower_avx2(const double* x, int n, int k, int ldx, double* c, int ldc,
+                              bool from_zero) {
+  gram<4>(x, n, k, ldx, c, ldc, from_zero);
+}
+
+}  // namespace irl::mlp::detail
