@@ -68,7 +68,7 @@ irl_add_test(plugin_tests SOURCES
   plugins/learners_test.cpp
   plugins/oracle_test.cpp
   plugins/trainers_test.cpp)
-irl_add_test(mlp_tests SOURCES plugins/levenberg_marquardt_test.cpp plugins/cholesky_test.cpp)
+irl_add_test(mlp_tests SOURCES plugins/levenberg_marquardt_test.cpp plugins/fixed_order_test.cpp)
 target_link_libraries(mlp_tests PRIVATE irl_mlp)
 
 irl_add_test(speech_tests SOURCES plugins/speech_test.cpp)

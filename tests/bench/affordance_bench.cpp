@@ -12,7 +12,7 @@
 #include "irl/environment.h"
 #include "levenberg_marquardt.h"
 #include "schur_solve.h"
-#include "cholesky.h"
+#include "fixed_order.h"
 #include "test_support.h"
 
 namespace irl {
@@ -144,7 +144,7 @@ void BM_SchurSolve(benchmark::State& state) {
 }
 
 /// The 630 x 630 factorisation alone, on the damped J^T J's hidden-layer block: Eigen's
-/// LLT (/0), cholesky.h's baseline path (/1) and its AVX2 path (/2, where the CPU has it).
+/// LLT (/0), fixed_order.h's baseline path (/1) and its AVX2 path (/2, where the CPU has it).
 void BM_Cholesky630(benchmark::State& state) {
   const Fixture& f = fixture();
   Eigen::MatrixXd jtj, a;

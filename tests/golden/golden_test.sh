@@ -10,7 +10,7 @@
 #
 # It also runs everything a second time as on a CPU without FMA and AVX2 (glibc's
 # GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA, and IRL_MLP_BASELINE for the affordance
-# trainer's own AVX2 path, plugins/lib/mlp/cholesky.h) and requires the same hashes: the
+# trainer's own AVX2 path, plugins/lib/mlp/fixed_order.h) and requires the same hashes: the
 # cross-machine identity that one machine can check. And once more on 4 threads
 # instead of 1 (recognition, and one agent per thread), from a cache of its own:
 # recorded delivery and the affordance network must not depend on threads either.

@@ -2,16 +2,16 @@
 # plugin so that the tests and the benchmark exercise them directly; the plugin
 # (plugins/affordance_mlp) adds the affordance wiring.
 irl_add_plugin_library(mlp
-                       SOURCES mlp.cpp levenberg_marquardt.cpp schur_solve.cpp cholesky.cpp
+                       SOURCES mlp.cpp levenberg_marquardt.cpp schur_solve.cpp fixed_order.cpp
                                network_file.cpp
                        LIBRARIES Eigen3::Eigen fmt::fmt)
 
-# The damped solve's factorisation (cholesky.h) has an AVX2 path, picked at run time,
+# The damped solve's factorisation (fixed_order.h) has an AVX2 path, picked at run time,
 # that gives the baseline path's bits: only its own file is compiled with -mavx2 (never
 # -mfma), and never merged into a unity build with the others.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(irl_mlp PRIVATE cholesky_avx2.cpp)
-  set_source_files_properties(cholesky_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2
+  target_sources(irl_mlp PRIVATE fixed_order_avx2.cpp)
+  set_source_files_properties(fixed_order_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2
                               SKIP_UNITY_BUILD_INCLUSION ON)
   target_compile_definitions(irl_mlp PRIVATE IRL_MLP_AVX2_PATH)
 endif()

@@ -5,6 +5,7 @@
 #include <future>
 #include <iterator>
 
+#include "fixed_order.h"
 #include "schur_solve.h"
 
 namespace irl::mlp {
@@ -148,21 +149,26 @@ void normal_blocks(const Mlp& net, const Eigen::MatrixXd& x, const SampleDerivat
         work += pair.both.size();
         pairs.push_back(std::move(pair));
       }
+    // Each block is -(left right^T) by fixed_order.h (the same bits with or without AVX2),
+    // negated and weighted by omega; left's rows are padded to whole vectors of 4.
+    const int padded = (hidden + 3) / 4 * 4;
     auto assemble = [&](std::size_t from, std::size_t to) {
       const double t0 = Clock::now();
-      Eigen::MatrixXd left, right;
+      Eigen::MatrixXd left, right, minus(padded, hidden);
       for (std::size_t p = from; p < to; ++p) {
         const auto& [r, c, both] = pairs[p];
         const auto m = static_cast<Eigen::Index>(both.size());
-        left.resize(hidden, m);
+        left.setZero(padded, m);
         right.resize(hidden, m);
         for (Eigen::Index q = 0; q < m; ++q) {
           const Eigen::Index n = both[static_cast<std::size_t>(q)];
           right.col(q) = sd.s.col(n);
-          left.col(q) = (input(n, r) * input(n, c)) * sd.s.col(n);
+          left.col(q).head(hidden) = (input(n, r) * input(n, c)) * sd.s.col(n);
         }
-        out.b.block(r * hidden, c * hidden, hidden, hidden).noalias() =
-            (left * right.transpose()).cwiseProduct(omega);
+        subtract_product(left.data(), padded, right.data(), hidden, padded, hidden,
+                         static_cast<int>(m), minus.data(), padded, true);
+        out.b.block(r * hidden, c * hidden, hidden, hidden) =
+            -minus.topRows(hidden).cwiseProduct(omega);
       }
       return since(t0);
     };

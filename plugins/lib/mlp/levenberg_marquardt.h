@@ -20,7 +20,7 @@
 namespace irl::mlp {
 
 /// The trainer's arithmetic: raised whenever the same inputs would give other bits (2:
-/// the damped solve through cholesky.h instead of Eigen's LLT). Part of the names of
+/// the damped solve through fixed_order.h instead of Eigen's LLT). Part of the names of
 /// cached networks, so that a cache never holds another trainer's weights.
 constexpr int kTrainerRevision = 2;
 

@@ -1,6 +1,6 @@
 #include "schur_solve.h"
 
-#include "cholesky.h"
+#include "fixed_order.h"
 
 namespace irl::mlp {
 
@@ -45,7 +45,7 @@ bool SchurSolver::solve(double mu, Eigen::VectorXd& dw, SchurWork& work) const {
   rhs = nb.g.head(p1);
   if (nb.shared) {
     // sum_k C_k^T D C_k = (G^T D G) o (1 1^T kron W^T W), G = Q^T E.
-    // product = -(G^T D G), lower triangle, in cholesky.h's fixed order.
+    // product = -(G^T D G), lower triangle, in fixed_order.h's fixed order.
     const Eigen::ArrayXd root = (lambda_[0].array() + mu).rsqrt();
     scaled.noalias() = g_[0].transpose() * root.matrix().asDiagonal();  // p1 x hb
     product.resize(p1, p1);

@@ -9,7 +9,7 @@
 // With linear outputs all A_k are one A, C_k = E diag(1 kron w_k) (w_k: row k of W2
 // without its bias), and the sum is (E'^T D E') o (1 1^T kron W^T W) with E' = Q^T E:
 // a rank hidden + 1 product instead of one of rank outputs x (hidden + 1). That product
-// and the factorisation of S are cholesky.h's, the same bits with or without AVX2.
+// and the factorisation of S are fixed_order.h's, the same bits with or without AVX2.
 #pragma once
 
 #include <Eigen/Dense>

@@ -1,5 +1,6 @@
-// A Cholesky factorisation, and the lower-triangle product it is made of, whose every
-// entry is computed in one fixed order, so that the baseline x86-64 code (SSE2) and the
+// Dense linear algebra of the affordance trainer (a Cholesky factorisation and the
+// products of J^T J and of its Schur complement) whose every entry is computed in one
+// fixed order, so that the baseline x86-64 code (SSE2) and the
 // AVX2 code picked at run time give the same bits (docs/affordance.md, "Same bits on
 // every CPU"):
 //   L(i, j) = (A(i, j) - L(i, 0) L(j, 0) - L(i, 1) L(j, 1) - ... - L(i, j-1) L(j, j-1)) / L(j, j)
@@ -37,5 +38,10 @@ bool cholesky_lower_reference(double* a, int n, int ld);
 /// triangle of C is used as scratch.
 void subtract_gram_lower(const double* x, int n, int k, int ldx, double* c, int ldc, bool from_zero,
                          Isa isa = Isa::automatic);
+
+/// C minus X Y^T, or -X Y^T when `from_zero`, for the m x k matrix X and the n x k matrix
+/// Y (C: m x n): C(i, j) - X(i, 0) Y(j, 0) - ... - X(i, k-1) Y(j, k-1), in that order.
+void subtract_product(const double* x, int ldx, const double* y, int ldy, int m, int n, int k,
+                      double* c, int ldc, bool from_zero, Isa isa = Isa::automatic);
 
 }  // namespace irl::mlp

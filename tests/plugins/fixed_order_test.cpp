@@ -1,7 +1,7 @@
-// The trainer's factorisation (plugins/lib/mlp/cholesky.h): its fast paths give the
-// bits of the entry-by-entry definition (baseline and AVX2 alike, at sizes that cross
+// The trainer's dense kernels (plugins/lib/mlp/fixed_order.h): their fast paths give the
+// bits of the entry-by-entry definitions (baseline and AVX2 alike, at sizes that cross
 // every tile, panel and edge), the factor is a Cholesky factor, matrices that are not
-// positive definite are refused, and the lower-triangle product keeps its order too.
+// positive definite are refused, and both products keep their order too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include <Eigen/Dense>
 
-#include "cholesky.h"
+#include "fixed_order.h"
 #include "irl/rng.h"
 
 namespace irl::mlp {
@@ -51,7 +51,7 @@ const char* name(Isa isa) { return isa == Isa::avx2 ? "avx2" : "baseline"; }
   return ::testing::AssertionSuccess();
 }
 
-TEST(Cholesky, TheReferenceIsACholeskyFactor) {
+TEST(FixedOrder, TheReferenceIsACholeskyFactor) {
   for (int n : {1, 5, 64, 130}) {
     const Eigen::MatrixXd a = spd(n, 11 + static_cast<std::uint64_t>(n));
     Eigen::MatrixXd l = a;
@@ -63,7 +63,7 @@ TEST(Cholesky, TheReferenceIsACholeskyFactor) {
   }
 }
 
-TEST(Cholesky, FastPathsGiveTheReferenceBitsAtEverySize) {
+TEST(FixedOrder, FastPathsGiveTheReferenceBitsAtEverySize) {
   for (int n : kSizes)
     for (Isa isa : fast_paths()) {
       // A leading dimension larger than n, as a block of a bigger matrix has.
@@ -80,7 +80,7 @@ TEST(Cholesky, FastPathsGiveTheReferenceBitsAtEverySize) {
     }
 }
 
-TEST(Cholesky, RefusesMatricesThatAreNotPositiveDefinite) {
+TEST(FixedOrder, RefusesMatricesThatAreNotPositiveDefinite) {
   for (int n : {1, 9, 40, 97})
     for (Isa isa : fast_paths()) {
       // Indefinite: one eigenvalue made negative. Then a NaN on the diagonal.
@@ -96,7 +96,7 @@ TEST(Cholesky, RefusesMatricesThatAreNotPositiveDefinite) {
     }
 }
 
-TEST(Cholesky, TheLowerProductKeepsItsOrderOnEveryPath) {
+TEST(FixedOrder, TheLowerProductKeepsItsOrderOnEveryPath) {
   for (int n : kSizes)
     for (int k : {1, 3, 31})
       for (bool from_zero : {true, false}) {
@@ -116,6 +116,31 @@ TEST(Cholesky, TheLowerProductKeepsItsOrderOnEveryPath) {
               << "n " << n << ", k " << k << ", from_zero " << from_zero << ", " << name(isa);
         }
       }
+}
+
+TEST(FixedOrder, TheRectangularProductKeepsItsOrderOnEveryPath) {
+  for (int m : {1, 3, 8, 30, 32, 37})
+    for (int n : {1, 4, 6, 30})
+      for (int k : {0, 1, 5, 64})
+        for (bool from_zero : {true, false}) {
+          const auto seed = static_cast<std::uint64_t>(m * 1000 + n * 10 + k);
+          const Eigen::MatrixXd x = random_matrix(m, k, seed), y = random_matrix(n, k, seed + 1);
+          const Eigen::MatrixXd c0 = random_matrix(m, n, seed + 2);
+          Eigen::MatrixXd reference(m, n);
+          for (int j = 0; j < n; ++j)
+            for (int i = 0; i < m; ++i) {
+              double s = from_zero ? 0.0 : c0(i, j);
+              for (int q = 0; q < k; ++q) s -= x(i, q) * y(j, q);
+              reference(i, j) = s;
+            }
+          for (Isa isa : fast_paths()) {
+            Eigen::MatrixXd c = c0;
+            subtract_product(x.data(), m, y.data(), n, m, n, k, c.data(), m, from_zero, isa);
+            EXPECT_EQ(std::memcmp(c.data(), reference.data(), sizeof(double) * m * n), 0)
+                << "m " << m << ", n " << n << ", k " << k << ", from_zero " << from_zero << ", "
+                << name(isa) << ": largest difference " << (c - reference).cwiseAbs().maxCoeff();
+          }
+        }
 }
 
 }  // namespace

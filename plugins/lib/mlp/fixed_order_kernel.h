@@ -1,5 +1,5 @@
-// The kernels of cholesky.h, written once for any vector width W (2: SSE2, 4: AVX2) and
-// included by one source file per instruction set (cholesky.cpp, cholesky_avx2.cpp).
+// The kernels of fixed_order.h, written once for any vector width W (2: SSE2, 4: AVX2) and
+// included by one source file per instruction set (fixed_order.cpp, fixed_order_avx2.cpp).
 // Everything here has internal linkage, so that code compiled for AVX2 never stands in
 // for the baseline's. Every entry is a chain of "minus one rounded product" in k order;
 // lanes and tiles only decide which entries are computed side by side.
@@ -66,8 +66,44 @@ inline Vec<W> splat_from(const double* p) {
   return splat<W>(*p);
 }
 
+/// One 2W x 4 block: acc(r, j) = C(r, j) (kLoad) or 0, minus X(r, kk) Y(j, kk) for kk in
+/// order, with X(r, kk) at x[kk ldx + r] and Y(j, kk) at y[kk ldy + j]. The eight
+/// accumulators are named, not an array, so that they stay in registers.
+template <int W, bool kLoad>
+inline void block(const double* x, long ldx, const double* y, long ldy, int k, double* c,
+                  long ldc) {
+  const long l1 = ldc, l2 = 2 * ldc, l3 = 3 * ldc;
+  const Vec<W> zero = splat<W>(0.0);
+  Vec<W> a00 = kLoad ? load<W>(c) : zero, a01 = kLoad ? load<W>(c + W) : zero;
+  Vec<W> a10 = kLoad ? load<W>(c + l1) : zero, a11 = kLoad ? load<W>(c + l1 + W) : zero;
+  Vec<W> a20 = kLoad ? load<W>(c + l2) : zero, a21 = kLoad ? load<W>(c + l2 + W) : zero;
+  Vec<W> a30 = kLoad ? load<W>(c + l3) : zero, a31 = kLoad ? load<W>(c + l3 + W) : zero;
+  for (int kk = 0; kk < k; ++kk, x += ldx, y += ldy) {
+    const Vec<W> x0 = load<W>(x), x1 = load<W>(x + W);
+    const Vec<W> y0 = splat_from<W>(y), y1 = splat_from<W>(y + 1);
+    a00 -= x0 * y0;
+    a01 -= x1 * y0;
+    a10 -= x0 * y1;
+    a11 -= x1 * y1;
+    const Vec<W> y2 = splat_from<W>(y + 2), y3 = splat_from<W>(y + 3);
+    a20 -= x0 * y2;
+    a21 -= x1 * y2;
+    a30 -= x0 * y3;
+    a31 -= x1 * y3;
+  }
+  store<W>(c, a00);
+  store<W>(c + W, a01);
+  store<W>(c + l1, a10);
+  store<W>(c + l1 + W, a11);
+  store<W>(c + l2, a20);
+  store<W>(c + l2 + W, a21);
+  store<W>(c + l3, a30);
+  store<W>(c + l3 + W, a31);
+}
+
 /// Rows [i0, i0 + NV W) and columns [j0, j0 + NC) of C: C(i, j) -= X(i, k) Y(j, k) for
-/// k = k0 .. k1-1 in order, starting from C's entries (kLoad) or from zero.
+/// k = k0 .. k1-1 in order, starting from C's entries (kLoad) or from zero: block()'s
+/// arithmetic for the edges, where fewer rows or columns are left.
 template <int W, int NV, int NC, bool kLoad>
 inline void tile(const double* x, int ldx, const double* y, int ldy, int k0, int k1, double* c,
                  int ldc, int i0, int j0) {
@@ -96,6 +132,12 @@ template <int W, int NC, bool kLoad>
 inline void columns(const double* x, int ldx, const double* y, int ldy, int k0, int k1, double* c,
                     int ldc, int r0, int n, int j0) {
   int i = r0;
+  if constexpr (NC == 4 && W > 1) {
+    for (; i + 2 * W <= n; i += 2 * W)
+      block<W, kLoad>(x + static_cast<long>(k0) * ldx + i, ldx,
+                      y + static_cast<long>(k0) * ldy + j0, ldy, k1 - k0,
+                      c + static_cast<long>(j0) * ldc + i, ldc);
+  }
   for (; i + 2 * W <= n; i += 2 * W) tile<W, 2, NC, kLoad>(x, ldx, y, ldy, k0, k1, c, ldc, i, j0);
   if constexpr (W > 1)
     for (; i + W <= n; i += W) tile<W, 1, NC, kLoad>(x, ldx, y, ldy, k0, k1, c, ldc, i, j0);
@@ -143,41 +185,6 @@ struct Packed {
   const double* row(int r) const { return tile(r / T) + r % T; }
 };
 
-/// One T x 4 block: acc(r, j) = C(r, j) (kLoad) or 0, minus X(r, kk) Y(j, kk) for kk in
-/// order; X from a packed tile, Y(j, kk) at y[kk T + j]. The eight accumulators are
-/// named, not an array, so that they stay in registers.
-template <int W, bool kLoad>
-inline void packed_block(const double* x, const double* y, int k, double* c, int ldc) {
-  constexpr int T = 2 * W;
-  const long l1 = ldc, l2 = 2L * ldc, l3 = 3L * ldc;
-  const Vec<W> zero = splat<W>(0.0);
-  Vec<W> a00 = kLoad ? load<W>(c) : zero, a01 = kLoad ? load<W>(c + W) : zero;
-  Vec<W> a10 = kLoad ? load<W>(c + l1) : zero, a11 = kLoad ? load<W>(c + l1 + W) : zero;
-  Vec<W> a20 = kLoad ? load<W>(c + l2) : zero, a21 = kLoad ? load<W>(c + l2 + W) : zero;
-  Vec<W> a30 = kLoad ? load<W>(c + l3) : zero, a31 = kLoad ? load<W>(c + l3 + W) : zero;
-  for (int kk = 0; kk < k; ++kk, x += T, y += T) {
-    const Vec<W> x0 = load<W>(x), x1 = load<W>(x + W);
-    const Vec<W> y0 = splat_from<W>(y), y1 = splat_from<W>(y + 1);
-    a00 -= x0 * y0;
-    a01 -= x1 * y0;
-    a10 -= x0 * y1;
-    a11 -= x1 * y1;
-    const Vec<W> y2 = splat_from<W>(y + 2), y3 = splat_from<W>(y + 3);
-    a20 -= x0 * y2;
-    a21 -= x1 * y2;
-    a30 -= x0 * y3;
-    a31 -= x1 * y3;
-  }
-  store<W>(c, a00);
-  store<W>(c + W, a01);
-  store<W>(c + l1, a10);
-  store<W>(c + l1 + W, a11);
-  store<W>(c + l2, a20);
-  store<W>(c + l2 + W, a21);
-  store<W>(c + l3, a30);
-  store<W>(c + l3 + W, a31);
-}
-
 /// The lower triangle of the square C[row0.., row0..] (rows and columns row0 .. row0 +
 /// p.rows): C(i, j) -= sum over the packed k of P(i, k) P(j, k), from zero instead of C
 /// when !kLoad. Blocks crossing the diagonal also write entries above it (scratch);
@@ -195,24 +202,22 @@ void packed_lower(const Packed<W>& p, double* c, int ldc) {
     for (int c0 = 0; c0 < last; c0 += NC) {
       const int nc = c0 + NC < m ? NC : m - c0;
       const double* y = p.row(c0);
-      double* block = c + static_cast<long>(c0) * ldc + r0;
+      double* out = c + static_cast<long>(c0) * ldc + r0;
       if (last - r0 == T && nc == NC) {
-        packed_block<W, kLoad>(x, y, p.k, block, ldc);
+        block<W, kLoad>(x, T, y, T, p.k, out, ldc);
         continue;
       }
       for (int j = 0; j < nc; ++j)
-        for (int r = 0; r < last - r0; ++r)
-          local[j * T + r] = block[static_cast<long>(j) * ldc + r];
-      packed_block<W, kLoad>(x, y, p.k, local, T);
+        for (int r = 0; r < last - r0; ++r) local[j * T + r] = out[static_cast<long>(j) * ldc + r];
+      block<W, kLoad>(x, T, y, T, p.k, local, T);
       for (int j = 0; j < nc; ++j)
-        for (int r = 0; r < last - r0; ++r)
-          block[static_cast<long>(j) * ldc + r] = local[j * T + r];
+        for (int r = 0; r < last - r0; ++r) out[static_cast<long>(j) * ldc + r] = local[j * T + r];
     }
   }
 }
 
 constexpr int kGroup = 4;   // columns finished together
-constexpr int kPanel = 32;  // columns whose products update the rest at once (a multiple of kGroup)
+constexpr int kPanel = 64;  // columns whose products update the rest at once (a multiple of kGroup)
 
 /// Right-looking by panels of kPanel columns; in a panel, left-looking by groups of
 /// kGroup columns. Entry (i, j) gets its products for k < j in increasing k either way.
@@ -253,6 +258,19 @@ void gram(const double* x, int n, int k, int ldx, double* c, int ldc, bool from_
     packed_lower<W, false>(p, c, ldc);
   else
     packed_lower<W, true>(p, c, ldc);
+}
+
+/// C (m x n) minus X Y^T, or -X Y^T when from_zero, in k order (X: m x k, Y: n x k).
+template <int W>
+void product(const double* x, int ldx, const double* y, int ldy, int m, int n, int k, double* c,
+             int ldc, bool from_zero) {
+  for (int j0 = 0; j0 < n; j0 += kGroup) {
+    const int nc = j0 + kGroup < n ? kGroup : n - j0;
+    if (from_zero)
+      update<W, false>(x, ldx, y, ldy, 0, k, c, ldc, 0, m, j0, nc);
+    else
+      update<W, true>(x, ldx, y, ldy, 0, k, c, ldc, 0, m, j0, nc);
+  }
 }
 
 }  // namespace

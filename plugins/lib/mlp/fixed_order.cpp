@@ -1,9 +1,9 @@
-#include "cholesky.h"
+#include "fixed_order.h"
 
 #include <cmath>
 #include <cstdlib>
 
-#include "cholesky_kernel.h"
+#include "fixed_order_kernel.h"
 
 namespace irl::mlp {
 
@@ -11,6 +11,8 @@ namespace detail {
 bool cholesky_lower_avx2(double* a, int n, int ld);
 void subtract_gram_lower_avx2(const double* x, int n, int k, int ldx, double* c, int ldc,
                               bool from_zero);
+void subtract_product_avx2(const double* x, int ldx, const double* y, int ldy, int m, int n, int k,
+                           double* c, int ldc, bool from_zero);
 }  // namespace detail
 
 Isa resolved_isa(Isa isa) {
@@ -43,6 +45,16 @@ void subtract_gram_lower(const double* x, int n, int k, int ldx, double* c, int 
 #endif
   (void)isa;
   gram<2>(x, n, k, ldx, c, ldc, from_zero);
+}
+
+void subtract_product(const double* x, int ldx, const double* y, int ldy, int m, int n, int k,
+                      double* c, int ldc, bool from_zero, Isa isa) {
+#ifdef IRL_MLP_AVX2_PATH
+  if (resolved_isa(isa) == Isa::avx2)
+    return detail::subtract_product_avx2(x, ldx, y, ldy, m, n, k, c, ldc, from_zero);
+#endif
+  (void)isa;
+  product<2>(x, ldx, y, ldy, m, n, k, c, ldc, from_zero);
 }
 
 bool cholesky_lower_reference(double* a, int n, int ld) {
