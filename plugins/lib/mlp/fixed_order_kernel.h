@@ -66,39 +66,33 @@ inline Vec<W> splat_from(const double* p) {
   return splat<W>(*p);
 }
 
-/// One 2W x 4 block: acc(r, j) = C(r, j) (kLoad) or 0, minus X(r, kk) Y(j, kk) for kk in
-/// order, with X(r, kk) at x[kk ldx + r] and Y(j, kk) at y[kk ldy + j]. The eight
-/// accumulators are named, not an array, so that they stay in registers.
-template <int W, bool kLoad>
+/// One NV W x 4 block: acc(r, j) = C(r, j) (kLoad) or 0, minus X(r, kk) Y(j, kk) for kk
+/// in order, with X(r, kk) at x[kk ldx + r] and Y(j, kk) at y[kk ldy + j]. The loops are
+/// unrolled whole, so that the accumulators stay in registers (as an array that is
+/// indexed at run time they went through the stack at every k).
+template <int W, int NV, bool kLoad>
 inline void block(const double* x, long ldx, const double* y, long ldy, int k, double* c,
                   long ldc) {
-  const long l1 = ldc, l2 = 2 * ldc, l3 = 3 * ldc;
-  const Vec<W> zero = splat<W>(0.0);
-  Vec<W> a00 = kLoad ? load<W>(c) : zero, a01 = kLoad ? load<W>(c + W) : zero;
-  Vec<W> a10 = kLoad ? load<W>(c + l1) : zero, a11 = kLoad ? load<W>(c + l1 + W) : zero;
-  Vec<W> a20 = kLoad ? load<W>(c + l2) : zero, a21 = kLoad ? load<W>(c + l2 + W) : zero;
-  Vec<W> a30 = kLoad ? load<W>(c + l3) : zero, a31 = kLoad ? load<W>(c + l3 + W) : zero;
+  Vec<W> acc[4][NV];
+#pragma GCC unroll 4
+  for (int j = 0; j < 4; ++j)
+#pragma GCC unroll 4
+    for (int v = 0; v < NV; ++v) acc[j][v] = kLoad ? load<W>(c + j * ldc + v * W) : splat<W>(0.0);
   for (int kk = 0; kk < k; ++kk, x += ldx, y += ldy) {
-    const Vec<W> x0 = load<W>(x), x1 = load<W>(x + W);
-    const Vec<W> y0 = splat_from<W>(y), y1 = splat_from<W>(y + 1);
-    a00 -= x0 * y0;
-    a01 -= x1 * y0;
-    a10 -= x0 * y1;
-    a11 -= x1 * y1;
-    const Vec<W> y2 = splat_from<W>(y + 2), y3 = splat_from<W>(y + 3);
-    a20 -= x0 * y2;
-    a21 -= x1 * y2;
-    a30 -= x0 * y3;
-    a31 -= x1 * y3;
+    Vec<W> xv[NV];
+#pragma GCC unroll 4
+    for (int v = 0; v < NV; ++v) xv[v] = load<W>(x + v * W);
+#pragma GCC unroll 4
+    for (int j = 0; j < 4; ++j) {
+      const Vec<W> yj = splat_from<W>(y + j);
+#pragma GCC unroll 4
+      for (int v = 0; v < NV; ++v) acc[j][v] -= xv[v] * yj;
+    }
   }
-  store<W>(c, a00);
-  store<W>(c + W, a01);
-  store<W>(c + l1, a10);
-  store<W>(c + l1 + W, a11);
-  store<W>(c + l2, a20);
-  store<W>(c + l2 + W, a21);
-  store<W>(c + l3, a30);
-  store<W>(c + l3 + W, a31);
+#pragma GCC unroll 4
+  for (int j = 0; j < 4; ++j)
+#pragma GCC unroll 4
+    for (int v = 0; v < NV; ++v) store<W>(c + j * ldc + v * W, acc[j][v]);
 }
 
 /// Rows [i0, i0 + NV W) and columns [j0, j0 + NC) of C: C(i, j) -= X(i, k) Y(j, k) for
@@ -134,9 +128,9 @@ inline void columns(const double* x, int ldx, const double* y, int ldy, int k0, 
   int i = r0;
   if constexpr (NC == 4 && W > 1) {
     for (; i + 2 * W <= n; i += 2 * W)
-      block<W, kLoad>(x + static_cast<long>(k0) * ldx + i, ldx,
-                      y + static_cast<long>(k0) * ldy + j0, ldy, k1 - k0,
-                      c + static_cast<long>(j0) * ldc + i, ldc);
+      block<W, 2, kLoad>(x + static_cast<long>(k0) * ldx + i, ldx,
+                         y + static_cast<long>(k0) * ldy + j0, ldy, k1 - k0,
+                         c + static_cast<long>(j0) * ldc + i, ldc);
   }
   for (; i + 2 * W <= n; i += 2 * W) tile<W, 2, NC, kLoad>(x, ldx, y, ldy, k0, k1, c, ldc, i, j0);
   if constexpr (W > 1)
@@ -160,12 +154,17 @@ inline void update(const double* x, int ldx, const double* y, int ldy, int k0, i
   }
 }
 
-/// Rows of a matrix copied tile by tile: tile t holds rows [8t, 8t + T) (T = 2W) of
+/// Rows of a matrix copied tile by tile: tile t holds rows [t T, t T + T) of
 /// columns [k0, k1), k-major (entry (r, k) at t T K + (k - k0) T + r), the rows past the
 /// end zero. The products then read memory in order, and a tile's rows stay in L1.
+/// Rows per packed tile: 3 vectors with AVX2 (12 accumulators of its 16 registers), 2
+/// with SSE2.
+template <int W>
+constexpr int kPackedVectors = W == 4 ? 3 : 2;
+
 template <int W>
 struct Packed {
-  static constexpr int T = 2 * W;
+  static constexpr int T = kPackedVectors<W> * W;
   int rows = 0, k = 0, tiles = 0;
   std::vector<double> data;
 
@@ -191,8 +190,8 @@ struct Packed {
 /// blocks crossing the matrix's edge go through a local copy.
 template <int W, bool kLoad>
 void packed_lower(const Packed<W>& p, double* c, int ldc) {
-  constexpr int T = 2 * W, NC = 4;
-  static_assert(T % NC == 0 || NC % T == 0);
+  constexpr int T = Packed<W>::T, NC = 4;
+  static_assert(T % NC == 0);
   const int m = p.rows;
   double local[NC * T];
   for (int t = 0; t < p.tiles; ++t) {
@@ -204,12 +203,12 @@ void packed_lower(const Packed<W>& p, double* c, int ldc) {
       const double* y = p.row(c0);
       double* out = c + static_cast<long>(c0) * ldc + r0;
       if (last - r0 == T && nc == NC) {
-        block<W, kLoad>(x, T, y, T, p.k, out, ldc);
+        block<W, kPackedVectors<W>, kLoad>(x, T, y, T, p.k, out, ldc);
         continue;
       }
       for (int j = 0; j < nc; ++j)
         for (int r = 0; r < last - r0; ++r) local[j * T + r] = out[static_cast<long>(j) * ldc + r];
-      block<W, kLoad>(x, T, y, T, p.k, local, T);
+      block<W, kPackedVectors<W>, kLoad>(x, T, y, T, p.k, local, T);
       for (int j = 0; j < nc; ++j)
         for (int r = 0; r < last - r0; ++r) out[static_cast<long>(j) * ldc + r] = local[j * T + r];
     }
