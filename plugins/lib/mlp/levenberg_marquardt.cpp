@@ -103,24 +103,30 @@ void normal_blocks(const Mlp& net, const Eigen::MatrixXd& x, const SampleDerivat
   std::vector<Eigen::MatrixXd> e(static_cast<std::size_t>(blocks), Eigen::MatrixXd(hb, p1));
   for (int k = 0; k < blocks; ++k)
     out.a[static_cast<std::size_t>(k)].noalias() = sd.h * d2.row(k).asDiagonal() * sd.h.transpose();
-  Eigen::MatrixXd hs, ss;
+  // Linear outputs: each block of E is -(hs ss^T) by fixed_order.h, negated; hs's rows
+  // padded to whole vectors of 4.
+  const int hb_padded = (hb + 3) / 4 * 4;
+  Eigen::MatrixXd hs, ss, minus_e(hb_padded, hidden);
   for (int i = 0; i < inputs; ++i) {
     const auto& rows = nonzero[static_cast<std::size_t>(i)];
     const auto m = static_cast<Eigen::Index>(rows.size());
-    hs.resize(hb, m);
+    hs.setZero(hb_padded, m);
     ss.resize(hidden, m);
     for (Eigen::Index c = 0; c < m; ++c) {
-      hs.col(c) = input(rows[static_cast<std::size_t>(c)], i) * sd.h.col(rows[static_cast<std::size_t>(c)]);
+      hs.col(c).head(hb) =
+          input(rows[static_cast<std::size_t>(c)], i) * sd.h.col(rows[static_cast<std::size_t>(c)]);
       ss.col(c) = sd.s.col(rows[static_cast<std::size_t>(c)]);
     }
     for (int k = 0; k < blocks; ++k) {
       auto block = e[static_cast<std::size_t>(k)].middleCols(i * hidden, hidden);
       if (out.shared) {
-        block.noalias() = hs * ss.transpose();
+        subtract_product(hs.data(), hb_padded, ss.data(), hidden, hb_padded, hidden,
+                         static_cast<int>(m), minus_e.data(), hb_padded, true);
+        block = -minus_e.topRows(hb);
       } else {
         Eigen::VectorXd w(m);
         for (Eigen::Index c = 0; c < m; ++c) w(c) = d2(k, rows[static_cast<std::size_t>(c)]);
-        block.noalias() = hs * w.asDiagonal() * ss.transpose();
+        block.noalias() = hs.topRows(hb) * w.asDiagonal() * ss.transpose();
       }
     }
   }
@@ -200,19 +206,31 @@ void normal_blocks(const Mlp& net, const Eigen::MatrixXd& x, const SampleDerivat
     }
   }
 
+  if (out.shared) {  // C_k = E diag(1 kron W2(k, :)), never formed (coupling() does)
+    out.c.clear();
+    out.e = std::move(e[0]);
+    out.w2 = w2;
+    return;
+  }
   out.c.resize(static_cast<std::size_t>(outputs));
   for (int k = 0; k < outputs; ++k) {
-    const Eigen::MatrixXd& ek = e[static_cast<std::size_t>(out.shared ? 0 : k)];
+    const Eigen::MatrixXd& ek = e[static_cast<std::size_t>(k)];
     auto& ck = out.c[static_cast<std::size_t>(k)];
     ck.resize(hb, p1);
     for (int i = 0; i < inputs; ++i)
       ck.middleCols(i * hidden, hidden) =
           ek.middleCols(i * hidden, hidden) * w2.row(k).asDiagonal();
   }
-  if (out.shared) {
-    out.e = std::move(e[0]);
-    out.w2 = w2;
-  }
+}
+
+Eigen::MatrixXd coupling(const NormalBlocks& nb, int k) {
+  if (!nb.shared) return nb.c[static_cast<std::size_t>(k)];
+  Eigen::MatrixXd ck(nb.e.rows(), nb.e.cols());
+  const Eigen::Index inputs = nb.e.cols() / nb.hidden;
+  for (Eigen::Index i = 0; i < inputs; ++i)
+    ck.middleCols(i * nb.hidden, nb.hidden) =
+        nb.e.middleCols(i * nb.hidden, nb.hidden) * nb.w2.row(k).asDiagonal();
+  return ck;
 }
 
 void normal_equations(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
@@ -227,8 +245,9 @@ void normal_equations(const Mlp& net, const Eigen::MatrixXd& x, const Eigen::Mat
   for (int k = 0; k < net.outputs; ++k) {
     const int row0 = p1 + k * hb;
     jtj.block(row0, row0, hb, hb) = nb.a[static_cast<std::size_t>(nb.shared ? 0 : k)];
-    jtj.block(row0, 0, hb, p1) = nb.c[static_cast<std::size_t>(k)];
-    jtj.block(0, row0, p1, hb) = nb.c[static_cast<std::size_t>(k)].transpose();
+    const Eigen::MatrixXd ck = coupling(nb, k);
+    jtj.block(row0, 0, hb, p1) = ck;
+    jtj.block(0, row0, p1, hb) = ck.transpose();
   }
   jte = nb.g;
 }

@@ -82,11 +82,14 @@ struct NormalBlocks {
   bool shared = false;               ///< linear outputs: one A and one E for all k
   Eigen::MatrixXd b;                 ///< p1 x p1
   std::vector<Eigen::MatrixXd> a;    ///< (hidden + 1) x (hidden + 1), `outputs` of them or 1
-  std::vector<Eigen::MatrixXd> c;    ///< C_k: (hidden + 1) x p1, `outputs` of them
+  std::vector<Eigen::MatrixXd> c;    ///< C_k: (hidden + 1) x p1, `outputs` of them (none when shared)
   Eigen::MatrixXd e;                 ///< shared: E, (hidden + 1) x p1
   Eigen::MatrixXd w2;                ///< shared: W2 without its bias column
   Eigen::VectorXd g;                 ///< J^T e, all weights
 };
+
+/// C_k, formed (from E and W2 when the blocks are shared).
+Eigen::MatrixXd coupling(const NormalBlocks& blocks, int k);
 
 /// The blocks of J^T J and J^T e from the per-sample derivatives; with `threads` 2 (linear
 /// outputs), B's blocks are shared with a second thread, whose CPU seconds are added to
