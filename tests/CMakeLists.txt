@@ -68,15 +68,17 @@ irl_add_test(plugin_tests SOURCES
   plugins/learners_test.cpp
   plugins/oracle_test.cpp
   plugins/trainers_test.cpp)
-irl_add_test(mlp_tests SOURCES plugins/levenberg_marquardt_test.cpp plugins/fixed_order_test.cpp)
+# The support libraries' own tests (tests/lib mirrors plugins/lib).
+irl_add_test(mlp_tests SOURCES lib/mlp/levenberg_marquardt_test.cpp lib/mlp/fixed_order_test.cpp)
 target_link_libraries(mlp_tests PRIVATE irl_mlp)
 
-irl_add_test(speech_tests SOURCES plugins/speech_test.cpp)
+irl_add_test(speech_tests SOURCES lib/speech/speech_test.cpp)
 target_link_libraries(speech_tests PRIVATE irl_speech)
 
 
-file(GLOB gesture_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/gesture/*_test.cpp)
-irl_add_test(gesture_tests SOURCES ${gesture_test_sources})
+# The gesture library's tests, and the gesture_gwr plugin's (it trains on the library's banks).
+file(GLOB gesture_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/gesture/*_test.cpp)
+irl_add_test(gesture_tests SOURCES ${gesture_test_sources} plugins/gesture_gwr_test.cpp)
 target_link_libraries(gesture_tests PRIVATE irl_gesture $<TARGET_NAME_IF_EXISTS:irl_gesture_synth>)
 
 irl_add_test(cli_tests SOURCES
