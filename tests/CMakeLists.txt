@@ -140,6 +140,10 @@ add_test(NAME NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/npy_returns_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree PROPERTIES TIMEOUT 120)
 
+add_test(NAME StartupBench.PrintsItsFiguresAndRefusesBadInput
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/startup_bench_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(StartupBench.PrintsItsFiguresAndRefusesBadInput PROPERTIES TIMEOUT 120)
+
 add_test(NAME ReportTool.TablesFiguresAndRefusesBadInput
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ReportTool.TablesFiguresAndRefusesBadInput PROPERTIES TIMEOUT 180)
