@@ -50,6 +50,7 @@ irl_add_test(core_tests SOURCES
   core/portable_math_test.cpp
   core/feedback_types_test.cpp
   core/file_io_test.cpp
+  core/action_set_test.cpp
   core/interactive_loop_test.cpp
   core/recorded_feedback_test.cpp
   core/registry_test.cpp

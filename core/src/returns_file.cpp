@@ -46,12 +46,45 @@ std::uint32_t little_endian(std::uint32_t v) {
   return v;
 }
 
+/// The text of recently formatted doubles, by their bits: an agent's returns take few
+/// distinct values (about 150 in 50,000 on the cleaning table), and copying a remembered
+/// text costs a tenth of formatting it again. A direct-mapped table, one per row; a miss
+/// formats with fmt and takes the slot. The bytes are fmt's either way.
+class FormattedDoubles {
+ public:
+  /// Writes the shortest round-trip form of `value` at `out`; returns the end.
+  char* write(double value, char* out) {
+    const auto bits = std::bit_cast<std::uint64_t>(value);
+    Slot& slot = slots_[(bits * 0x9E3779B97F4A7C15ull) >> (64 - kBits)];
+    if (slot.size == 0 || slot.bits != bits) {
+      char* end = fmt::format_to(slot.text, FMT_COMPILE("{}"), value);
+      slot.size = static_cast<unsigned char>(end - slot.text);
+      slot.bits = bits;
+    }
+    std::memcpy(out, slot.text, slot.size);
+    return out + slot.size;
+  }
+
+ private:
+  static constexpr int kBits = 9;
+  struct Slot {
+    std::uint64_t bits = 0;
+    unsigned char size = 0;  ///< 0: empty
+    char text[31] = {};      ///< fmt's shortest form of a double takes at most 24
+  };
+  Slot slots_[1 << kBits];
+};
+
 std::string csv_row(int agent, std::span<const double> returns) {
   // fmt's shortest round-trip form of a double takes at most 24 characters, the comma one
-  // more; a format compiled in and written straight into the row is the fast path.
+  // more; written straight into the row.
+  FormattedDoubles formatted;
   std::string row(returns.size() * 25 + 16, '\0');
   char* p = fmt::format_to(row.data(), FMT_COMPILE("{}"), agent);
-  for (double r : returns) p = fmt::format_to(p, FMT_COMPILE(",{}"), r);
+  for (double r : returns) {
+    *p++ = ',';
+    p = formatted.write(r, p);
+  }
   *p++ = '\n';
   row.resize(static_cast<std::size_t>(p - row.data()));
   return row;

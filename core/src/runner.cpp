@@ -22,10 +22,20 @@ void run_agent(const Point& point, const PointSetup& setup, int agent,
                std::atomic<std::int64_t>& episodes_done) {
   Agent a(point, setup, agent);
   out.resize(static_cast<std::size_t>(point.run.episodes));
+  // The shared count is advanced every kEpisodesPerCount episodes, not every episode:
+  // threads that add to one counter fight over its cache line (a locked add per
+  // episode of about 1.3 us was 13% of a 2-thread run's samples). The progress line
+  // reads it every few seconds.
+  constexpr int kEpisodesPerCount = 64;
+  int uncounted = 0;
   for (auto& record : out) {
     record = a.loop().run_episode();
-    episodes_done.fetch_add(1, std::memory_order_relaxed);
+    if (++uncounted == kEpisodesPerCount) {
+      episodes_done.fetch_add(uncounted, std::memory_order_relaxed);
+      uncounted = 0;
+    }
   }
+  if (uncounted > 0) episodes_done.fetch_add(uncounted, std::memory_order_relaxed);
   if (point.run.save_q)
     q_table = q_table_csv(a.learner(), *setup.environment, point.environment.descriptor().name);
 }

@@ -19,7 +19,18 @@ class ActionSet final {
   }
   constexpr bool contains(int a) const { return (bits_ >> a) & 1U; }
   constexpr void remove(int a) { bits_ &= ~(std::uint64_t{1} << a); }
-  constexpr int size() const { return std::popcount(bits_); }
+  constexpr int size() const {
+#if defined(__x86_64__) && !defined(__POPCNT__)
+    // Baseline x86-64 has no POPCNT instruction, and std::popcount becomes a call into
+    // libgcc on the learners' hot path; the same count inline, by halves.
+    std::uint64_t b = bits_ - ((bits_ >> 1) & 0x5555555555555555ull);
+    b = (b & 0x3333333333333333ull) + ((b >> 2) & 0x3333333333333333ull);
+    b = (b + (b >> 4)) & 0x0f0f0f0f0f0f0f0full;
+    return static_cast<int>((b * 0x0101010101010101ull) >> 56);
+#else
+    return std::popcount(bits_);
+#endif
+  }
   constexpr bool empty() const { return bits_ == 0; }
   constexpr std::uint64_t bits() const { return bits_; }
   /// The k-th action in the set (0-based, k < size()).
