@@ -34,8 +34,13 @@ if(NOT IRL_SANITIZE)
   add_test(NAME Live.Gestures COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/gestures.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR}
                                          $<TARGET_FILE:irl_make_gesture_bank>)
   set_tests_properties(Live.Gestures PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE RESOURCE_LOCK chromium FIXTURES_REQUIRED live_network)
+  # Each alone (RUN_SERIAL), as Live.Gestures is: beside the CPU-heavy tests (the depth
+  # bank's, the resume test, Slurm's) headless Chromium's renderer was starved for over
+  # 30 s in fresh-clone CI runs (puppeteer's "Runtime.callFunctionOn timed out" while
+  # Live.Keyboard waited for the ask prompt), twice in two sessions.
   set_tests_properties(Live.Keyboard Live.Speech Live.Refusals Live.TwoPages Live.Frames
-                       PROPERTIES TIMEOUT 90 RESOURCE_LOCK chromium FIXTURES_REQUIRED live_network)
+                       PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE RESOURCE_LOCK chromium
+                                  FIXTURES_REQUIRED live_network)
 endif()
 
 # The camera modality: skeleton frames, the segmenter, bank recordings played as the camera.
