@@ -66,16 +66,16 @@ inline Vec<W> splat_from(const double* p) {
   return splat<W>(*p);
 }
 
-/// One NV W x 4 block: acc(r, j) = C(r, j) (kLoad) or 0, minus X(r, kk) Y(j, kk) for kk
+/// One NV W x NC block: acc(r, j) = C(r, j) (kLoad) or 0, minus X(r, kk) Y(j, kk) for kk
 /// in order, with X(r, kk) at x[kk ldx + r] and Y(j, kk) at y[kk ldy + j]. The loops are
 /// unrolled whole, so that the accumulators stay in registers (as an array that is
 /// indexed at run time they went through the stack at every k).
-template <int W, int NV, bool kLoad>
+template <int W, int NV, int NC, bool kLoad>
 inline void block(const double* x, long ldx, const double* y, long ldy, int k, double* c,
                   long ldc) {
-  Vec<W> acc[4][NV];
+  Vec<W> acc[NC][NV];
 #pragma GCC unroll 4
-  for (int j = 0; j < 4; ++j)
+  for (int j = 0; j < NC; ++j)
 #pragma GCC unroll 4
     for (int v = 0; v < NV; ++v) acc[j][v] = kLoad ? load<W>(c + j * ldc + v * W) : splat<W>(0.0);
   for (int kk = 0; kk < k; ++kk, x += ldx, y += ldy) {
@@ -83,59 +83,38 @@ inline void block(const double* x, long ldx, const double* y, long ldy, int k, d
 #pragma GCC unroll 4
     for (int v = 0; v < NV; ++v) xv[v] = load<W>(x + v * W);
 #pragma GCC unroll 4
-    for (int j = 0; j < 4; ++j) {
+    for (int j = 0; j < NC; ++j) {
       const Vec<W> yj = splat_from<W>(y + j);
 #pragma GCC unroll 4
       for (int v = 0; v < NV; ++v) acc[j][v] -= xv[v] * yj;
     }
   }
 #pragma GCC unroll 4
-  for (int j = 0; j < 4; ++j)
+  for (int j = 0; j < NC; ++j)
 #pragma GCC unroll 4
     for (int v = 0; v < NV; ++v) store<W>(c + j * ldc + v * W, acc[j][v]);
 }
 
-/// Rows [i0, i0 + NV W) and columns [j0, j0 + NC) of C: C(i, j) -= X(i, k) Y(j, k) for
-/// k = k0 .. k1-1 in order, starting from C's entries (kLoad) or from zero: block()'s
-/// arithmetic for the edges, where fewer rows or columns are left.
+/// block() at rows [i0, i0 + NV W) and columns [j0, j0 + NC) of C, for k in [k0, k1).
 template <int W, int NV, int NC, bool kLoad>
-inline void tile(const double* x, int ldx, const double* y, int ldy, int k0, int k1, double* c,
-                 int ldc, int i0, int j0) {
-  Vec<W> acc[NC][NV];
-  for (int j = 0; j < NC; ++j)
-    for (int v = 0; v < NV; ++v)
-      acc[j][v] = kLoad ? load<W>(c + static_cast<long>(j0 + j) * ldc + i0 + v * W) : splat<W>(0.0);
-  for (int k = k0; k < k1; ++k) {
-    const double* xk = x + static_cast<long>(k) * ldx + i0;
-    const double* yk = y + static_cast<long>(k) * ldy + j0;
-    Vec<W> xi[NV];
-    for (int v = 0; v < NV; ++v) xi[v] = load<W>(xk + v * W);
-    for (int j = 0; j < NC; ++j) {
-      const Vec<W> yj = splat<W>(yk[j]);
-      for (int v = 0; v < NV; ++v) acc[j][v] -= xi[v] * yj;
-    }
-  }
-  for (int j = 0; j < NC; ++j)
-    for (int v = 0; v < NV; ++v)
-      store<W>(c + static_cast<long>(j0 + j) * ldc + i0 + v * W, acc[j][v]);
+inline void block_at(const double* x, int ldx, const double* y, int ldy, int k0, int k1, double* c,
+                     int ldc, int i0, int j0) {
+  block<W, NV, NC, kLoad>(x + static_cast<long>(k0) * ldx + i0, ldx,
+                          y + static_cast<long>(k0) * ldy + j0, ldy, k1 - k0,
+                          c + static_cast<long>(j0) * ldc + i0, ldc);
 }
 
-/// Rows [r0, n) of the NC columns from j0: full tiles of 2 vectors, then one vector,
-/// then single rows.
+/// Rows [r0, n) of the NC columns from j0: blocks of 2 vectors, then one vector, then
+/// single rows.
 template <int W, int NC, bool kLoad>
 inline void columns(const double* x, int ldx, const double* y, int ldy, int k0, int k1, double* c,
                     int ldc, int r0, int n, int j0) {
   int i = r0;
-  if constexpr (NC == 4 && W > 1) {
-    for (; i + 2 * W <= n; i += 2 * W)
-      block<W, 2, kLoad>(x + static_cast<long>(k0) * ldx + i, ldx,
-                         y + static_cast<long>(k0) * ldy + j0, ldy, k1 - k0,
-                         c + static_cast<long>(j0) * ldc + i, ldc);
-  }
-  for (; i + 2 * W <= n; i += 2 * W) tile<W, 2, NC, kLoad>(x, ldx, y, ldy, k0, k1, c, ldc, i, j0);
+  for (; i + 2 * W <= n; i += 2 * W)
+    block_at<W, 2, NC, kLoad>(x, ldx, y, ldy, k0, k1, c, ldc, i, j0);
   if constexpr (W > 1)
-    for (; i + W <= n; i += W) tile<W, 1, NC, kLoad>(x, ldx, y, ldy, k0, k1, c, ldc, i, j0);
-  for (; i < n; ++i) tile<1, 1, NC, kLoad>(x, ldx, y, ldy, k0, k1, c, ldc, i, j0);
+    for (; i + W <= n; i += W) block_at<W, 1, NC, kLoad>(x, ldx, y, ldy, k0, k1, c, ldc, i, j0);
+  for (; i < n; ++i) block_at<1, 1, NC, kLoad>(x, ldx, y, ldy, k0, k1, c, ldc, i, j0);
 }
 
 /// columns() for 1 to 4 columns.
@@ -203,12 +182,12 @@ void packed_lower(const Packed<W>& p, double* c, int ldc) {
       const double* y = p.row(c0);
       double* out = c + static_cast<long>(c0) * ldc + r0;
       if (last - r0 == T && nc == NC) {
-        block<W, kPackedVectors<W>, kLoad>(x, T, y, T, p.k, out, ldc);
+        block<W, kPackedVectors<W>, NC, kLoad>(x, T, y, T, p.k, out, ldc);
         continue;
       }
       for (int j = 0; j < nc; ++j)
         for (int r = 0; r < last - r0; ++r) local[j * T + r] = out[static_cast<long>(j) * ldc + r];
-      block<W, kPackedVectors<W>, kLoad>(x, T, y, T, p.k, local, T);
+      block<W, kPackedVectors<W>, NC, kLoad>(x, T, y, T, p.k, local, T);
       for (int j = 0; j < nc; ++j)
         for (int r = 0; r < last - r0; ++r) out[static_cast<long>(j) * ldc + r] = local[j * T + r];
     }
