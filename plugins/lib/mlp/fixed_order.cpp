@@ -57,6 +57,14 @@ void subtract_product(const double* x, int ldx, const double* y, int ldy, int m,
   product<2>(x, ldx, y, ldy, m, n, k, c, ldc, from_zero);
 }
 
+void multiply_transposed(const double* x, int ldx, const double* y, int ldy, int m, int n, int k,
+                         double* c, int ldc, Isa isa) {
+  subtract_product(x, ldx, y, ldy, m, n, k, c, ldc, true, isa);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < m; ++i)
+      c[static_cast<long>(j) * ldc + i] = -c[static_cast<long>(j) * ldc + i];
+}
+
 bool cholesky_lower_reference(double* a, int n, int ld) {
   auto at = [&](int i, int j) -> double& { return a[static_cast<long>(j) * ld + i]; };
   for (int j = 0; j < n; ++j)

@@ -44,4 +44,9 @@ void subtract_gram_lower(const double* x, int n, int k, int ldx, double* c, int 
 void subtract_product(const double* x, int ldx, const double* y, int ldy, int m, int n, int k,
                       double* c, int ldc, bool from_zero, Isa isa = Isa::automatic);
 
+/// C = X Y^T (C: m x n), entry (i, j) the negation of subtract_product's from zero: the
+/// same products in the same order, so the same bits with or without AVX2.
+void multiply_transposed(const double* x, int ldx, const double* y, int ldy, int m, int n, int k,
+                         double* c, int ldc, Isa isa = Isa::automatic);
+
 }  // namespace irl::mlp

@@ -103,30 +103,26 @@ void normal_blocks(const Mlp& net, const Eigen::MatrixXd& x, const SampleDerivat
   std::vector<Eigen::MatrixXd> e(static_cast<std::size_t>(blocks), Eigen::MatrixXd(hb, p1));
   for (int k = 0; k < blocks; ++k)
     out.a[static_cast<std::size_t>(k)].noalias() = sd.h * d2.row(k).asDiagonal() * sd.h.transpose();
-  // Linear outputs: each block of E is -(hs ss^T) by fixed_order.h, negated; hs's rows
-  // padded to whole vectors of 4.
-  const int hb_padded = (hb + 3) / 4 * 4;
-  Eigen::MatrixXd hs, ss, minus_e(hb_padded, hidden);
+  // Linear outputs: each block of E is hs ss^T by fixed_order.h.
+  Eigen::MatrixXd hs, ss;
   for (int i = 0; i < inputs; ++i) {
     const auto& rows = nonzero[static_cast<std::size_t>(i)];
     const auto m = static_cast<Eigen::Index>(rows.size());
-    hs.setZero(hb_padded, m);
+    hs.resize(hb, m);
     ss.resize(hidden, m);
     for (Eigen::Index c = 0; c < m; ++c) {
-      hs.col(c).head(hb) =
-          input(rows[static_cast<std::size_t>(c)], i) * sd.h.col(rows[static_cast<std::size_t>(c)]);
+      hs.col(c) = input(rows[static_cast<std::size_t>(c)], i) * sd.h.col(rows[static_cast<std::size_t>(c)]);
       ss.col(c) = sd.s.col(rows[static_cast<std::size_t>(c)]);
     }
     for (int k = 0; k < blocks; ++k) {
       auto block = e[static_cast<std::size_t>(k)].middleCols(i * hidden, hidden);
       if (out.shared) {
-        subtract_product(hs.data(), hb_padded, ss.data(), hidden, hb_padded, hidden,
-                         static_cast<int>(m), minus_e.data(), hb_padded, true);
-        block = -minus_e.topRows(hb);
+        multiply_transposed(hs.data(), hb, ss.data(), hidden, hb, hidden, static_cast<int>(m),
+                            block.data(), hb);
       } else {
         Eigen::VectorXd w(m);
         for (Eigen::Index c = 0; c < m; ++c) w(c) = d2(k, rows[static_cast<std::size_t>(c)]);
-        block.noalias() = hs.topRows(hb) * w.asDiagonal() * ss.transpose();
+        block.noalias() = hs * w.asDiagonal() * ss.transpose();
       }
     }
   }
@@ -155,26 +151,24 @@ void normal_blocks(const Mlp& net, const Eigen::MatrixXd& x, const SampleDerivat
         work += pair.both.size();
         pairs.push_back(std::move(pair));
       }
-    // Each block is -(left right^T) by fixed_order.h (the same bits with or without AVX2),
-    // negated and weighted by omega; left's rows are padded to whole vectors of 4.
-    const int padded = (hidden + 3) / 4 * 4;
+    // Each block is (left right^T) o omega, the product by fixed_order.h (the same bits
+    // with or without AVX2).
     auto assemble = [&](std::size_t from, std::size_t to) {
       const double t0 = Clock::now();
-      Eigen::MatrixXd left, right, minus(padded, hidden);
+      Eigen::MatrixXd left, right, product(hidden, hidden);
       for (std::size_t p = from; p < to; ++p) {
         const auto& [r, c, both] = pairs[p];
         const auto m = static_cast<Eigen::Index>(both.size());
-        left.setZero(padded, m);
+        left.resize(hidden, m);
         right.resize(hidden, m);
         for (Eigen::Index q = 0; q < m; ++q) {
           const Eigen::Index n = both[static_cast<std::size_t>(q)];
           right.col(q) = sd.s.col(n);
-          left.col(q).head(hidden) = (input(n, r) * input(n, c)) * sd.s.col(n);
+          left.col(q) = (input(n, r) * input(n, c)) * sd.s.col(n);
         }
-        subtract_product(left.data(), padded, right.data(), hidden, padded, hidden,
-                         static_cast<int>(m), minus.data(), padded, true);
-        out.b.block(r * hidden, c * hidden, hidden, hidden) =
-            -minus.topRows(hidden).cwiseProduct(omega);
+        multiply_transposed(left.data(), hidden, right.data(), hidden, hidden, hidden,
+                            static_cast<int>(m), product.data(), hidden);
+        out.b.block(r * hidden, c * hidden, hidden, hidden) = product.cwiseProduct(omega);
       }
       return since(t0);
     };

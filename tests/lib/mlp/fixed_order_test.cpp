@@ -139,6 +139,15 @@ TEST(FixedOrder, TheRectangularProductKeepsItsOrderOnEveryPath) {
             EXPECT_EQ(std::memcmp(c.data(), reference.data(), sizeof(double) * m * n), 0)
                 << "m " << m << ", n " << n << ", k " << k << ", from_zero " << from_zero << ", "
                 << name(isa) << ": largest difference " << (c - reference).cwiseAbs().maxCoeff();
+            if (!from_zero) continue;
+            // C = X Y^T: the negation of the product from zero, bit for bit.
+            Eigen::MatrixXd plus(m, n);
+            multiply_transposed(x.data(), m, y.data(), n, m, n, k, plus.data(), m, isa);
+            const Eigen::MatrixXd expected = -reference;
+            EXPECT_EQ(std::memcmp(plus.data(), expected.data(), sizeof(double) * m * n), 0)
+                << "multiply_transposed, m " << m << ", n " << n << ", k " << k << ", "
+                << name(isa);
+            if (k > 0) EXPECT_LT((plus - x * y.transpose()).norm(), 1e-12 * (1 + plus.norm()));
           }
         }
 }
