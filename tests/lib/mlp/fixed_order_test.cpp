@@ -147,7 +147,9 @@ TEST(FixedOrder, TheRectangularProductKeepsItsOrderOnEveryPath) {
             EXPECT_EQ(std::memcmp(plus.data(), expected.data(), sizeof(double) * m * n), 0)
                 << "multiply_transposed, m " << m << ", n " << n << ", k " << k << ", "
                 << name(isa);
-            if (k > 0) EXPECT_LT((plus - x * y.transpose()).norm(), 1e-12 * (1 + plus.norm()));
+            if (k > 0) {
+              EXPECT_LT((plus - x * y.transpose()).norm(), 1e-12 * (1 + plus.norm()));
+            }
           }
         }
 }
