@@ -15,16 +15,15 @@
 
 namespace irl::speech_docks {
 
-/// The fastest setting of `tools/speech_speed` whose accuracy on the default bank is
-/// within 1 point of pocketsphinx's defaults (README "Decoding speed"): beams of 1e-40
-/// (word exits 1e-24) without the second, flat-lexicon pass decode 3.7 times as fast
-/// for 3 of 630 utterances fewer right; beams of 1e-35 alone lose 7.
+/// From `tools/speech_speed` on the default bank (README "Decoding speed"): pocketsphinx's
+/// beams, without the second, flat-lexicon pass, and at most 500 active HMMs a frame.
+/// Capping the HMMs prunes by rank where the beams prune by score: it decodes at about
+/// a fifteenth of real time per core, with more utterances right than pocketsphinx's
+/// defaults (which decode at over half of real time).
 speech::DecoderSettings decoder_defaults() {
   speech::DecoderSettings s;
-  s.beam = 1e-40;
-  s.pbeam = 1e-40;
-  s.wbeam = 1e-24;
   s.fwdflat = false;
+  s.maxhmmpf = 500;
   return s;
 }
 

@@ -262,5 +262,27 @@ TEST(SpeechRun, DenoiseIsAParameterAndRefusedOutOfRange) {
   }
 }
 
+TEST(SpeechRun, SearchCapsAreParametersWithZeroForNoCap) {
+  const fs::path cwd = test::temp_dir("caps");
+  const auto result = [&](std::vector<std::string> params) {
+    params.insert(params.end(), {"--cache", ""});
+    const auto r = eval(cwd, "speech_docks", small_bank() / "manifest.csv", params);
+    EXPECT_EQ(r.status, 0) << r.err;
+    const auto all = r.out.find("all: ");
+    return all == std::string::npos ? std::string()
+                                    : r.out.substr(all, r.out.find('\n', all) - all);
+  };
+  // 0 means no cap: the same labels as a cap no utterance reaches (pocketsphinx's own 0
+  // would keep no HMM at all).
+  const auto none = result({"recognizer.maxhmmpf=0", "recognizer.maxwpf=0"});
+  EXPECT_EQ(none, result({"recognizer.maxhmmpf=1000000", "recognizer.maxwpf=100000"}));
+  EXPECT_GE(accuracy_of(none), 50.0) << none;
+  for (const std::string bad : {"recognizer.maxhmmpf=-1", "recognizer.maxwpf=-5"}) {
+    const auto r = eval(cwd, "speech_docks", small_bank() / "manifest.csv", {bad});
+    EXPECT_EQ(r.status, 2) << bad << "\n" << r.err;
+    EXPECT_NE(r.err.find(bad.substr(11, bad.find('=') - 11)), std::string::npos) << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace irl

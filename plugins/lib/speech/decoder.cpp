@@ -2,9 +2,9 @@
 
 #include <pocketsphinx.h>
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cstdlib>
-#include <fmt/format.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,20 +56,24 @@ Decoder::Decoder(const DecoderSettings& settings) : settings_(settings) {
                     wbeam = fmt::format("{}", settings.wbeam),
                     pbeam = fmt::format("{}", settings.pbeam), ds = std::to_string(settings.ds),
                     topn = std::to_string(settings.topn),
-                    pl_window = std::to_string(settings.pl_window);
+                    pl_window = std::to_string(settings.pl_window),
+                    maxhmmpf = std::to_string(settings.maxhmmpf),
+                    maxwpf = std::to_string(settings.maxwpf),
+                    lpbeam = fmt::format("{}", settings.lpbeam);
   const char* fwdflat = settings.fwdflat ? "yes" : "no";
   if (settings.grammar.empty()) {
-    config_ = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-lm", lm.c_str(), "-dict",
-                          dict.c_str(), "-dither", dither, "-remove_noise", noise, "-beam",
-                          beam.c_str(), "-wbeam", wbeam.c_str(), "-pbeam", pbeam.c_str(), "-ds",
-                          ds.c_str(), "-topn", topn.c_str(), "-pl_window", pl_window.c_str(),
-                          "-fwdflat", fwdflat, "-logfn", log.c_str(), nullptr);
+    config_ = cmd_ln_init(
+        nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-lm", lm.c_str(), "-dict", dict.c_str(),
+        "-dither", dither, "-remove_noise", noise, "-beam", beam.c_str(), "-wbeam", wbeam.c_str(),
+        "-pbeam", pbeam.c_str(), "-ds", ds.c_str(), "-topn", topn.c_str(), "-pl_window",
+        pl_window.c_str(), "-fwdflat", fwdflat, "-maxhmmpf", maxhmmpf.c_str(), "-maxwpf",
+        maxwpf.c_str(), "-lpbeam", lpbeam.c_str(), "-logfn", log.c_str(), nullptr);
   } else {
     config_ = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-jsgf", grammar.c_str(),
                           "-dict", dict.c_str(), "-bestpath", "yes", "-dither", dither,
                           "-remove_noise", noise, "-beam", beam.c_str(), "-wbeam", wbeam.c_str(),
                           "-pbeam", pbeam.c_str(), "-ds", ds.c_str(), "-topn", topn.c_str(),
-                          "-logfn", log.c_str(), nullptr);
+                          "-maxhmmpf", maxhmmpf.c_str(), "-logfn", log.c_str(), nullptr);
   }
 
   if (config_ == nullptr) throw std::runtime_error("pocketsphinx rejected its configuration");
@@ -88,7 +92,8 @@ Decoder::~Decoder() {
 
 double Decoder::option(const char* name) const {
   const std::string n = name;
-  if (n == "-beam" || n == "-wbeam" || n == "-pbeam") return cmd_ln_float64_r(config_, name);
+  if (n == "-beam" || n == "-wbeam" || n == "-pbeam" || n == "-lpbeam")
+    return cmd_ln_float64_r(config_, name);
   if (n == "-fwdflat") return cmd_ln_boolean_r(config_, name) ? 1 : 0;
   return static_cast<double>(cmd_ln_int32_r(config_, name));
 }

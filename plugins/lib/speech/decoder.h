@@ -32,6 +32,11 @@ struct DecoderSettings {
   int topn = 4;          ///< -topn: Gaussians scored per codebook
   int pl_window = 5;     ///< -pl_window: phone lookahead frames (0: off)
   bool fwdflat = true;   ///< -fwdflat: the second, flat-lexicon pass (language model only)
+  int maxhmmpf = 30000;  ///< -maxhmmpf: at most this many active HMMs a frame (-1: no cap)
+  /// -maxwpf: at most this many word exits a frame (-1: no cap; language model only)
+  int maxwpf = -1;
+  /// -lpbeam: words' last phones kept within this ratio (language model only)
+  double lpbeam = 1e-40;
 };
 
 struct Hypotheses {

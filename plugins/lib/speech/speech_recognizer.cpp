@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <fstream>
 #include <stdexcept>
@@ -25,15 +26,13 @@ std::vector<ParamSpec> speech_params(const DecoderSettings& defaults) {
       real("silence_rms", 30, "recordings quieter than this RMS get confidence 0").at_least(0),
       boolean("dither", false, "add 1/2-bit noise before decoding (pocketsphinx -dither)"),
       boolean("remove_noise", true, "pocketsphinx's noise tracking (-remove_noise)"),
-      real("beam", defaults.beam,
-           "pocketsphinx -beam: HMMs kept within this ratio of the best")
+      real("beam", defaults.beam, "pocketsphinx -beam: HMMs kept within this ratio of the best")
           .above(0)
           .at_most(1),
       real("wbeam", defaults.wbeam, "pocketsphinx -wbeam: word exits kept within this ratio")
           .above(0)
           .at_most(1),
-      real("pbeam", defaults.pbeam,
-           "pocketsphinx -pbeam: phone transitions kept within this ratio")
+      real("pbeam", defaults.pbeam, "pocketsphinx -pbeam: phone transitions kept within this ratio")
           .above(0)
           .at_most(1),
       integer("ds", defaults.ds, "pocketsphinx -ds: acoustic scores every ds-th frame")
@@ -48,6 +47,20 @@ std::vector<ParamSpec> speech_params(const DecoderSettings& defaults) {
           .at_most(25),
       boolean("fwdflat", defaults.fwdflat,
               "pocketsphinx -fwdflat: the second, flat-lexicon search pass (language model only)"),
+      integer("maxhmmpf", std::max(0, defaults.maxhmmpf),
+              "pocketsphinx -maxhmmpf: at most this many active HMMs a frame, 0 for no cap")
+          .at_least(0)
+          .at_most(1000000),
+      integer("maxwpf", std::max(0, defaults.maxwpf),
+              "pocketsphinx -maxwpf: at most this many word exits a frame, 0 for no cap "
+              "(language model only)")
+          .at_least(0)
+          .at_most(100000),
+      real("lpbeam", defaults.lpbeam,
+           "pocketsphinx -lpbeam: words' last phones kept within this ratio of the best "
+           "(language model only)")
+          .above(0)
+          .at_most(1),
       boolean("denoise", kDenoiseByDefault,
               "speexdsp's noise suppression on the 16 kHz samples before decoding "
               "(docs/speech.md)"),
@@ -97,6 +110,14 @@ SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
   settings.topn = static_cast<int>(args.params.get_int("topn"));
   settings.pl_window = static_cast<int>(args.params.get_int("pl_window"));
   settings.fwdflat = args.params.get_bool("fwdflat");
+  // 0 is "no cap" here, -1 to pocketsphinx (whose 0 would keep nothing).
+  const auto cap = [&](const char* key) {
+    const int n = static_cast<int>(args.params.get_int(key));
+    return n == 0 ? -1 : n;
+  };
+  settings.maxhmmpf = cap("maxhmmpf");
+  settings.maxwpf = cap("maxwpf");
+  settings.lpbeam = args.params.get_real("lpbeam");
 
   phonemizer_ = std::make_unique<Phonemizer>(settings.model_dir / "cmudict-en-us.dict");
   for (const auto& s : sentences_) sentence_phonemes_.push_back(phonemizer_->sequence(s.text));

@@ -286,6 +286,9 @@ TEST(Decoder, PassesTheSearchSettingsToPocketsphinx) {
   s.topn = 2;
   s.pl_window = 10;
   s.fwdflat = false;
+  s.maxhmmpf = 700;
+  s.maxwpf = 10;
+  s.lpbeam = 1e-30;
   const Decoder d(s);
   EXPECT_DOUBLE_EQ(d.option("-beam"), 1e-30);
   EXPECT_DOUBLE_EQ(d.option("-wbeam"), 1e-20);
@@ -294,10 +297,15 @@ TEST(Decoder, PassesTheSearchSettingsToPocketsphinx) {
   EXPECT_EQ(d.option("-topn"), 2);
   EXPECT_EQ(d.option("-pl_window"), 10);
   EXPECT_EQ(d.option("-fwdflat"), 0);
+  EXPECT_EQ(d.option("-maxhmmpf"), 700);
+  EXPECT_EQ(d.option("-maxwpf"), 10);
+  EXPECT_DOUBLE_EQ(d.option("-lpbeam"), 1e-30);
   const Decoder defaults(DecoderSettings{});
   EXPECT_DOUBLE_EQ(defaults.option("-beam"), 1e-48);
   EXPECT_EQ(defaults.option("-ds"), 1);
   EXPECT_EQ(defaults.option("-fwdflat"), 1);
+  EXPECT_EQ(defaults.option("-maxhmmpf"), 30000);
+  EXPECT_EQ(defaults.option("-maxwpf"), -1);
 }
 
 std::vector<std::int16_t> white_noise(std::size_t n, double level, unsigned seed) {
