@@ -1,26 +1,48 @@
 #!/usr/bin/env bash
-# Installs every Debian package the project uses. Idempotent: packages already
-# installed are skipped, and apt-get runs only when something is missing.
+# Installs the Debian packages (and the web page's npm packages) the project uses.
+# Idempotent: packages already installed are skipped, and apt-get runs only when
+# something is missing.
+#
+#   tools/install-deps.sh               # everything
+#   tools/install-deps.sh --quickstart  # only what tools/quickstart.sh builds and runs
+#   tools/install-deps.sh --rest        # everything else: the test suite's, fuzzing's,
+#                                       # the cluster path's and irl live's page
+#
+# tools/quickstart.sh installs --quickstart first and --rest while it builds and runs,
+# so that the packages only the tests need are downloaded while the compiler works.
 set -euo pipefail
 
-packages=(
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+group=all
+case "${1:-}" in
+  "") ;;
+  --quickstart) group=quickstart ;;
+  --rest) group=rest ;;
+  -h | --help) usage; exit 0 ;;
+  *) echo "install-deps: unknown option '$1'" >&2; usage >&2; exit 2 ;;
+esac
+
+quickstart=(
   # build
-  build-essential cmake ninja-build pkg-config git clang-format
-  # core libraries
+  build-essential cmake ninja-build pkg-config git
+  # core libraries (GoogleTest and Google Benchmark: the configure step looks for them)
   libyaml-cpp-dev libeigen3-dev libopencv-dev libboost-dev libboost-filesystem-dev
   libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   # irl live: the web server's messages (Boost.Beast comes with libboost-dev)
   nlohmann-json3-dev
-  # speech (recogniser plugins and the speech bank)
+  # speech (recogniser plugins and the speech bank), and the recognisers'
+  # noise-suppression front end (speexdsp's preprocessor)
   pocketsphinx pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev
-  espeak-ng libespeak-ng-dev sox
-  # the speech bank's Festival voices (tools/make_speech_bank --families) and the
-  # recognisers' noise-suppression front end (speexdsp's preprocessor)
-  festival festvox-kallpc16k festvox-kdlpc16k festvox-us-slt-hts libspeexdsp-dev
+  espeak-ng libespeak-ng-dev sox libspeexdsp-dev
   # irl live's depth camera (OpenNI2; irl builds without it, and then has none)
   libopenni2-dev
   # plots and reports
   python3 python3-matplotlib python3-numpy
+)
+rest=(
+  clang-format
+  # the speech bank's Festival voices (tools/make_speech_bank --families)
+  festival festvox-kallpc16k festvox-kdlpc16k festvox-us-slt-hts
   # the cluster path: a real single-node Slurm for the tests (tools/slurm-local.sh)
   slurm-wlm munge
   # fuzzing (tools/fuzz.sh): clang and its libFuzzer and sanitizer runtimes
@@ -28,6 +50,16 @@ packages=(
   # irl live's browser tests: Debian's Chromium, driven by puppeteer-core (npm, below)
   chromium nodejs
 )
+case $group in
+  quickstart) packages=("${quickstart[@]}") ;;
+  rest) packages=("${rest[@]}") ;;
+  all) packages=("${quickstart[@]}" "${rest[@]}") ;;
+esac
+# Debian's nodejs comes without npm (its own package); NodeSource's includes it.
+if [[ $group != quickstart ]] && ! command -v npm > /dev/null &&
+   ! dpkg-query -W -f='${Provides}' nodejs 2>/dev/null | grep -qw npm; then
+  packages+=(npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -41,6 +73,7 @@ done
 # irl live from there) and the browser tests' puppeteer-core (npm ci downloads no
 # browser: puppeteer-core uses Debian's chromium).
 install_npm() {
+  [[ $group != quickstart ]] || return 0
   local web
   web="$(cd "$(dirname "$0")/.." && pwd)/web"
   if [[ -f "$web/package-lock.json" ]] &&
@@ -61,7 +94,12 @@ echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
+# One index update an hour is enough (apt rebuilds pkgcache.bin after each): --rest,
+# right after --quickstart, skips it.
+if [[ -z $(find /var/lib/apt/lists -maxdepth 1 -name '*_Packages*' -print -quit 2>/dev/null) ||
+      -z $(find /var/cache/apt/pkgcache.bin -mmin -60 2>/dev/null) ]]; then
+  $SUDO apt-get update -qq
+fi
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 install_npm
 echo "install-deps: done"

@@ -10,23 +10,61 @@
 # `tools/report results --check-readme README.md` then compares the README's result
 # tables with what this run gave (CI does).
 set -euo pipefail
+case "${1:-}" in
+  "") ;;
+  -h | --help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  *) echo "quickstart: no options but --help (got '$1')" >&2; exit 2 ;;
+esac
 cd "$(dirname "$0")/.."
 
-./tools/install-deps.sh
-cmake --preset release
+# Each phase's wall time, printed at the end (README, Quick start).
+phases=()
+phase() {
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  phases+=("$(printf '  %-22s %4d s' "$name" $((SECONDS - start)))")
+}
+make_banks() {
+  [[ -f banks/speech/manifest.csv ]] || ./tools/make_speech_bank
+  [[ -f banks/gestures/manifest.csv ]] || ./tools/make_gesture_bank
+}
+experiments() {
+  ./build/release/bin/irl run experiments/paper.yaml --results results
+  # The perfect-advice baseline, saving its agents' Q tables, then a robot taught by one
+  # of them (two stages), the simulated trainers' dials and three learners (seconds each).
+  ./build/release/bin/irl run experiments/robot_teaches_robot.yaml --results results
+  ./build/release/bin/irl run experiments/trainers.yaml --results results
+  ./build/release/bin/irl run experiments/learners.yaml --results results
+}
+started=$SECONDS
+
+phase "packages" ./tools/install-deps.sh --quickstart
+# The packages only the tests need (Chromium, clang, Slurm, Festival; the README's second
+# command) are downloaded and installed while the quick start builds and runs.
+mkdir -p build
+./tools/install-deps.sh --rest > build/install-deps-rest.log 2>&1 &
+rest=$!
+phase "configure" cmake --preset release
 # Only what the quick start runs (the host, every plugin, the gesture bank's tool):
 # the tests are built by the README's second command.
-cmake --build --preset release --target irl irl_make_gesture_bank
-[[ -f banks/speech/manifest.csv ]] || ./tools/make_speech_bank
-[[ -f banks/gestures/manifest.csv ]] || ./tools/make_gesture_bank
-./build/release/bin/irl run experiments/paper.yaml --results results
-# The perfect-advice baseline, saving its agents' Q tables, then a robot taught by one
-# of them (two stages), the simulated trainers' dials and three learners (seconds each).
-./build/release/bin/irl run experiments/robot_teaches_robot.yaml --results results
-./build/release/bin/irl run experiments/trainers.yaml --results results
-./build/release/bin/irl run experiments/learners.yaml --results results
-./tools/report results
+phase "build" cmake --build --preset release --target irl irl_make_gesture_bank
+phase "banks" make_banks
+# The recognisers and the affordance network are trained, and every prediction is
+# decoded and cached, inside the first experiment that needs them.
+phase "experiments" experiments
+phase "report" ./tools/report results
+waited=$SECONDS
+if ! wait "$rest"; then
+  echo "quickstart: installing the test suite's packages failed (build/install-deps-rest.log):" >&2
+  tail -n 20 build/install-deps-rest.log >&2
+  exit 1
+fi
+phases+=("$(printf '  %-22s %4d s' "test packages (wait)" $((SECONDS - waited)))")
 
+echo
+echo "quickstart: $((SECONDS - started)) s in all:"
+printf '%s\n' "${phases[@]}"
 echo
 echo "results: $(pwd)/results/{thresholds,modalities,affordances}/  (summary.csv, one folder per point)"
 echo "figures: $(pwd)/results/{thresholds,modalities,affordances}.png"
