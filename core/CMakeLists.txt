@@ -103,8 +103,10 @@ target_link_libraries(irl PRIVATE irl_cli_support irl_host)
 target_compile_definitions(irl PRIVATE IRL_VERSION="${PROJECT_VERSION}")
 set_target_properties(irl PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 irl_set_warnings(irl)
-# Building irl builds the plugins it loads and the drawing library.
-add_dependencies(irl irl_plugins irl_drawing)
+# Building irl builds the plugins it loads; the drawing library (irl replay, irl live)
+# is built with everything else, not with the irl target alone, which is what the quick
+# start builds first (tools/quickstart.sh).
+add_dependencies(irl irl_plugins)
 
 install(TARGETS irl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS irl_drawing LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -100,6 +100,9 @@ if [[ -z $(find /var/lib/apt/lists -maxdepth 1 -name '*_Packages*' -print -quit 
       -z $(find /var/cache/apt/pkgcache.bin -mmin -60 2>/dev/null) ]]; then
   $SUDO apt-get update -qq
 fi
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# --force-unsafe-io: dpkg does not sync each unpacked file to disk (a fresh install
+# that a crash interrupts is simply run again).
+$SUDO apt-get install -y -qq --no-install-recommends -o Dpkg::Options::=--force-unsafe-io \
+  "${missing[@]}"
 install_npm
 echo "install-deps: done"

@@ -24,6 +24,7 @@ phase() {
   shift
   "$@"
   phases+=("$(printf '  %-22s %4d s' "$name" $((SECONDS - start)))")
+  echo "quickstart: $name took $((SECONDS - start)) s" >&2
 }
 make_banks() {
   [[ -f banks/speech/manifest.csv ]] || ./tools/make_speech_bank
@@ -41,13 +42,16 @@ started=$SECONDS
 
 phase "packages" ./tools/install-deps.sh --quickstart
 # The packages only the tests need (Chromium, clang, Slurm, Festival; the README's second
-# command) are downloaded and installed while the quick start builds and runs.
+# command) are downloaded and installed while the quick start builds and runs, at the
+# lowest CPU and I/O priority: the compiler comes first (installing them beside the
+# build at normal priority made it 1.6 times as long).
 mkdir -p build
-./tools/install-deps.sh --rest > build/install-deps-rest.log 2>&1 &
+nice -n 19 ionice -c 3 ./tools/install-deps.sh --rest > build/install-deps-rest.log 2>&1 &
 rest=$!
 phase "configure" cmake --preset release
-# Only what the quick start runs (the host, every plugin, the gesture bank's tool):
-# the tests are built by the README's second command.
+# Only what the quick start runs (the host, every plugin, the gesture bank's tool): the
+# tests and the drawing library of irl replay and irl live are built by the README's
+# second command.
 phase "build" cmake --build --preset release --target irl irl_make_gesture_bank
 phase "banks" make_banks
 # The recognisers and the affordance network are trained, and every prediction is

@@ -18,13 +18,19 @@ namespace {
 const boost::dll::shared_library& drawing_library() {
   static const boost::dll::shared_library* library = [] {
     const std::filesystem::path file = host_library_dir() / "libirl_drawing.so";
+    if (!std::filesystem::exists(file))
+      throw std::runtime_error(fmt::format(
+          "{}: not built; irl replay and irl live draw with it. `cmake --build --preset "
+          "release` builds it (the README's second command does; the quick start builds only "
+          "what it runs)",
+          file.string()));
     try {
       return new boost::dll::shared_library(
           file.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
     } catch (const std::exception& e) {
-      throw std::runtime_error(fmt::format(
-          "{}: cannot load the drawing library of irl replay and irl live: {}", file.string(),
-          e.what()));
+      throw std::runtime_error(
+          fmt::format("{}: cannot load the drawing library of irl replay and irl live: {}",
+                      file.string(), e.what()));
     }
   }();
   return *library;
