@@ -41,6 +41,8 @@ quickstart=(
 )
 rest=(
   clang-format
+  # the Debian package's test (CPack's shlibdeps step runs file on the binaries)
+  file
   # the speech bank's Festival voices (tools/make_speech_bank --families)
   festival festvox-kallpc16k festvox-kdlpc16k festvox-us-slt-hts
   # the cluster path: a real single-node Slurm for the tests (tools/slurm-local.sh)
