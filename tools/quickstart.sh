@@ -17,7 +17,7 @@ case "${1:-}" in
 esac
 cd "$(dirname "$0")/.."
 
-# Each phase's wall time, printed at the end (README, Quick start).
+# Each phase's wall time, printed as it ends and again at the end (README, Performance).
 phases=()
 phase() {
   local name=$1 start=$SECONDS
