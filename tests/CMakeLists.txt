@@ -141,6 +141,10 @@ add_test(NAME NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/npy_returns_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree PROPERTIES TIMEOUT 120)
 
+add_test(NAME DrawingLibrary.MissingIsNamedAndLiveHelpStillAnswers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/drawing_library_missing_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(DrawingLibrary.MissingIsNamedAndLiveHelpStillAnswers PROPERTIES TIMEOUT 60)
+
 add_test(NAME SetupScripts.AnswerHelpRefuseUnknownOptionsAndSplitThePackages
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/setup_scripts_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(SetupScripts.AnswerHelpRefuseUnknownOptionsAndSplitThePackages PROPERTIES TIMEOUT 30)
