@@ -133,68 +133,61 @@ endforeach()
 irl_add_fuzz_replay(network irl_mlp)
 irl_add_fuzz_replay(wav irl_speech)
 
-add_test(NAME PlotTool.DrawsCurvesAndRefusesBadInput
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(PlotTool.DrawsCurvesAndRefusesBadInput PROPERTIES TIMEOUT 120)
+# A test that is a script (tests/tools, tests/cli, tests/golden): its name, the seconds
+# it may take, then its command.
+function(irl_add_script_test name timeout)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout})
+endfunction()
 
-add_test(NAME NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/npy_returns_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree PROPERTIES TIMEOUT 120)
+irl_add_script_test(PlotTool.DrawsCurvesAndRefusesBadInput 120
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
-add_test(NAME DrawingLibrary.MissingIsNamedAndLiveHelpStillAnswers
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/drawing_library_missing_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(DrawingLibrary.MissingIsNamedAndLiveHelpStillAnswers PROPERTIES TIMEOUT 60)
+irl_add_script_test(NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree 120
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/npy_returns_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
-add_test(NAME SetupScripts.AnswerHelpRefuseUnknownOptionsAndSplitThePackages
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/setup_scripts_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(SetupScripts.AnswerHelpRefuseUnknownOptionsAndSplitThePackages PROPERTIES TIMEOUT 30)
+irl_add_script_test(DrawingLibrary.MissingIsNamedAndLiveHelpStillAnswers 60
+                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/drawing_library_missing_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
-add_test(NAME StartupBench.PrintsItsFiguresAndRefusesBadInput
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/startup_bench_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(StartupBench.PrintsItsFiguresAndRefusesBadInput PROPERTIES TIMEOUT 120)
+irl_add_script_test(SetupScripts.AnswerHelpRefuseUnknownOptionsAndSplitThePackages 30
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/setup_scripts_test.sh ${PROJECT_SOURCE_DIR})
 
-add_test(NAME ReportTool.TablesFiguresAndRefusesBadInput
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(ReportTool.TablesFiguresAndRefusesBadInput PROPERTIES TIMEOUT 180)
+irl_add_script_test(StartupBench.PrintsItsFiguresAndRefusesBadInput 120
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/startup_bench_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
-add_test(NAME Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures PROPERTIES TIMEOUT 600)
+irl_add_script_test(ReportTool.TablesFiguresAndRefusesBadInput 180
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
-add_test(NAME Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/resume_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun PROPERTIES TIMEOUT 180)
+irl_add_script_test(Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures 600
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+
+irl_add_script_test(Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun 180
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/resume_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
 # Numbers that must not drift between machines (tests/golden/expected.txt).
-add_test(NAME Golden.SameNumbersAsCommitted
-         COMMAND ${PROJECT_SOURCE_DIR}/tests/golden/golden_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Golden.SameNumbersAsCommitted PROPERTIES TIMEOUT 300)
+irl_add_script_test(Golden.SameNumbersAsCommitted 300
+                    ${PROJECT_SOURCE_DIR}/tests/golden/golden_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
 # Installs the built tree into a temporary prefix and builds examples/plugin_template
 # against it (installs only: run after the build).
-add_test(NAME Install.PluginTemplateBuildsAgainstThePackageAndRuns
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(Install.PluginTemplateBuildsAgainstThePackageAndRuns PROPERTIES TIMEOUT 300)
+irl_add_script_test(Install.PluginTemplateBuildsAgainstThePackageAndRuns 300
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 
-add_test(NAME Completion.OffersCommandsOptionsAndExperimentFiles
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/completion_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Completion.OffersCommandsOptionsAndExperimentFiles PROPERTIES TIMEOUT 120)
+irl_add_script_test(Completion.OffersCommandsOptionsAndExperimentFiles 120
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/completion_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
 # Packs the built tree with cpack -G DEB and runs the host unpacked from it.
-add_test(NAME Package.DebianPackageDeclaresItsDependenciesAndRuns
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/deb_test.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(Package.DebianPackageDeclaresItsDependenciesAndRuns PROPERTIES TIMEOUT 300)
+irl_add_script_test(Package.DebianPackageDeclaresItsDependenciesAndRuns 300
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/deb_test.sh ${PROJECT_BINARY_DIR})
 
 # tools/make_speech_bank --out: refuses an unrelated folder, replaces its own bank whole.
-add_test(NAME SpeechBank.RefusesAnUnrelatedFolderAndReplacesItsOwnBankWhole
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/speech_bank_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(SpeechBank.RefusesAnUnrelatedFolderAndReplacesItsOwnBankWhole PROPERTIES TIMEOUT 60)
+irl_add_script_test(SpeechBank.RefusesAnUnrelatedFolderAndReplacesItsOwnBankWhole 60
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/speech_bank_test.sh ${PROJECT_SOURCE_DIR})
 
 # Starts a real single-node Slurm (root, slurm-wlm and munge from tools/install-deps.sh).
-add_test(NAME Slurm.JobArrayMergedEqualsALocalRun
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Slurm.JobArrayMergedEqualsALocalRun PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
-                     SKIP_RETURN_CODE 77)
+irl_add_script_test(Slurm.JobArrayMergedEqualsALocalRun 300
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.JobArrayMergedEqualsALocalRun PROPERTIES RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
 irl_isolate_tests()
 
