@@ -22,8 +22,7 @@ running, 2 bad input (nothing is written).
 )";
 
 const std::array kCommands = {
-    Command{"run",
-            R"(  run FILE [key.path=value ...]    run an experiment; results go to results/<name>/
+    Command{"run", R"(  run FILE [key.path=value ...]    run an experiment; results go to results/<name>/
         --results DIR              results root (default: results)
         --threads N                worker threads (overrides run.threads; 0: all cores)
         --quiet                    no progress line
@@ -35,37 +34,27 @@ const std::array kCommands = {
   parameter {results}/PATH names a file below the results root (docs/suites.md)
 )",
             run_command},
-    Command{
-        "recognizer",
-        R"(  recognizer eval CONFIG           a recogniser on a bank: accuracy, confusion, confidences,
+    Command{"recognizer", R"(  recognizer eval CONFIG           a recogniser on a bank: accuracy, confusion, confidences,
         --split test|train|all     reliability plot; --by COLUMN groups by a manifest column
         --by COLUMN --threads N    (e.g. snr_db); predictions are cached (--cache DIR)
 )",
-        recognizer_command},
-    Command{
-        "plan",
-        R"(  plan FILE [key.path=value]       list the points (index, config hash, id); write plan.yaml
+            recognizer_command},
+    Command{"plan", R"(  plan FILE [key.path=value]       list the points (index, config hash, id); write plan.yaml
 )",
-        plan_command},
-    Command{
-        "merge",
-        R"(  merge RESULTS/EXPERIMENT         check every planned point, write summary.csv; list the
+            plan_command},
+    Command{"merge", R"(  merge RESULTS/EXPERIMENT         check every planned point, write summary.csv; list the
                                    missing ones as a resubmit command (status 1)
 )",
-        merge_command},
-    Command{
-        "slurm",
-        R"(  slurm FILE [key.path=value]      write an sbatch job array over the points and a merge job
+            merge_command},
+    Command{"slurm", R"(  slurm FILE [key.path=value]      write an sbatch job array over the points and a merge job
         --partition P --time T     passed to sbatch
         --cpus C                   CPUs (threads) per task (default 1)
         --chunk M --parallel K     M points per task (default 1); at most K tasks at once
         --cache DIR                the tasks' prediction cache (as for run)
         --submit                   submit the arrays and the merge job (afterok)
 )",
-        slurm_command},
-    Command{
-        "replay",
-        R"(  replay FILE [key.path=value]     train one agent as run does and draw one of its episodes:
+            slurm_command},
+    Command{"replay", R"(  replay FILE [key.path=value]     train one agent as run does and draw one of its episodes:
         --point ID --agent N       the point (default the first) and agent (default 0)
         --episode E                the episode, 1-based as in returns.csv (default the last)
         --out DIR --fps F          results/<name>/replay/<point>/agent<N>_episode<E>/ by
@@ -75,46 +64,35 @@ const std::array kCommands = {
   replay --session DIR             draw episode E (--episode, default the last) of a live
                                    session from its log, into DIR/replay/episode<E>/
 )",
-        replay_command},
-    Command{
-        "live",
-        R"(  live FILE [key.path=value]       a person trains one agent through a web page, by keys and
+            replay_command},
+    Command{"live", R"(  live FILE [key.path=value]       a person trains one agent through a web page, by keys and
         --port N --bind ADDR       voice (feedback.delivery: live; docs/live.md); prints the
         --results DIR              page's address with its session token; every session is
         --resume SESSION           a folder results/live/<date-time>/ (log, utterances as a
         --exit-when-done           bank, Q checkpoints); irl live --help for all flags
 )",
-        live_command, live_usage},
-    Command{
-        "validate",
-        R"(  validate FILE [key.path=value]   check an experiment (or a suite) without running it
+            live_command, live_usage},
+    Command{"validate", R"(  validate FILE [key.path=value]   check an experiment (or a suite) without running it
         --results DIR              where {results}/PATH parameters look (default: results)
 )",
-        validate_command},
-    Command{"plugins",
-            R"(  plugins                          list the plugins found, with their parameters
+            validate_command},
+    Command{"plugins", R"(  plugins                          list the plugins found, with their parameters
 )",
             plugins_command},
-    Command{
-        "env",
-        R"(  env table NAME [key=value ...]   the transition table of the states episodes visit, as CSV
+    Command{"env", R"(  env table NAME [key=value ...]   the transition table of the states episodes visit, as CSV
 )",
-        env_command},
+            env_command},
     Command{"bench", R"(  bench [FILE] [--repeat N]        nanoseconds per agent-step, single thread
 )",
             bench_command},
-    Command{
-        "affordance",
-        R"(  affordance train|eval FILE       train (or load) an experiment's affordance model and
+    Command{"affordance", R"(  affordance train|eval FILE       train (or load) an experiment's affordance model and
         --holdout F                score it on the (state, action) pairs; F: share kept
         --every N                  out of training; N: print every N-th epoch's error
 )",
-        affordance_command},
-    Command{
-        "help",
-        R"(  help [COMMAND]                   this text, or one command's; --commands: the names only
+            affordance_command},
+    Command{"help", R"(  help [COMMAND]                   this text, or one command's; --commands: the names only
 )",
-        help_command},
+            help_command},
 };
 
 int help_command(int argc, char** argv) {

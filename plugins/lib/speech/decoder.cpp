@@ -2,9 +2,9 @@
 
 #include <pocketsphinx.h>
 
-#include <fmt/format.h>
 #include <algorithm>
 #include <cstdlib>
+#include <fmt/format.h>
 #include <sstream>
 #include <stdexcept>
 
