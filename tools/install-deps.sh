@@ -59,13 +59,13 @@ case $group in
 esac
 # Debian's nodejs comes without npm (its own package); NodeSource's includes it.
 if [[ $group != quickstart ]] && ! command -v npm > /dev/null &&
-   ! dpkg-query -W -f='${Provides}' nodejs 2>/dev/null | grep -qw npm; then
+   ! grep -qw npm <<< "$(dpkg-query -W -f='${Provides}' nodejs 2>/dev/null)"; then
   packages+=(npm)
 fi
 
 missing=()
 for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+  if ! grep -q "install ok installed" <<< "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)"; then
     missing+=("$p")
   fi
 done

@@ -15,7 +15,9 @@ mkdir -p "$work/bin" "$work/lib"
 cp "$irl" "$work/bin/irl"
 cp "$(dirname "$irl")/../lib/libirl_core.so" "$work/lib/"
 export LD_LIBRARY_PATH=$work/lib
-ldd "$work/bin/irl" | grep -q "$work/lib/libirl_core.so" || fail "the copy does not use its own libirl_core.so"
+# grep reads a captured output: `ldd | grep -q` under pipefail fails when grep exits
+# at the first match and ldd, still writing, gets SIGPIPE.
+grep -q "$work/lib/libirl_core.so" <<< "$(ldd "$work/bin/irl")" || fail "the copy does not use its own libirl_core.so"
 for command in replay live; do
   "$work/bin/irl" "$command" "$src/experiments/rl_vs_irl.yaml" > "$work/out.txt" 2> "$work/err.txt"
   status=$?

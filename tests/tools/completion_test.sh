@@ -15,9 +15,9 @@ complete_words() {  # complete_words WORD... : COMPREPLY for the last word
 }
 [[ $(complete_words sl) == slurm ]] || fail "sl -> $(complete_words sl)"
 [[ $(complete_words r | sort | tr '\n' ' ') == "recognizer replay run " ]] || fail "r -> $(complete_words r)"
-complete_words run x.yaml --thr | grep -qx -- --threads || fail "run --thr"
-complete_words slurm x.yaml --sub | grep -qx -- --submit || fail "slurm --sub"
-complete_words help be | grep -qx bench || fail "help be"
+grep -qx -- --threads <<< "$(complete_words run x.yaml --thr)" || fail "run --thr"
+grep -qx -- --submit <<< "$(complete_words slurm x.yaml --sub)" || fail "slurm --sub"
+grep -qx bench <<< "$(complete_words help be)" || fail "help be"
 cd "$src"
-complete_words run experiments/rl_ | grep -qx experiments/rl_vs_irl.yaml || fail "run experiments/rl_"
+grep -qx experiments/rl_vs_irl.yaml <<< "$(complete_words run experiments/rl_)" || fail "run experiments/rl_"
 echo "completion_test: ok"

@@ -20,8 +20,8 @@ for f in bin/irl lib/libirl_core.so lib/irl/plugins/irl_sarsa.so include/irl/plu
   [[ -e $prefix/$f ]] || fail "the install has no $f"
 done
 # No fault plugin of the tests is installed.
-if ls "$prefix/lib/irl/plugins" | grep -q fault; then fail "a test fault plugin was installed"; fi
-"$prefix/bin/irl" --version | grep -q '^irl [0-9.]* (commit ' || fail "installed irl --version"
+if grep -q fault <<< "$(ls "$prefix/lib/irl/plugins")"; then fail "a test fault plugin was installed"; fi
+grep -q '^irl [0-9.]* (commit ' <<< "$("$prefix/bin/irl" --version)" || fail "installed irl --version"
 
 # A sanitizer build (the asan preset) installs an instrumented libirl_core: the template
 # is then built with the same sanitizers, as a plugin author's sanitizer build would be.

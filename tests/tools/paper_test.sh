@@ -69,11 +69,11 @@ grep -q "^Comparisons" results/report.md || { echo "no comparisons in the report
 # changed number fails the check with a diff, and the check changes nothing.
 cp "$src/README.md" readme.md
 "$src/tools/report" results --readme readme.md > /dev/null
-grep -A3 '^<!-- report:comparisons' readme.md | grep -q '| thresholds | `irl_theta_0_25` − `rl` |' ||
+grep -q '| thresholds | `irl_theta_0_25` − `rl` |' <<< "$(grep -A3 '^<!-- report:comparisons' readme.md)" ||
   { echo "readme: the comparisons block was not written"; grep -A3 'report:comparisons' readme.md; exit 1; }
-grep -A5 '^<!-- report:learners' readme.md | grep -q '^| `sarsa_lambda` | -\?[0-9.]* \[' ||
+grep -q '^| `sarsa_lambda` | -\?[0-9.]* \[' <<< "$(grep -A5 '^<!-- report:learners' readme.md)" ||
   { echo "readme: the learners block was not written"; grep -A5 'report:learners' readme.md; exit 1; }
-grep -A5 '^<!-- report:agent_trainer' readme.md | grep -q '^| `agent_trainer` | -\?[0-9.]* \[' ||
+grep -q '^| `agent_trainer` | -\?[0-9.]* \[' <<< "$(grep -A5 '^<!-- report:agent_trainer' readme.md)" ||
   { echo "readme: the agent_trainer block was not written"; grep -A5 'report:agent_trainer' readme.md; exit 1; }
 "$src/tools/report" results --check-readme readme.md > check.log
 sed -i '/^<!-- report:paper/,/^<!-- \/report:paper/ s/| thresholds | RL | -/| thresholds | RL | 9/' readme.md
@@ -96,7 +96,7 @@ grep -q "readme.md:[0-9]*: block 'paper' needs the experiment 'modalities'" miss
   run.replicates=3 > /dev/null
 points=$(ls -d replicated/thresholds/*/ | wc -l)
 [[ $points -eq 15 ]] || { echo "expected 15 replicate points, found $points"; exit 1; }
-head -1 replicated/thresholds/summary.csv | grep -q ",replicate,.*,replicates,replicate_mean,replicate_ci95_low,replicate_ci95_high$" ||
+grep -q ",replicate,.*,replicates,replicate_mean,replicate_ci95_low,replicate_ci95_high$" <<< "$(head -1 replicated/thresholds/summary.csv)" ||
   { echo "summary.csv lacks the replicate columns"; head -1 replicated/thresholds/summary.csv; exit 1; }
 splits=$(for r in 1 2 3; do grep -A4 'name: "gestures"' "replicated/thresholds/irl_theta_0+replicate=$r/metadata.yaml" | grep accuracy; done | sort -u | wc -l)
 echo "paper_test: replicates' gesture accuracies: $splits distinct of 3"

@@ -62,9 +62,9 @@ awk -v a="$e_mean $e_low $e_high" -v b="$s_mean $s_low $s_high" 'BEGIN {
   echo "irl_theta_0_25: report shows '$shown', returns.csv gives '$expected'"; exit 1; }
 
 # Recognisers from metadata, and "—" where there are none.
-grep -F '| `speech`' "$report" | grep -qF "speech: speech_docks 0.597 (630 test, 0.452 above θ_min)" || {
+grep -qF "speech: speech_docks 0.597 (630 test, 0.452 above θ_min)" <<< "$(grep -F '| `speech`' "$report")" || {
   echo "recogniser accuracy missing"; grep -F '| `speech`' "$report"; exit 1; }
-grep -F '| `rl`' "$report" | head -1 | grep -q '| — |$' || { echo "no — for RL's recognisers"; exit 1; }
+grep -q '| — |$' <<< "$(grep -F -m1 '| `rl`' "$report")" || { echo "no — for RL's recognisers"; exit 1; }
 grep -q "Student-t" "$report" && grep -q "m(1) + 0.9 (max m - m(1))" "$report" || {
   echo "definitions missing"; exit 1; }
 
