@@ -143,6 +143,9 @@ endfunction()
 irl_add_script_test(PlotTool.DrawsCurvesAndRefusesBadInput 120
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
+irl_add_script_test(PlotTool.ReturnsReaderNamesFaultsAndSmoothingMatchesTheLoop 60
+                    /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_returns_test.py ${PROJECT_SOURCE_DIR})
+
 irl_add_script_test(NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree 120
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/npy_returns_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 

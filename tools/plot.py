@@ -85,9 +85,37 @@ def read_returns(path):
         return values.astype(np.float64)
     try:
         with open(path, newline="") as f:
-            rows = list(csv.reader(f))
+            text = f.read()
     except OSError as e:
         raise PlotError(f"{path}: {e.strerror}")
+    values = _parse_returns_csv(text)
+    return values if values is not None else _parse_returns_csv_line_by_line(path, text)
+
+
+def _parse_returns_csv(text):
+    """The fast path: the agents x episodes array, or None if anything is off (then
+    _parse_returns_csv_line_by_line names the fault). irl writes one agent per line,
+    unquoted."""
+    lines = text.splitlines()
+    if len(lines) < 2 or not lines[0].startswith("agent,"):
+        return None
+    fields = lines[0].count(",")
+    if any(line.count(",") != fields for line in lines[1:]):
+        return None
+    try:
+        values = np.loadtxt(lines[1:], delimiter=",", ndmin=2, usecols=range(1, fields + 1),
+                            dtype=np.float64)
+    except (ValueError, IndexError):
+        return None
+    if values.shape != (len(lines) - 1, fields) or not np.all(np.isfinite(values)):
+        return None
+    return values
+
+
+def _parse_returns_csv_line_by_line(path, text):
+    """The slow path, for a table the fast one refused: the array, or PlotError naming
+    the file and line of the first fault."""
+    rows = list(csv.reader(text.splitlines()))
     if len(rows) < 2:
         raise PlotError(f"{path}: no agents")
     header = rows[0]
@@ -123,13 +151,10 @@ def read_column(path, name):
 
 def smooth(returns, window):
     """Trailing moving average along episodes, per agent."""
-    c = np.cumsum(returns, axis=1)
-    out = np.empty_like(returns)
-    for e in range(returns.shape[1]):
-        lo = max(0, e - window + 1)
-        total = c[:, e] - (c[:, lo - 1] if lo > 0 else 0)
-        out[:, e] = total / (e - lo + 1)
-    return out
+    c = np.concatenate([np.zeros((returns.shape[0], 1)), np.cumsum(returns, axis=1)], axis=1)
+    high = np.arange(1, returns.shape[1] + 1)      # episode e's window is (low, high]
+    low = np.maximum(0, high - window)
+    return (c[:, high] - c[:, low]) / (high - low)
 
 
 def curve(returns, window):
