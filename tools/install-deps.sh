@@ -96,15 +96,19 @@ echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
+# A second install started while another holds apt's lock (the quick start's background
+# --rest, say) waits for it up to 10 minutes instead of failing at once.
+lock=(-o DPkg::Lock::Timeout=600)
 # One index update an hour is enough (apt rebuilds pkgcache.bin after each): --rest,
 # right after --quickstart, skips it.
 if [[ -z $(find /var/lib/apt/lists -maxdepth 1 -name '*_Packages*' -print -quit 2>/dev/null) ||
       -z $(find /var/cache/apt/pkgcache.bin -mmin -60 2>/dev/null) ]]; then
-  $SUDO apt-get update -qq
+  $SUDO apt-get "${lock[@]}" update -qq
 fi
 # --force-unsafe-io: dpkg does not sync each unpacked file to disk (a fresh install
 # that a crash interrupts is simply run again).
-$SUDO apt-get install -y -qq --no-install-recommends -o Dpkg::Options::=--force-unsafe-io \
+$SUDO apt-get "${lock[@]}" install -y -qq --no-install-recommends \
+  -o Dpkg::Options::=--force-unsafe-io \
   "${missing[@]}"
 install_npm
 echo "install-deps: done"

@@ -48,6 +48,10 @@ phase "packages" ./tools/install-deps.sh --quickstart
 mkdir -p build
 nice -n 19 ionice -c 3 ./tools/install-deps.sh --rest > build/install-deps-rest.log 2>&1 &
 rest=$!
+# A quick start that fails midway says that the background install goes on.
+trap 'status=$?; if ((status != 0)) && kill -0 "$rest" 2> /dev/null; then
+  echo "quickstart: the test packages are still being installed in the background" \
+       "(pid $rest, build/install-deps-rest.log); it finishes on its own" >&2; fi' EXIT
 phase "configure" cmake --preset release
 # Only what the quick start runs (the host, every plugin, the gesture bank's tool): the
 # tests and the drawing library of irl replay and irl live are built by the README's
