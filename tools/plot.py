@@ -94,20 +94,29 @@ def read_returns(path):
 
 def _parse_returns_csv(text):
     """The fast path: the agents x episodes array, or None if anything is off (then
-    _parse_returns_csv_line_by_line names the fault). irl writes one agent per line,
-    unquoted."""
+    _parse_returns_csv_line_by_line names the fault)."""
     lines = text.splitlines()
-    if len(lines) < 2 or not lines[0].startswith("agent,"):
+    if not lines or not lines[0].startswith("agent,"):
         return None
-    fields = lines[0].count(",")
-    if any(line.count(",") != fields for line in lines[1:]):
+    return numeric_table(lines, first_column=1)
+
+
+def numeric_table(lines, first_column=0):
+    """The rows after the header line as a float matrix of the columns from first_column
+    on, or None unless every row has the header's fields and every value is a finite
+    number (the caller's line-by-line parser then names the fault). For the tables irl
+    writes: one record a line, unquoted; numpy parses them at C speed."""
+    fields = lines[0].count(",") + 1
+    if len(lines) < 2 or first_column >= fields:
+        return None
+    if any(line.count(",") != fields - 1 for line in lines[1:]):
         return None
     try:
-        values = np.loadtxt(lines[1:], delimiter=",", ndmin=2, usecols=range(1, fields + 1),
+        values = np.loadtxt(lines[1:], delimiter=",", ndmin=2, usecols=range(first_column, fields),
                             dtype=np.float64)
     except (ValueError, IndexError):
         return None
-    if values.shape != (len(lines) - 1, fields) or not np.all(np.isfinite(values)):
+    if values.shape != (len(lines) - 1, fields - first_column) or not np.all(np.isfinite(values)):
         return None
     return values
 
@@ -190,17 +199,31 @@ def families(points):
     return out
 
 
+_point_curves = {}
+
+
+def point_curve(path, window, returns=None):
+    """curve() of a returns file and its number of agents, computed once per process for
+    each file and window (tools/report draws a point in two figures and tabulates it);
+    returns, when the caller has read the file already. The arrays are read-only."""
+    key = (os.path.abspath(path), window)
+    if key not in _point_curves:
+        if returns is None:
+            returns = read_returns(path)
+        arrays = curve(returns, window)
+        for a in arrays:
+            a.setflags(write=False)
+        _point_curves[key] = arrays + (returns.shape[0],)
+    return _point_curves[key]
+
+
 def replicate_curve(root, members, window):
     """Mean curve over the replicates' mean curves, with a 95% Student-t band over the
     replicates (for one point, its band over agents) and the number of agents."""
-    curves = []
-    agents = 0
-    for q in members:
-        returns = read_returns(returns_file(os.path.join(root, q)))
-        agents = returns.shape[0]
-        curves.append(curve(returns, window))
+    curves = [point_curve(returns_file(os.path.join(root, q)), window) for q in members]
+    agents = curves[-1][3]
     if len(curves) == 1:
-        return curves[0] + (agents,)
+        return curves[0]
     means = np.array([c[0] for c in curves])
     n = means.shape[0]
     mean = means.mean(axis=0)

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""tools/plot.py's returns reader and smoothing, which tools/report shares: the fast
-CSV path gives the line-by-line parser's array, every fault still names its file and
-line, and the vectorised moving average equals the textbook loop.
+"""tools/plot.py's returns reader, numeric tables, curve cache and smoothing, which
+tools/report shares: the fast CSV path gives the line-by-line parser's array, every
+fault still names its file and line, a point's curve is computed once and cannot be
+changed by a caller, and the vectorised moving average equals the textbook loop.
 Usage: plot_returns_test.py SOURCE_DIR"""
 import os
 import sys
@@ -75,6 +76,33 @@ class ReadReturns(unittest.TestCase):
         self.assertEqual(self.error_of("agent,1,2\n0,1,2\n1,nan,2\n"),
                          "returns.csv:3: a value is not finite")
         self.assertEqual(self.error_of("agent,1,2\n0,inf,2\n"), "returns.csv:2: a value is not finite")
+
+
+class NumericTable(unittest.TestCase):
+    def test_reads_from_the_first_column_asked(self):
+        lines = ["a,b,c", "1,2,3", "4,5,6"]
+        np.testing.assert_array_equal(plot.numeric_table(lines), [[1, 2, 3], [4, 5, 6]])
+        np.testing.assert_array_equal(plot.numeric_table(lines, first_column=2), [[3], [6]])
+
+    def test_anything_off_is_none_for_the_line_by_line_parser(self):
+        for lines in (["a,b"], ["a,b", "1,2", "3"], ["a,b", "1,2,3"], ["a,b", "1,x"],
+                      ["a,b", "1,nan"], ["a,b", "1,-inf"], ["a,b", ""], ["a", "1"]):
+            self.assertIsNone(plot.numeric_table(lines, first_column=1), lines)
+
+
+class PointCurve(unittest.TestCase):
+    def test_computed_once_read_only_and_equal_to_curve(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = write(folder, "agent,1,2,3\n0,1,2,3\n1,3,2,1\n")
+            first = plot.point_curve(path, 2)
+            self.assertEqual(first[3], 2)
+            for got, expected in zip(first[:3], plot.curve(plot.read_returns(path), 2)):
+                np.testing.assert_array_equal(got, expected)
+                self.assertFalse(got.flags.writeable)
+            os.remove(path)  # a second call for the same file and window reads nothing
+            self.assertIs(plot.point_curve(path, 2), first)
+            with self.assertRaises(plot.PlotError):
+                plot.point_curve(path, 3)
 
 
 class Smooth(unittest.TestCase):
