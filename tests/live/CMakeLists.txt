@@ -4,8 +4,9 @@
 irl_add_test(live_server_tests SOURCES web_server_test.cpp web_client.cpp)
 target_link_libraries(live_server_tests PRIVATE irl_live_server)
 
-# The session itself: the fusion step, the page's messages, the log and the bank.
-irl_add_test(live_session_tests SOURCES live_session_test.cpp)
+# The session itself: the fusion step, the page's messages, the log, the bank and the
+# stop on a signal.
+irl_add_test(live_session_tests SOURCES live_session_test.cpp signal_watch_test.cpp)
 target_link_libraries(live_session_tests PRIVATE irl_live)
 
 add_test(NAME Live.KilledAndResumedLearnsAsAnUninterruptedRun

@@ -3,9 +3,6 @@
 // draws the table as irl replay does and sends it to the pages; a signal thread turns
 // Ctrl-C or SIGTERM into a clean stop (the session stays resumable either way, also
 // after SIGKILL).
-#include <pthread.h>
-#include <signal.h>
-
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -25,6 +22,7 @@
 #include "../instantiate.h"
 #include "../live/depth_camera.h"
 #include "../live/live_session.h"
+#include "../live/signal_watch.h"
 #include "../live/web_server.h"
 #include "../stage_inputs.h"
 #include "commands.h"
@@ -211,41 +209,6 @@ class FrameSender final {
   std::thread thread_;
 };
 
-/// SIGINT and SIGTERM, waited for on a thread of their own (blocked everywhere else).
-class SignalWatch final {
- public:
-  explicit SignalWatch(std::function<void()> on_signal) : on_signal_(std::move(on_signal)) {
-    thread_ = std::thread([this] {
-      sigset_t set = signals();
-      int sig = 0;
-      sigwait(&set, &sig);
-      if (!quitting_) on_signal_();
-    });
-  }
-  ~SignalWatch() {
-    quitting_ = true;
-    pthread_kill(thread_.native_handle(), SIGTERM);
-    thread_.join();
-  }
-  /// Blocks the signals in the calling thread and in the threads it creates later.
-  static void block() {
-    sigset_t set = signals();
-    pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  }
-
- private:
-  static sigset_t signals() {
-    sigset_t set;
-    sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
-    return set;
-  }
-  std::function<void()> on_signal_;
-  std::atomic<bool> quitting_{false};
-  std::thread thread_;
-};
-
 }  // namespace
 
 const char* live_usage() { return kUsage; }
@@ -277,9 +240,9 @@ int live_command(int argc, char** argv) {
   if (!fs::exists(ui / "index.html"))
     throw InputError(fmt::format("--ui: {} holds no index.html (the page's folder)", ui.string()));
 
-  // Signals are blocked before any thread starts (a depth camera's driver starts its own
-  // when it opens): the signal thread below turns them into a clean stop.
-  SignalWatch::block();
+  // Before any thread starts (a depth camera's driver starts its own when it opens): from
+  // here on SIGINT and SIGTERM wait for the signal watch below, a clean stop.
+  live::SignalWatch::block();
   live::LiveSession::CameraSource sensor = camera_source(args, point);
 
   live::SessionOptions options;
@@ -343,7 +306,7 @@ int live_command(int argc, char** argv) {
   std::condition_variable quit;
   bool signalled = false;
   {
-    SignalWatch watch([&] {
+    live::SignalWatch watch([&] {
       {
         std::lock_guard lock(quit_mutex);
         signalled = true;

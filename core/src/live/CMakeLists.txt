@@ -28,8 +28,9 @@ if(IRL_WITH_OPENNI2)
   endif()
 endif()
 
-# The session: the live delivery, the page's messages, the log, the session's bank and
-# the agent's real-time run. Linked into the irl executable and the tests.
+# The session: the live delivery, the page's messages, the log, the session's bank,
+# the agent's real-time run and the stop on a signal. Linked into the irl executable and
+# the tests.
 add_library(irl_live STATIC
   depth_camera.cpp
   ${irl_depth_camera}
@@ -41,7 +42,8 @@ add_library(irl_live STATIC
   live_session_page.cpp
   page_message.cpp
   session_bank.cpp
-  session_log.cpp)
+  session_log.cpp
+  signal_watch.cpp)
 target_include_directories(irl_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # irl_gesture for the skeleton format: the camera's gestures are saved as skeleton CSVs.
 target_link_libraries(irl_live PUBLIC irl_host irl_gesture nlohmann_json::nlohmann_json)
