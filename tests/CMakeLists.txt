@@ -152,6 +152,9 @@ irl_add_script_test(NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree 120
 irl_add_script_test(DrawingLibrary.MissingIsNamedAndLiveHelpStillAnswers 60
                     ${CMAKE_CURRENT_SOURCE_DIR}/cli/drawing_library_missing_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
+irl_add_script_test(Tools.EveryToolAnswersHelpBeforeABuild 120
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/tools_help_test.sh ${PROJECT_SOURCE_DIR})
+
 irl_add_script_test(SetupScripts.AnswerHelpRefuseUnknownOptionsAndSplitThePackages 30
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/setup_scripts_test.sh ${PROJECT_SOURCE_DIR})
 

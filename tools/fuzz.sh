@@ -12,6 +12,10 @@
 # The experiment target validates against the plugins of build/release if they are
 # built (CI builds them first), else against plugins built here.
 set -euo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  sed -n '1{/^#!/d}; /^#/!q; s/^# \{0,1\}//p' "$0"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 root=$PWD
 seconds=${1:-30}

@@ -122,5 +122,6 @@ case ${1:-} in
   start) start ;;
   stop) stop ;;
   status) if alive; then echo "running: $(tr '\n' ' ' < "$pids")"; else echo "not running"; exit 1; fi ;;
-  *) echo "usage: $0 start|stop|status" >&2; exit 2 ;;
+  -h | --help) sed -n '1{/^#!/d}; /^#/!q; s/^# \{0,1\}//p' "$0" ;;
+  *) echo "usage: $0 start|stop|status (--help: what it does)" >&2; exit 2 ;;
 esac

@@ -16,9 +16,10 @@ namespace {
 int help_command(int argc, char** argv);
 
 constexpr std::string_view kFooter = R"(
-every command takes --plugin-path DIR[:DIR...] (searched before IRL_PLUGIN_PATH
-and the build and install directories). Exit status: 0 ok, 1 failure while
-running, 2 bad input (nothing is written).
+every command that loads plugins (all but merge and help) takes --plugin-path
+DIR[:DIR...] (searched before IRL_PLUGIN_PATH and the build and install
+directories). Exit status: 0 ok, 1 failure while running, 2 bad input (nothing is
+written).
 )";
 
 const std::array kCommands = {
@@ -37,6 +38,7 @@ const std::array kCommands = {
     Command{"recognizer", R"(  recognizer eval CONFIG           a recogniser on a bank: accuracy, confusion, confidences,
         --split test|train|all     reliability plot; --by COLUMN groups by a manifest column
         --by COLUMN --threads N    (e.g. snr_db); predictions are cached (--cache DIR)
+        --out DIR                  results/recognizers/<config name>/ by default
 )",
             recognizer_command},
     Command{"plan", R"(  plan FILE [key.path=value]       list the points (index, config hash, id); write plan.yaml
