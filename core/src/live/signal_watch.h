@@ -1,8 +1,9 @@
 // SIGINT and SIGTERM turned into a clean stop of irl live (docs/live.md): a handler
 // that only writes a byte to a pipe, and a thread of its own that reads the pipe and
 // calls back. The handler runs in whichever thread the kernel picks, so a thread that
-// a library started with its own signal mask (a depth camera's driver, say) cannot
-// take a signal with the default action, which would kill the process.
+// does not block the signals (OpenBLAS starts its workers when it loads, before irl
+// blocks anything; a driver may set its own mask) cannot take one with the default
+// action, which would end the process (docs/gestures.md, "Depth camera").
 #pragma once
 
 #include <atomic>
