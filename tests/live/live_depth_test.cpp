@@ -244,7 +244,9 @@ TEST(LiveDepthCamera, ADeviceThatIsNotThereIsRefusedByName) {
     LiveGestures live(gestures, *gwr, hooks);
     std::atomic<bool> stop{false};
     std::thread stopper([&] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      // Long enough for the first report on a loaded machine (it comes after the
+      // first second of frames), short of the second one (10 s later).
+      std::this_thread::sleep_for(std::chrono::milliseconds(2500));
       stop = true;
     });
     stream_depth_camera(*camera, live, stop, stderr, 10);
@@ -256,10 +258,11 @@ TEST(LiveDepthCamera, ADeviceThatIsNotThereIsRefusedByName) {
 }
 
 TEST(LiveDepthCamera, OpenNiDummyDeviceStreamsFramesWithoutAPerson) {
-  // After its first second the stream reports frames (not 0), none with a person.
+  // After its first second the stream reports frames (not 0), none with a person (the
+  // seconds rounded: 2 where the report's frame came late).
   EXPECT_EXIT(stream_dummy_device(), ::testing::ExitedWithCode(0),
               "320x240 at 30 fps.*fx: [1-9].*first frame: 1 320x240 type 2\n.*: [1-9][0-9]* "
-              "frames in 1 s, a person in 0\n.*gestures begun: 0\n");
+              "frames in [12] s, a person in 0\n.*gestures begun: 0\n");
 }
 #endif
 

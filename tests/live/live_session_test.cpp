@@ -1,6 +1,7 @@
 // The live session's parts without a browser: the page's messages refused or taken at
 // the edge, the fusion step's timing (asked, unprompted, a modality in progress), the
 // session log read back after a kill, and the session's bank.
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -175,9 +176,13 @@ TEST(LiveDelivery, WaitsForAModalityInProgressThenFusesBoth) {
 TEST(LiveDelivery, AModalityThatNeverDeliversIsWaitedForOnlyTheFusionWindow) {
   Fusion f({3.0, 0.2});
   f.delivery.begin(0);
-  f.delivery.deliver_modality(1, {{1, 1.0}, -1, "key"});
   Prediction p;
-  const double waited = seconds_of([&] { p = f.delivery.deliver(0, f.rng); });
+  // Timed from the key, where the fusion window starts (timed from deliver alone, a
+  // thread preempted between the two would see a shorter wait).
+  const double waited = seconds_of([&] {
+    f.delivery.deliver_modality(1, {{1, 1.0}, -1, "key"});
+    p = f.delivery.deliver(0, f.rng);
+  });
   EXPECT_EQ(p.label, 1);
   EXPECT_GE(waited, 0.15);
   EXPECT_LT(waited, 1.0);
@@ -186,12 +191,19 @@ TEST(LiveDelivery, AModalityThatNeverDeliversIsWaitedForOnlyTheFusionWindow) {
 TEST(LiveDelivery, PausedTheWindowStandsStillUntilOneStepReleasesIt) {
   Fusion f({0.1, 0.1});
   f.delivery.set_paused(true);
+  // One Step, pressed again until it is taken: a release before the question is asked
+  // (this thread started late) is ignored, by design (below).
+  std::atomic<bool> answered{false};
   std::thread person([&] {
     std::this_thread::sleep_for(400ms);
-    f.delivery.release();
+    while (!answered) {
+      f.delivery.release();
+      std::this_thread::sleep_for(20ms);
+    }
   });
   Prediction p{2, 1};
   const double waited = seconds_of([&] { p = f.delivery.deliver(0, f.rng); });
+  answered = true;
   person.join();
   EXPECT_EQ(p.label, kNoLabel);
   EXPECT_GE(waited, 0.35);  // not the 0.1 s window

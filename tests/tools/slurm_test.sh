@@ -41,7 +41,15 @@ cat submit.log
 merge=$(sed -n 's/.*merge job \([0-9][0-9]*\).*/\1/p' submit.log)
 [[ -n $merge ]] || { echo "slurm_test: no merge job id"; exit 1; }
 for _ in $(seq 600); do
-  state=$(squeue -h -j "$merge" -o '%T %r' 2>/dev/null || true)
+  # Finished: squeue succeeds with nothing to show, or no longer knows the job. Any other
+  # error (the controller busy for a moment) is asked again, not taken for the end.
+  status=0
+  state=$(squeue -h -j "$merge" -o '%T %r' 2>&1) || status=$?
+  if ((status != 0)); then
+    [[ $state == *"Invalid job id"* ]] && break
+    sleep 0.2
+    continue
+  fi
   [[ -z $state ]] && break
   if [[ $state == *DependencyNeverSatisfied* ]]; then
     echo "slurm_test: an array task failed"; cat results/rl_vs_irl/slurm/logs/* || true; exit 1

@@ -15,7 +15,14 @@ echo "$out"
 re='^set 1: validate ([0-9.]+) ms; run --threads 1 ([0-9.]+) ms; computation ([0-9.]+) ms; run / computation ([0-9.]+)$'
 [[ $out =~ $re ]] || fail "unexpected line: $out"
 run=${BASH_REMATCH[2]} comp=${BASH_REMATCH[3]} ratio=${BASH_REMATCH[4]}
-python3 -c "import sys; r, c, q = map(float, sys.argv[1:]); sys.exit(0 if c > 0 and abs(r / c - q) < 0.006 else 1)" \
+# The ratio is computed before rounding: the times are shown to 0.05 ms, the ratio to
+# 0.005, so it must lie within those bounds of run / computation (a check of the shown
+# numbers alone failed about one run in 20).
+python3 -c "
+import sys
+r, c, q = map(float, sys.argv[1:])
+low, high = (r - 0.05) / (c + 0.05), (r + 0.05) / (c - 0.05) if c > 0.05 else float('inf')
+sys.exit(0 if c > 0 and low - 0.005 - 1e-9 <= q <= high + 0.005 + 1e-9 else 1)" \
   "$run" "$comp" "$ratio" || fail "the ratio $ratio is not $run / $comp"
 "$src/tools/startup_bench" --irl "$irl" --sets 1 --repeat 1 /nonexistent.yaml 2> "$work/err.txt"
 [[ $? == 2 ]] || fail "a missing experiment: not status 2"
