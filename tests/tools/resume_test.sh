@@ -66,12 +66,17 @@ leftovers=$(ls -a "$exp" | grep -E '^\.(tmp|old)\.' || true)
 same_as_whole "$work/planted" || fail "the planted interruption resumed to other results"
 echo "resume_test: planted interruption ok (restored $third, dropped the .tmp. of $sixth)"
 
-# A real SIGKILL, at whatever point the run has reached after a second.
+# A real SIGKILL, as soon as the first point is in place: mid-run (the whole run takes
+# about a second in a release build, so a fixed delay often came after its end).
 mkdir "$work/killed"
 cd "$work/killed"
 "$irl" run "${args[@]}" > /dev/null 2>&1 &
 pid=$!
-sleep 1
+for _ in $(seq 2000); do
+  compgen -G "results/rl_vs_irl/[!.]*/" > /dev/null && break
+  kill -0 "$pid" 2> /dev/null || break
+  sleep 0.005
+done
 kill -KILL "$pid" 2> /dev/null || true
 wait "$pid" 2> /dev/null || true
 "$irl" run "${args[@]}" --resume > /dev/null 2> "$work/resume2.err" || { cat "$work/resume2.err"; fail "resume after SIGKILL failed"; }
