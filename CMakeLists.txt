@@ -18,8 +18,20 @@ set(IRL_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefin
 option(IRL_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; the fuzz preset)" OFF)
 
 find_package(yaml-cpp REQUIRED)
+# yaml-cpp 0.8 (Debian 13) names its target yaml-cpp::yaml-cpp and deprecates the plain
+# yaml-cpp, the only name of 0.7 (Debian 12): the project links whichever it has.
+if(TARGET yaml-cpp::yaml-cpp)
+  set(IRL_YAML_CPP yaml-cpp::yaml-cpp)
+else()
+  set(IRL_YAML_CPP yaml-cpp)
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED core imgproc imgcodecs videoio)
+# Boost's own CMake package (1.74 on Debian 12, 1.83 on Debian 13), not CMake's FindBoost
+# module, which CMake 3.30 and later deprecate.
+if(POLICY CMP0167)
+  cmake_policy(SET CMP0167 NEW)
+endif()
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)

@@ -37,7 +37,7 @@ target_include_directories(irl_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(irl_core PUBLIC fmt::fmt Boost::filesystem ${CMAKE_DL_LIBS} Threads::Threads
-                               PRIVATE yaml-cpp)
+                               PRIVATE ${IRL_YAML_CPP})
 # The source and build trees are this build's business, not an installed plugin's.
 target_compile_definitions(irl_core PUBLIC
   "$<BUILD_INTERFACE:IRL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\">"

@@ -101,7 +101,7 @@ irl_add_test(cli_tests SOURCES
   cli/trainers_run_test.cpp
 
   cli/textbook_test.cpp)
-target_link_libraries(cli_tests PRIVATE opencv_videoio opencv_imgcodecs yaml-cpp)
+target_link_libraries(cli_tests PRIVATE opencv_videoio opencv_imgcodecs ${IRL_YAML_CPP})
 
 
 # The fuzz targets' inputs replayed by ctest: the files that once crashed a target

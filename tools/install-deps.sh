@@ -47,11 +47,23 @@ rest=(
   festival festvox-kallpc16k festvox-kdlpc16k festvox-us-slt-hts
   # the cluster path: a real single-node Slurm for the tests (tools/slurm-local.sh)
   slurm-wlm munge
-  # fuzzing (tools/fuzz.sh): clang and its libFuzzer and sanitizer runtimes
-  clang libclang-rt-14-dev
+  # fuzzing (tools/fuzz.sh): clang and its libFuzzer and sanitizer runtimes (the
+  # unversioned names: clang 14 on Debian 12, clang 19 on Debian 13)
+  clang libclang-rt-dev
   # irl live's browser tests: Debian's Chromium, driven by puppeteer-core (npm, below)
   chromium nodejs
 )
+# The release, said once: the package names above are Debian's, the same on 12 and 13
+# (README, Supported systems).
+if [[ -r /etc/os-release ]]; then
+  # shellcheck disable=SC1091
+  release=$(. /etc/os-release && echo "${PRETTY_NAME:-${ID:-unknown} ${VERSION_ID:-}}")
+  echo "install-deps: found $release"
+  case $(. /etc/os-release && echo "${ID:-}:${VERSION_ID:-}") in
+    debian:12 | debian:13) ;;
+    *) echo "install-deps: not a release the project tests (Debian 12 and 13); trying Debian's package names" >&2 ;;
+  esac
+fi
 case $group in
   quickstart) packages=("${quickstart[@]}") ;;
   rest) packages=("${rest[@]}") ;;

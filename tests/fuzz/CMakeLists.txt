@@ -16,7 +16,7 @@ add_library(irl_fuzz_readers STATIC
   ${src}/mlp/mlp.cpp ${src}/mlp/network_file.cpp)
 target_include_directories(irl_fuzz_readers PUBLIC ${src}/speech ${src}/gesture ${src}/mlp)
 target_link_libraries(irl_fuzz_readers PUBLIC irl_host Eigen3::Eigen fmt::fmt opencv_core
-                                              opencv_imgcodecs yaml-cpp)
+                                              opencv_imgcodecs ${IRL_YAML_CPP})
 irl_set_warnings(irl_fuzz_readers)
 
 add_custom_target(irl_fuzz)

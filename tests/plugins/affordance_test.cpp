@@ -3,6 +3,7 @@
 // 371 outcomes exactly; its trained network is cached and reused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "irl/affordance.h"

@@ -4,6 +4,7 @@
 // these tests without a line added here (in the spirit of OpenSpiel's basic tests).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 

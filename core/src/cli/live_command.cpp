@@ -224,7 +224,10 @@ int live_command(int argc, char** argv) {
   const Registry registry = load_registry(args);
   Experiment experiment = load_experiment(file, args.overrides, registry);
   bind_results_root(experiment, results_root(args));
-  const Point& point = pick_point(experiment, args.flag("point"));
+  // The flag is named before the point is picked: the reference returned points into
+  // `experiment`, not into the flag's temporary (GCC 14's -Wdangling-reference).
+  const std::optional<std::string> point_flag = args.flag("point");
+  const Point& point = pick_point(experiment, point_flag);
   if (point.feedback.delivery != "live")
     throw InputError(fmt::format(
         "{}: point '{}' has feedback.delivery '{}'; irl live needs 'live' (and modalities "

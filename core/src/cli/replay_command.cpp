@@ -7,6 +7,8 @@
 #include <charconv>
 #include <chrono>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -58,7 +60,10 @@ int replay_command(int argc, char** argv) {
   const fs::path file = experiment_file(args, "replay");
   const Registry registry = load_registry(args);
   const Experiment experiment = load_experiment(file, args.overrides, registry);
-  const Point& point = pick_point(experiment, args.flag("point"));
+  // The flag is named before the point is picked: the reference returned points into
+  // `experiment`, not into the flag's temporary (GCC 14's -Wdangling-reference).
+  const std::optional<std::string> point_flag = args.flag("point");
+  const Point& point = pick_point(experiment, point_flag);
   const int agent = int_flag(args, "agent", 0, point.run.agents - 1, 0,
                              fmt::format("an agent of point '{}'", point.id));
   const int episode = int_flag(args, "episode", 1, point.run.episodes, point.run.episodes,

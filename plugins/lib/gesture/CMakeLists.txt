@@ -6,4 +6,4 @@ file(GLOB gesture_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 find_package(OpenCV REQUIRED core imgproc imgcodecs)
 irl_add_plugin_library(gesture SOURCES ${gesture_sources}
                        LIBRARIES Eigen3::Eigen fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs
-                                 yaml-cpp)
+                                 ${IRL_YAML_CPP})

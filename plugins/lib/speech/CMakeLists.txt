@@ -18,6 +18,6 @@ irl_add_plugin_library(speech SHARED
                        SOURCES wav.cpp phonemes.cpp sentences.cpp decoder.cpp docks.cpp denoise.cpp
                                speech_recognizer.cpp
                        LIBRARIES fmt::fmt
-                       PRIVATE_LIBRARIES ${POCKETSPHINX_LINK_LIBRARIES} yaml-cpp ${ESPEAK_NG_LIBRARY}
+                       PRIVATE_LIBRARIES ${POCKETSPHINX_LINK_LIBRARIES} ${IRL_YAML_CPP} ${ESPEAK_NG_LIBRARY}
                                          PkgConfig::SPEEXDSP)
 target_include_directories(irl_speech SYSTEM PRIVATE ${pocketsphinx_includes})
