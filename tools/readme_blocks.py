@@ -25,6 +25,66 @@ class BlockError(Exception):
     """A block that the results cannot fill: the message says which and why."""
 
 
+class Row(str):
+    """A line of a block that says which of its cells depend on a bank whose makers'
+    versions are recorded (the speech bank: espeak-ng and sox speak the same text a
+    little differently from one release to the next). `made` is the set of those cells'
+    indices (cells counted from 0 between the `|`); empty for a row that no such bank
+    touches. On another release, --check-readme compares every other cell exactly."""
+
+    def __new__(cls, text, made=()):
+        row = super().__new__(cls, text)
+        row.made = frozenset(made)
+        return row
+
+
+def _banks(metadata):
+    """{modality: bank manifest} that a point was advised through (its metadata.yaml's
+    feedback.modalities; a point without feedback, such as RL, has none)."""
+    modalities = plot.lookup(metadata, "feedback.modalities") or []
+    return {m.get("name", "?"): m["bank"] for m in modalities
+            if isinstance(m, dict) and isinstance(m.get("bank"), str)}
+
+
+def _bank_dir(manifest, roots):
+    """The folder of a bank manifest named in a config, looked up from each of `roots`
+    (the folder irl ran in is not recorded: the current folder, then the results
+    root's parents)."""
+    for base in roots:
+        path = os.path.join(base, manifest)
+        if os.path.isfile(path):
+            return os.path.dirname(os.path.abspath(path))
+    return None
+
+
+def _made_bank(folder):
+    """True for a bank made by tools that differ per release (a speech bank: it has a
+    provenance.yaml, or the speech manifest's voice_family column)."""
+    if folder is None:
+        return False
+    if os.path.isfile(os.path.join(folder, "provenance.yaml")):
+        return True
+    try:
+        with open(os.path.join(folder, "manifest.csv"), encoding="utf-8", errors="replace") as f:
+            return "voice_family" in f.readline()
+    except OSError:
+        return False
+
+
+def _roots(experiments):
+    roots = [os.getcwd()]
+    for folder, _, _ in experiments.values():
+        parent = os.path.dirname(os.path.abspath(folder))
+        while parent not in roots and parent != os.path.dirname(parent):
+            roots.append(parent)
+            parent = os.path.dirname(parent)
+    return roots
+
+
+def depends_on_made_bank(metadata, roots):
+    return any(_made_bank(_bank_dir(b, roots)) for b in _banks(metadata).values())
+
+
 def _mean_ci(values):
     n = len(values)
     mean = float(np.mean(values))
@@ -37,7 +97,7 @@ def _share(values):
     return "—" if not values else f"{np.mean(values):.3f}"
 
 
-def families(rows, describe):
+def families(rows, describe, roots=None):
     """Per point without its replicate: label, replicates, return over replicates (mean
     and 95% interval over replicates; over agents when there is one), the mean half
     width over agents, mean rates and the recognisers' accuracies."""
@@ -68,6 +128,7 @@ def families(rows, describe):
             "correct": _share([r["correct"] for r in reps]),
             "eta": plot.lookup(reps[0]["config"], "affordance.eta"),
             "accuracy": accuracy,
+            "made": roots is not None and any(depends_on_made_bank(r["metadata"], roots) for r in reps),
         })
     return out
 
@@ -84,19 +145,20 @@ def block_paper(experiments):
              "| 95% CI over agents, half width | replicate means: min, max | success "
              "| advice accepted / offered | correct / accepted |",
              "|---|---|---|---|---|---|---|---|"]
+    roots = _roots(experiments)
     for name in PAPER:
         folder, rows, describe = _require(experiments, name, "paper")
         previous_eta = None
-        for f in families(rows, describe):
+        for f in families(rows, describe, roots):
             label = f["label"]
             if name == "affordances":
                 eta = f["eta"]
                 label = f"η = {eta}: {label}" if eta != previous_eta else label
                 previous_eta = eta
-            lines.append(
+            lines.append(Row(
                 f"| {name} | {label} | {f['mean']:.3f} [{f['low']:.3f}, {f['high']:.3f}] "
                 f"| ±{f['agents_half']:.3f} | {f['min']:.3f}, {f['max']:.3f} | {f['success']} "
-                f"| {f['accepted']} | {f['correct']} |")
+                f"| {f['accepted']} | {f['correct']} |", range(2, 8) if f["made"] else ()))
     return lines
 
 
@@ -105,15 +167,16 @@ def block_affordances(experiments):
     per condition, the mean over replicates with its 95% interval over replicates."""
     folder, rows, describe = _require(experiments, "affordances", "affordances")
     conditions, table = [], {}
-    for f in families(rows, describe):
+    for f in families(rows, describe, _roots(experiments)):
         if f["label"] not in conditions:
             conditions.append(f["label"])
         table.setdefault(f["eta"], {})[f["label"]] = f
     lines = ["| eta | " + " | ".join(conditions) + " |", "|---" * (len(conditions) + 1) + "|"]
     for eta, cells in table.items():
-        lines.append(f"| {eta} | " + " | ".join(
+        lines.append(Row(f"| {eta} | " + " | ".join(
             f"{cells[c]['mean']:.3f} [{cells[c]['low']:.3f}, {cells[c]['high']:.3f}]"
-            if c in cells else "—" for c in conditions) + " |")
+            if c in cells else "—" for c in conditions) + " |",
+            [1 + i for i, c in enumerate(conditions) if c in cells and cells[c]["made"]]))
     return lines
 
 
@@ -124,6 +187,11 @@ def block_recognisers(experiments):
     lines = ["| modality | recogniser | test recordings | accuracy: mean over replicates "
              "| min | max | replicates |", "|---|---|---|---|---|---|---|"]
     seen = {}
+    roots = _roots(experiments)
+    made = {}  # modality -> whether its bank is one that differs per release
+    for r in rows:
+        for modality, bank in _banks(r["metadata"]).items():
+            made.setdefault(modality, _made_bank(_bank_dir(bank, roots)))
     for f in families(rows, describe):
         for key, values in f["accuracy"].items():
             seen.setdefault(key, values)
@@ -131,8 +199,9 @@ def block_recognisers(experiments):
         raise BlockError("block 'recognisers': no point of 'thresholds' records a recogniser's "
                          "accuracy in its metadata.yaml")
     for (modality, recogniser, count), values in seen.items():
-        lines.append(f"| {modality} | {recogniser} | {count} | {np.mean(values):.3f} "
-                     f"| {min(values):.3f} | {max(values):.3f} | {len(values)} |")
+        lines.append(Row(f"| {modality} | {recogniser} | {count} | {np.mean(values):.3f} "
+                         f"| {min(values):.3f} | {max(values):.3f} | {len(values)} |",
+                         (3, 4, 5) if made.get(modality, False) else ()))
     return lines
 
 
@@ -148,8 +217,11 @@ def block_comparisons(experiments):
     lines = ["| experiment | comparison (a − b) | difference: mean [95% CI over replicates] "
              "| 95% CI over agents, half width | a higher in | which is higher |",
              "|---|---|---|---|---|---|"]
+    roots = _roots(experiments)
     for name in PAPER:
         folder, rows, describe = _require(experiments, name, "comparisons")
+        made_conditions = {plot.parse_id(r["point"])[0] for r in rows
+                           if depends_on_made_bank(r["metadata"], roots)}
         compared = read_comparisons(folder)
         if not compared:
             raise BlockError(f"block 'comparisons': {os.path.join(folder, 'comparisons.csv')} "
@@ -160,11 +232,14 @@ def block_comparisons(experiments):
                 "replicate_ci95_high", "agents_ci95_half", "a_better_replicates", "verdict")]
             where = "".join(f", {k.split('.')[-1]} = {c[k]}" for k in sweep)
             verdict = {"a": f"`{c['a']}`", "b": f"`{c['b']}`"}.get(c["verdict"], "neither (0 in the interval)")
-            lines.append(
+            # A comparison with a point that hears the speech bank keeps its verdict
+            # (the last cell) on another release; its numbers may move.
+            lines.append(Row(
                 f"| {name} | `{c['a']}` − `{c['b']}`{where} | {float(c['difference']):.3f} "
                 f"[{float(c['replicate_ci95_low']):.3f}, {float(c['replicate_ci95_high']):.3f}] "
                 f"| ±{float(c['agents_ci95_half']):.3f} | {c['a_better_replicates']} of "
-                f"{c['replicates']} | {verdict} |")
+                f"{c['replicates']} | {verdict} |",
+                (2, 3, 4) if {c["a"], c["b"]} & made_conditions else ()))
     return lines
 
 
@@ -172,9 +247,10 @@ def block_rl_vs_irl(experiments):
     folder, rows, describe = _require(experiments, "rl_vs_irl", "rl_vs_irl")
     lines = ["| point | return, last 100 episodes: mean [95% CI over agents] | success | failure "
              "| steps |", "|---|---|---|---|---|"]
-    for f in families(rows, None):
-        lines.append(f"| {f['family']} | {f['mean']:.3f} [{f['low']:.3f}, {f['high']:.3f}] "
-                     f"| {f['success']} | {f['failure']} | {f['steps']} |")
+    for f in families(rows, None, _roots(experiments)):
+        lines.append(Row(f"| {f['family']} | {f['mean']:.3f} [{f['low']:.3f}, {f['high']:.3f}] "
+                         f"| {f['success']} | {f['failure']} | {f['steps']} |",
+                         range(1, 5) if f["made"] else ()))
     return lines
 
 
@@ -185,12 +261,14 @@ def points_block(name):
         folder, rows, describe = _require(experiments, name, name)
         lines = ["| point | return, last 100 episodes: mean [95% CI over agents] "
                  "| episode to 90% (best) | success | failure |", "|---|---|---|---|---|"]
+        roots = _roots(experiments)
         for r in rows:
             mean, low, high = r["return"]
             t90 = "—" if r["t90"] is None else str(r["t90"])
-            lines.append(f"| `{r['point']}` | {mean:.3f} [{low:.3f}, {high:.3f}] "
-                         f"| {t90} ({r['best']:.3f}) | {_share([r['success']])} "
-                         f"| {_share([r['failure']])} |")
+            lines.append(Row(f"| `{r['point']}` | {mean:.3f} [{low:.3f}, {high:.3f}] "
+                             f"| {t90} ({r['best']:.3f}) | {_share([r['success']])} "
+                             f"| {_share([r['failure']])} |",
+                             range(1, 5) if depends_on_made_bank(r["metadata"], roots) else ()))
         return lines
     return block
 
@@ -204,7 +282,7 @@ def block_learners(experiments):
     first = {}
     for r in rows:
         first.setdefault(plot.replicate_family(r["point"]), r)
-    for f in families(rows, None):
+    for f in families(rows, None, _roots(experiments)):
         r = first[f["family"]]
         condition = plot.parse_id(f["family"])[0]
         learner = plot.lookup(r["config"], "learner.plugin")
@@ -220,25 +298,64 @@ def block_learners(experiments):
              + " | ".join(f"`{c}`" for c in conditions) + " |",
              "|---" * (len(conditions) + 1) + "|"]
     for learner in learners:
-        cells = []
-        for c in conditions:
+        cells, made = [], []
+        for i, c in enumerate(conditions):
             f = table.get((learner, c))
             cells.append("—" if f is None else
                          f"{f['mean']:.3f} [{f['low']:.3f}, {f['high']:.3f}], {f['success']}")
-        lines.append(f"| `{learner}` | " + " | ".join(cells) + " |")
+            if f is not None and f["made"]:
+                made.append(1 + i)
+        lines.append(Row(f"| `{learner}` | " + " | ".join(cells) + " |", made))
     return lines
 
 
-BLOCKS = {"paper": block_paper, "affordances": block_affordances,
+def _made_banks(experiments):
+    """[(bank folder as the configs name it, its absolute folder)] of every bank that
+    differs per release, in the order the results name them."""
+    roots, seen, out = _roots(experiments), set(), []
+    for folder, rows, _ in experiments.values():
+        for r in rows:
+            for manifest in _banks(r["metadata"]).values():
+                d = _bank_dir(manifest, roots)
+                if d is not None and d not in seen and _made_bank(d):
+                    seen.add(d)
+                    shown = os.path.relpath(d)
+                    out.append((d if shown.startswith("..") else shown, d))
+    return out
+
+
+def block_provenance(experiments):
+    """Where the tables were made: the system and the versions of the tools that made
+    each bank that differs per release (its provenance.yaml, from tools/make_speech_bank)."""
+    parts = []
+    for name, folder in _made_banks(experiments):
+        made = plot.read_yaml(os.path.join(folder, "provenance.yaml"))
+        if not made:
+            parts.append(f"`{name}` by tools it does not record (no provenance.yaml: an older "
+                         "tools/make_speech_bank made it)")
+            continue
+        tools = [f"{k} {v}" for k, v in made.items() if k != "system"]
+        parts.append(f"`{name}` on {made.get('system', 'an unrecorded system')} by "
+                     + (", ".join(tools[:-1]) + " and " + tools[-1] if len(tools) > 1 else "".join(tools)))
+    if not parts:
+        return ["Made from banks that are the same on every release."]
+    return ["Made with the speech bank " + "; ".join(parts) + ". On another release (or other "
+            "versions of these tools) the speech bank differs a little, and `--check-readme` "
+            "compares exactly what does not hear it (the RL and gesture rows) and, of the rest, "
+            "each comparison's verdict (docs/statistics.md, \"Where the tables hold\")."]
+
+
+BLOCKS = {"provenance": block_provenance, "paper": block_paper, "affordances": block_affordances,
           "recognisers": block_recognisers,
           "comparisons": block_comparisons, "rl_vs_irl": block_rl_vs_irl,
           "trainers": points_block("trainers"), "agent_trainer": points_block("agent_trainer"),
           "learners": block_learners}
 
 
-def rewrite(text, experiments, path):
+def rewrite(text, experiments, path, produced=None):
     """`text` with every block replaced by what `experiments` give; BlockError names the
-    file and line of a block that is unknown or cannot be filled."""
+    file and line of a block that is unknown or cannot be filled. `produced`, a dict,
+    receives each block's rows by name."""
     def fill(match):
         name = match.group(2)
         line = text.count("\n", 0, match.start()) + 1
@@ -249,6 +366,8 @@ def rewrite(text, experiments, path):
             body = BLOCKS[name](experiments)
         except BlockError as e:
             raise BlockError(f"{path}:{line}: {e}")
+        if produced is not None:
+            produced[name] = (line, body)
         return match.group(1) + "\n".join(body) + "\n" + match.group(4)
     new = BLOCK.sub(fill, text)
     if new == text and not BLOCK.search(text):
@@ -259,3 +378,52 @@ def rewrite(text, experiments, path):
 def diff(old, new, path):
     return "".join(difflib.unified_diff(old.splitlines(True), new.splitlines(True),
                                         f"{path} (committed)", f"{path} (from the results)"))
+
+
+def _cells(line):
+    return [c.strip() for c in line.strip().strip("|").split("|")]
+
+
+def check(text, experiments, path):
+    """Compares `text`'s blocks with what `experiments` give: (ok, report lines). Where
+    the provenance block agrees (the same system and bank tools), every digit must be
+    the same. Elsewhere the cells that depend on a per-release bank (Row.made) may
+    differ and are counted; every other cell, and each comparison's verdict, must be the
+    same, and a difference there fails the check."""
+    produced = {}
+    new = rewrite(text, experiments, path, produced)
+    if new == text:
+        return True, [f"report: {path}: its result blocks match the results"]
+    old_blocks = {m.group(2): m.group(3) for m in BLOCK.finditer(text)}
+    if "provenance" not in produced or old_blocks.get("provenance") == \
+            "\n".join(produced["provenance"][1]) + "\n":
+        return False, [diff(text, new, path),
+                       f"report: {path}: its result blocks differ from the results (above)"]
+    out = [f"report: {path}: its tables were made elsewhere:",
+           "  README:  " + old_blocks.get("provenance", "").strip(),
+           "  here:    " + produced["provenance"][1][0]]
+    compared = moved = 0
+    failures = []
+    for name, (line, rows) in produced.items():
+        if name == "provenance":
+            continue
+        old = old_blocks[name].rstrip("\n").split("\n") if old_blocks[name].strip() else []
+        if len(old) != len(rows):
+            failures.append(f"{path}:{line}: block '{name}' has {len(old)} lines; the results "
+                            f"give {len(rows)}")
+            continue
+        for i, (o, n) in enumerate(zip(old, rows)):
+            made = getattr(n, "made", frozenset())
+            oc, nc = _cells(o), _cells(n)
+            if len(oc) != len(nc) or any(oc[k] != nc[k] for k in range(len(nc)) if k not in made):
+                failures.append(f"{path}:{line + 1 + i}: block '{name}': a cell that does not "
+                                f"depend on the speech bank differs:\n    README:  {o}\n    results: {n}")
+                continue
+            compared += len(nc) - len(made)
+            if o != n:
+                moved += 1
+    out.append(f"  {compared} cells that do not depend on the speech bank (and the verdicts) "
+               f"compared: {'all the same' if not failures else f'{len(failures)} rows differ'}; "
+               f"{moved} of the rows that hear the speech bank moved, as a bank made by other tool "
+               "versions does (docs/statistics.md)")
+    return not failures, failures + out

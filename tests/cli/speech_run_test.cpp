@@ -5,6 +5,7 @@
 // families, noise kinds and SNRs asked for; the denoise front end is refused out of range.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -198,9 +199,17 @@ TEST(SpeechBank, DeterministicPerSeedAndAnotherBankForAnotherSeed) {
   const auto a = bank_files(d / "a"), b = bank_files(d / "b"), c = bank_files(d / "c");
   ASSERT_GT(a.size(), 30u);
   EXPECT_TRUE(a == b) << "the same seed gave another bank";
+  // provenance.yaml names the system and tool versions that made the bank, the same for
+  // every seed (docs/statistics.md, "Where the tables hold").
+  ASSERT_TRUE(a.count("provenance.yaml"));
+  const std::string& provenance = a.at("provenance.yaml");
+  for (const char* key : {"\nsystem: \"", "\nespeak-ng: \"", "\nsox: \""})
+    EXPECT_NE(provenance.find(key), std::string::npos) << key << " not in:\n" << provenance;
   int same = 0;
   for (const auto& [path, bytes] : a)
-    if (auto it = c.find(path); it != c.end() && it->second == bytes) ++same;
+    if (auto it = c.find(path);
+        path != "provenance.yaml" && it != c.end() && it->second == bytes)
+      ++same;
   EXPECT_EQ(same, 0) << same << " files equal across seeds";
   EXPECT_NE(a.at("manifest.csv"), c.at("manifest.csv"));
 }

@@ -83,6 +83,31 @@ if "$src/tools/report" results --check-readme readme.md > check.log 2>&1; then
 fi
 grep -q '^-| thresholds | RL | 9' check.log || { echo "no diff line in the check's output"; cat check.log; exit 1; }
 cmp -s readme.md changed.md || { echo "--check-readme changed the file"; exit 1; }
+# Tables made on another release (another provenance line): a moved number of a row
+# that hears the speech bank passes and is counted; a moved RL number, or a changed
+# verdict, fails and is named.
+"$src/tools/report" results --readme readme.md > /dev/null
+sed -i '/^<!-- report:provenance/,/^<!-- \/report:provenance/ s/ on [^`]* by / on Another OS 99 by /' readme.md
+grep -q "Another OS 99" readme.md || { echo "the provenance block was not rewritten"; grep -A2 'report:provenance' readme.md; exit 1; }
+cp readme.md elsewhere.md
+sed -i '/^<!-- report:paper/,/^<!-- \/report:paper/ s/^\(| thresholds | IRL, θ_min = 0.25 | \)-\?[0-9.]*/\1-9.999/' readme.md
+"$src/tools/report" results --check-readme readme.md > check.log 2>&1 ||
+  { echo "a moved speech-dependent number failed the check elsewhere"; cat check.log; exit 1; }
+grep -q "made elsewhere" check.log && grep -q " 1 of the rows that hear the speech bank moved" check.log ||
+  { echo "the check elsewhere does not say what moved"; cat check.log; exit 1; }
+cp elsewhere.md readme.md
+sed -i '/^<!-- report:paper/,/^<!-- \/report:paper/ s/| thresholds | RL | -/| thresholds | RL | 9/' readme.md
+if "$src/tools/report" results --check-readme readme.md > check.log 2>&1; then
+  echo "the check elsewhere passed a changed RL row"; exit 1
+fi
+grep -q "block 'paper': a cell that does not depend on the speech bank differs" check.log ||
+  { echo "the check elsewhere does not name the RL row"; cat check.log; exit 1; }
+cp elsewhere.md readme.md
+sed -i '/^<!-- report:comparisons/,/^<!-- \/report:comparisons/ s/| neither (0 in the interval) |$/| `zzz` |/' readme.md
+if ! cmp -s readme.md elsewhere.md && "$src/tools/report" results --check-readme readme.md > check.log 2>&1; then
+  echo "the check elsewhere passed a changed verdict"; exit 1
+fi
+cp elsewhere.md readme.md
 # rl_vs_irl's block needs that experiment: a clear error naming the file and line.
 if "$src/tools/report" results/thresholds --check-readme readme.md 2> missing.log; then
   echo "a results root without the paper passed the check"; exit 1
