@@ -63,7 +63,7 @@ std::string cache_key(const PluginChoice& recognizer, const Bank& bank) {
   h.update(d.name + "|" + d.version + "|" + file_hash(recognizer.entry->file));
   for (const auto& [k, v] : recognizer.params.values()) {
     const auto spec = std::find_if(d.params.begin(), d.params.end(),
-                                   [&k = k](const ParamSpec& p) { return p.name == k; });
+                                   [&name = k](const ParamSpec& p) { return p.name == name; });
     if (spec != d.params.end() && spec->output) continue;
     h.update("|" + k + "=" + to_text(v));
     if (std::holds_alternative<std::string>(v)) hash_named_files(h, std::get<std::string>(v));

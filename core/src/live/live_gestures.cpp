@@ -4,7 +4,11 @@
 
 namespace irl::live {
 
+namespace {
+// In an anonymous namespace, as live_delivery.cpp's: in a unity build the two meet, and
+// an alias at namespace scope would shadow the other (clang 19's -Wshadow).
 using Seconds = std::chrono::duration<double>;
+}  // namespace
 
 LiveGestures::LiveGestures(SessionBank& bank, Recognizer& recognizer, Hooks hooks,
                            double max_frames_per_second)
