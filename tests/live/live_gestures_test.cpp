@@ -3,7 +3,6 @@
 // tracking), the frame flood, and gesture bank recordings played through the live
 // path (segmenter, session bank, gesture_gwr) to the label gesture_gwr gives the
 // recording itself.
-#include <atomic>
 #include <fstream>
 #include <chrono>
 #include <thread>
@@ -249,7 +248,6 @@ TEST_F(LiveGesturesBank, ABankRecordingPlayedAsTheCameraGetsTheLabelOfTheRecordi
   LiveGestures live(gestures, *gwr, hooks, 1e6);  // frames as fast as they come
 
   int played = 0, same = 0, right_direct = 0, right_live = 0;
-  const std::atomic<bool> stop{false};
   for (const auto& r : bank.recordings) {
     if (!r.test || r.take != 1) continue;
     const SkeletonRecording recording = gesture::read_skeleton_csv(r.file);

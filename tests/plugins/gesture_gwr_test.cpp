@@ -146,7 +146,6 @@ TEST_F(GestureRecognizer, RecognisesUnseenSubjectsFarAboveChance) {
                                            {"model_dir=" + (*dir_ / "models").string()}, env.get());
   gwr->train(bank.recordings);
   int right = 0, tests = 0, telling = 0;
-  double confidence_right = 0;
   for (const auto& r : bank.recordings) {
     if (!r.test) continue;
     const Recognition got = gwr->recognize(r.file);
@@ -162,10 +161,7 @@ TEST_F(GestureRecognizer, RecognisesUnseenSubjectsFarAboveChance) {
     EXPECT_DOUBLE_EQ(got.prediction.confidence, of_five.confidence) << got.detail;
     for (int other : {3, 4, 6, 7})
       if (vote_on(predictions, other).confidence != of_five.confidence) ++telling;
-    if (got.prediction.label == r.label) {
-      ++right;
-      confidence_right += got.prediction.confidence;
-    }
+    if (got.prediction.label == r.label) ++right;
   }
   ASSERT_EQ(tests, 3 * 7 * 2);
   // Some recordings' predictions disagree, so that another vote would have shown.
