@@ -80,9 +80,19 @@ StateSaveLocation=$dir/spool/ctld
 SlurmdSpoolDir=$dir/spool/d
 SlurmctldLogFile=$dir/log/slurmctld.log
 SlurmdLogFile=$dir/log/slurmd.log
-NodeName=$node NodeHostname=$node CPUs=$cpus RealMemory=$memory State=UNKNOWN
+NodeName=$node NodeHostname=$node NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$memory State=UNKNOWN
 PartitionName=local Nodes=$node Default=YES MaxTime=INFINITE State=UP
 CONF
+  # Slurm 24 (Debian 13) starts a cgroup plugin even under proctrack/linuxproc and
+  # task/none, and slurmd fails where cgroups are a v1 hierarchy or absent (a chroot);
+  # this cluster uses none. Slurm 22 (Debian 12) has no 'disabled' and needs no file.
+  local major
+  major=$(slurmd -V | sed -n 's/^slurm[^ ]* \([0-9]*\)\..*/\1/p')
+  if [[ -n $major ]] && ((major >= 24)); then
+    echo "CgroupPlugin=disabled" > "$dir/cgroup.conf"
+  else
+    rm -f "$dir/cgroup.conf"
+  fi
   export SLURM_CONF=$conf
   slurmctld -c -f "$conf"
   for _ in $(seq 50); do [[ -s $dir/slurmctld.pid ]] && break; sleep 0.1; done
@@ -100,7 +110,7 @@ CONF
     sleep 0.2
   done
   sinfo >&2 || true
-  tail -5 "$dir/log/slurmctld.log" "$dir/log/slurmd.log" >&2 || true
+  tail -n 5 "$dir/log/slurmctld.log" "$dir/log/slurmd.log" >&2 || true
   fail "the node did not come up within 20 s (logs in $dir/log)"
 }
 
