@@ -52,9 +52,12 @@ TEST(SpeechRun, DocksLabelsMostUtterancesAndCachesItsPredictions) {
   EXPECT_NE(first.out.find("15 recognised now, 0 from the cache"), std::string::npos) << first.out;
   const double accuracy = accuracy_of(first.out.substr(first.out.find("all: ")));
   RecordProperty("accuracy_percent", std::to_string(accuracy));
-  // Measured 9 of 15 (60%) on this bank; the floor allows one more error. All labelled
-  // go_left (a phonemiser or distance that tells nothing apart) would be 5 of 15.
-  EXPECT_GE(accuracy, 100.0 * 8 / 15 - 1e-6) << first.out;
+  // Measured 9 of 15 (60%) on this bank as Debian 12's espeak-ng 1.51 makes it, and 7 of
+  // 15 as Debian 13's 1.52 does (its test voice, en-us+f2, is one whose breath noise
+  // 1.52 makes otherwise: docs/statistics.md, "Where the tables hold"); the floor allows
+  // one more error than the lower. All labelled go_left (a phonemiser or distance that
+  // tells nothing apart) would be 5 of 15.
+  EXPECT_GE(accuracy, 100.0 * 6 / 15 - 1e-6) << first.out;
   for (const char* f : {"predictions.csv", "reliability.csv", "reliability.png"})
     EXPECT_TRUE(fs::is_regular_file(cwd / "out" / f)) << f;
   const auto again = eval(cwd, "speech_docks", small_bank() / "manifest.csv");
