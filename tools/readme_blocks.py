@@ -9,6 +9,7 @@ whose blocks pass the check shows what a run at its settings produces.
 """
 import csv
 import difflib
+import functools
 import os
 import re
 
@@ -57,6 +58,7 @@ def _bank_dir(manifest, roots):
     return None
 
 
+@functools.lru_cache(maxsize=None)
 def _made_bank(folder):
     """True for a bank made by tools that differ per release (a speech bank: it has a
     provenance.yaml, or the speech manifest's voice_family column)."""
