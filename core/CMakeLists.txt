@@ -1,37 +1,44 @@
-# The host: the library irl_core (plugin API, registry, config, loop, runner,
-# results) and the irl executable.
+# The host: the library irl_core and the irl executable. The library's sources are in
+# rooms by layer, bottom up (core/src/README.md): util, api, registry, config, feedback,
+# run, results; cli and live are above them.
 add_custom_target(irl_plugins)
 
 add_library(irl_core SHARED
-  src/affordance.cpp
-  src/comparisons.cpp
-  src/config_node.cpp
-  src/episode_states.cpp
-  src/errors.cpp
-  src/experiment_load.cpp
-  src/experiment_resolve.cpp
-  src/file_io.cpp
-  src/feedback_channel.cpp
-  src/feedback_settings.cpp
-  src/recorded_feedback.cpp
-  src/interactive_loop.cpp
-  src/optimal_policy.cpp
-  src/q_table_file.cpp
-  src/params.cpp
-  src/params_check.cpp
-  src/prediction_cache.cpp
-  src/progress_line.cpp
-  src/recording_bank.cpp
-  src/plan.cpp
-  src/registry.cpp
-  src/results.cpp
-  src/returns_file.cpp
-  src/runner.cpp
-  src/shell.cpp
-  src/stats.cpp
-  src/stage_inputs.cpp
-  src/suite.cpp
-  src/wav.cpp)
+  src/util/errors.cpp
+  src/util/progress_line.cpp
+  src/util/shell.cpp
+  src/util/stats.cpp
+  src/util/text_file.cpp
+  src/util/threads.cpp
+  src/util/yaml_quote.cpp
+  src/api/affordance.cpp
+  src/api/episode_states.cpp
+  src/api/file_io.cpp
+  src/api/hash.cpp
+  src/api/optimal_policy.cpp
+  src/api/params.cpp
+  src/api/q_table_file.cpp
+  src/api/wav.cpp
+  src/registry/registry.cpp
+  src/config/comparison.cpp
+  src/config/config_node.cpp
+  src/config/experiment_load.cpp
+  src/config/experiment_resolve.cpp
+  src/config/feedback_settings.cpp
+  src/config/params_check.cpp
+  src/config/returns_format.cpp
+  src/config/stage_inputs.cpp
+  src/config/suite.cpp
+  src/feedback/channel_factory.cpp
+  src/feedback/prediction_cache.cpp
+  src/feedback/recorded_feedback.cpp
+  src/feedback/recording_bank.cpp
+  src/run/interactive_loop.cpp
+  src/run/plan.cpp
+  src/run/runner.cpp
+  src/results/comparisons.cpp
+  src/results/results.cpp
+  src/results/returns_file.cpp)
 target_include_directories(irl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "registry.h"
+#include "registry/registry.h"
 
 namespace irl::test {
 
@@ -49,9 +49,9 @@ std::string stable_metadata(const std::filesystem::path& file);
 
 }  // namespace irl::test
 
-#include "experiment.h"
-#include "instantiate.h"
-#include "params_check.h"
+#include "config/experiment.h"
+#include "config/instantiate.h"
+#include "config/params_check.h"
 
 namespace irl::test {
 

@@ -12,7 +12,7 @@
 #include "depth_renderer.h"
 #include "depth_skeleton.h"
 #include "hand_tracker.h"
-#include "recording_bank.h"
+#include "feedback/recording_bank.h"
 #include "skeleton.h"
 #include "test_support.h"
 

@@ -2,10 +2,10 @@
 // replicates computed from summary rows.
 #include <gtest/gtest.h>
 
-#include "comparisons.h"
-#include "experiment.h"
-#include "results.h"
-#include "stats.h"
+#include "results/comparisons.h"
+#include "config/experiment.h"
+#include "results/results.h"
+#include "util/stats.h"
 #include "test_support.h"
 
 namespace irl {

@@ -2,7 +2,7 @@
 // malformed YAML is reported at its line.
 #include <gtest/gtest.h>
 
-#include "config_node.h"
+#include "config/config_node.h"
 
 namespace irl {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment.h"
-#include "recording_bank.h"
+#include "config/experiment.h"
+#include "feedback/recording_bank.h"
 #include "test_support.h"
 
 namespace irl {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "feedback_channel.h"
-#include "interactive_loop.h"
+#include "feedback/feedback_channel.h"
+#include "run/interactive_loop.h"
 
 namespace irl::loop_test {
 

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "irl/environment.h"
-#include "recorded_feedback.h"
+#include "feedback/recorded_feedback.h"
 #include "test_support.h"
 
 namespace irl {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "errors.h"
-#include "registry.h"
+#include "util/errors.h"
+#include "registry/registry.h"
 #include "test_support.h"
 
 namespace irl {

@@ -1,7 +1,7 @@
 // Returns files: rows reach the file in agent order whatever order agents finish in,
 // both formats read back to the window means, and damaged files are refused with the
 // file and line or agent named.
-#include "returns_file.h"
+#include "results/returns_file.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <limits>
 #include <thread>
 
-#include "errors.h"
+#include "util/errors.h"
 #include "test_support.h"
 
 namespace irl {

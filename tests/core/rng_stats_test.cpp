@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "irl/rng.h"
-#include "stats.h"
+#include "util/stats.h"
 
 namespace irl {
 namespace {

@@ -4,10 +4,10 @@
 // Bad input must be a ConfigError.
 #include <cstdlib>
 
-#include "experiment.h"
+#include "config/experiment.h"
 #include "fuzz_support.h"
-#include "registry.h"
-#include "suite.h"
+#include "registry/registry.h"
+#include "config/suite.h"
 
 namespace {
 

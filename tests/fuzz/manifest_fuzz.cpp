@@ -4,9 +4,9 @@
 // recording, each as wide as the header's extra columns, and labels among the classes.
 #include <cstdlib>
 
-#include "errors.h"
+#include "util/errors.h"
 #include "fuzz_support.h"
-#include "recording_bank.h"
+#include "feedback/recording_bank.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <cstdlib>
 
 #include "fuzz_support.h"
-#include "prediction_cache.h"
+#include "feedback/prediction_cache.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   constexpr std::size_t kClasses = 7;

@@ -18,7 +18,7 @@
 #include "irl/environment.h"
 #include "live/depth_camera.h"
 #include "live/live_gestures.h"
-#include "recording_bank.h"
+#include "feedback/recording_bank.h"
 #include "skeleton.h"
 #include "test_support.h"
 

@@ -14,7 +14,7 @@
 #include "live/gesture_segmenter.h"
 #include "live/live_gestures.h"
 #include "live/page_message.h"
-#include "recording_bank.h"
+#include "feedback/recording_bank.h"
 #include "skeleton.h"
 #include "test_support.h"
 

@@ -12,14 +12,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "errors.h"
-#include "experiment.h"
+#include "util/errors.h"
+#include "config/experiment.h"
 #include "live/live_delivery.h"
 #include "live/live_session.h"
 #include "live/page_message.h"
 #include "live/session_bank.h"
 #include "live/session_log.h"
-#include "recording_bank.h"
+#include "feedback/recording_bank.h"
 #include "test_support.h"
 
 namespace irl::live {

@@ -10,7 +10,7 @@
 
 #include "irl/action_set.h"
 #include "irl/environment.h"
-#include "registry.h"
+#include "registry/registry.h"
 #include "test_support.h"
 
 namespace irl {

@@ -16,7 +16,7 @@
 #include "irl/environment.h"
 #include "irl/recognizer.h"
 #include "motion_features.h"
-#include "recording_bank.h"
+#include "feedback/recording_bank.h"
 #include "test_support.h"
 
 namespace irl::gesture {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "errors.h"
+#include "util/errors.h"
 #include "irl/environment.h"
 #include "irl/learner.h"
 #include "test_support.h"

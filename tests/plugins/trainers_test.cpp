@@ -8,7 +8,7 @@
 #include "irl/environment.h"
 #include "irl/optimal_policy.h"
 #include "irl/q_table_file.h"
-#include "interactive_loop.h"
+#include "run/interactive_loop.h"
 #include "irl/trainer.h"
 #include "test_support.h"
 

@@ -17,7 +17,7 @@
 #include <fmt/format.h>
 
 #include "bank.h"
-#include "progress_line.h"
+#include "util/progress_line.h"
 
 namespace {
 

@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "../experiment.h"
-#include "../instantiate.h"
-#include "commands.h"
+#include "config/experiment.h"
+#include "config/instantiate.h"
+#include "cli/commands.h"
 #include "irl/affordance.h"
 
 namespace irl::cli {

@@ -1,8 +1,8 @@
-#include "args.h"
+#include "cli/args.h"
 
 #include <charconv>
 
-#include "../errors.h"
+#include "util/errors.h"
 
 namespace irl::cli {
 

@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "../experiment.h"
-#include "../runner.h"
-#include "commands.h"
+#include "config/experiment.h"
+#include "run/runner.h"
+#include "cli/commands.h"
 
 namespace irl::cli {
 

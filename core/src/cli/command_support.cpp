@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "../errors.h"
-#include "../suite.h"
-#include "commands.h"
+#include "util/errors.h"
+#include "config/suite.h"
+#include "cli/commands.h"
 
 namespace irl::cli {
 

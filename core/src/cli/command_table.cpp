@@ -1,13 +1,13 @@
-#include "command_table.h"
+#include "cli/command_table.h"
 
 #include <array>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "../errors.h"
-#include "../results.h"
-#include "commands.h"
+#include "util/errors.h"
+#include "results/results.h"
+#include "cli/commands.h"
 
 namespace irl::cli {
 

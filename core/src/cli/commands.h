@@ -4,9 +4,9 @@
 
 #include <filesystem>
 
-#include "../experiment.h"
-#include "../registry.h"
-#include "args.h"
+#include "config/experiment.h"
+#include "registry/registry.h"
+#include "cli/args.h"
 
 namespace irl::cli {
 

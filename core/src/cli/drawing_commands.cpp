@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 #include <boost/dll/shared_library.hpp>
 
-#include "../errors.h"
-#include "commands.h"
-#include "drawing_library.h"
+#include "util/errors.h"
+#include "cli/commands.h"
+#include "cli/drawing_library.h"
 
 namespace irl::cli {
 

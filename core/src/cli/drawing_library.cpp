@@ -1,8 +1,8 @@
 // libirl_drawing.so: exports the drawing commands under C names (drawing_library.h);
 // built with hidden visibility, so nothing else of it is seen by the host.
-#include "drawing_library.h"
+#include "cli/drawing_library.h"
 
-#include "commands.h"
+#include "cli/commands.h"
 
 #define IRL_DRAWING_ENTRY extern "C" __attribute__((visibility("default")))
 

@@ -2,10 +2,10 @@
 // (state, action) pair, so the rules can be read and checked by eye or by script.
 #include <fmt/format.h>
 
-#include "../experiment.h"
-#include "../instantiate.h"
-#include "../params_check.h"
-#include "commands.h"
+#include "config/experiment.h"
+#include "config/instantiate.h"
+#include "config/params_check.h"
+#include "cli/commands.h"
 #include "irl/environment.h"
 
 namespace irl::cli {

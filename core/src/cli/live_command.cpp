@@ -18,19 +18,19 @@
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "../experiment.h"
-#include "../instantiate.h"
-#include "../live/depth_camera.h"
-#include "../live/live_session.h"
-#include "../live/signal_watch.h"
-#include "../live/web_server.h"
-#include "../stage_inputs.h"
-#include "commands.h"
+#include "config/experiment.h"
+#include "config/instantiate.h"
+#include "live/depth_camera.h"
+#include "live/live_session.h"
+#include "live/signal_watch.h"
+#include "live/web_server.h"
+#include "config/stage_inputs.h"
+#include "cli/commands.h"
 #include "depth.h"
 #include "depth_skeleton.h"
 #include "skeleton.h"
-#include "replay_media.h"
-#include "table_renderer.h"
+#include "cli/replay_media.h"
+#include "cli/table_renderer.h"
 
 namespace irl::cli {
 

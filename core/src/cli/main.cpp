@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "../errors.h"
-#include "command_table.h"
+#include "util/errors.h"
+#include "cli/command_table.h"
 
 namespace {
 

@@ -4,11 +4,11 @@
 
 #include <fmt/format.h>
 
-#include "../plan.h"
-#include "../comparisons.h"
-#include "../results.h"
-#include "../shell.h"
-#include "commands.h"
+#include "run/plan.h"
+#include "results/comparisons.h"
+#include "results/results.h"
+#include "util/shell.h"
+#include "cli/commands.h"
 
 namespace irl::cli {
 

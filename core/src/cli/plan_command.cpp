@@ -2,8 +2,8 @@
 // hash, printed and written as results/<experiment>/plan.yaml.
 #include <fmt/format.h>
 
-#include "../plan.h"
-#include "commands.h"
+#include "run/plan.h"
+#include "cli/commands.h"
 
 namespace irl::cli {
 

@@ -1,8 +1,8 @@
 // irl plugins: what the search path holds, with every parameter's specification.
 #include <fmt/format.h>
 
-#include "../experiment.h"
-#include "commands.h"
+#include "config/experiment.h"
+#include "cli/commands.h"
 
 namespace irl::cli {
 

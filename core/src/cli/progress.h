@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "../progress_line.h"
+#include "util/progress_line.h"
 
 namespace irl::cli {
 

@@ -9,16 +9,17 @@
 
 #include <fmt/format.h>
 
-#include "../experiment.h"
-#include "../instantiate.h"
-#include "../params_check.h"
-#include "../prediction_cache.h"
-#include "../feedback_settings.h"
-#include "../recording_bank.h"
-#include "../results.h"
-#include "../shell.h"
-#include "commands.h"
+#include "config/experiment.h"
+#include "config/instantiate.h"
+#include "config/params_check.h"
+#include "feedback/prediction_cache.h"
+#include "config/feedback_settings.h"
+#include "feedback/recording_bank.h"
+#include "results/results.h"
+#include "util/shell.h"
+#include "cli/commands.h"
 #include "irl/environment.h"
+#include "util/text_file.h"
 
 namespace irl::cli {
 

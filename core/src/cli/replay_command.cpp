@@ -12,12 +12,12 @@
 
 #include <fmt/format.h>
 
-#include "../experiment.h"
-#include "../instantiate.h"
-#include "../results.h"
-#include "../runner.h"
-#include "commands.h"
-#include "replay_media.h"
+#include "config/experiment.h"
+#include "config/instantiate.h"
+#include "results/results.h"
+#include "run/runner.h"
+#include "cli/commands.h"
+#include "cli/replay_media.h"
 
 namespace irl::cli {
 

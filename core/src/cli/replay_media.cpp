@@ -1,7 +1,7 @@
 // Turns a recorded episode into frames: the scene of each step is computed from the
 // environment's own state encoding (Environment::encode), never from the plugin's
 // internals, so that the picture shows what the agent's state said.
-#include "replay_media.h"
+#include "cli/replay_media.h"
 
 #include <array>
 #include <string_view>
@@ -10,8 +10,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "../results.h"
-#include "table_renderer.h"
+#include "results/results.h"
+#include "cli/table_renderer.h"
+#include "util/text_file.h"
 
 namespace irl::cli {
 

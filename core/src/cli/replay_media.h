@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "../interactive_loop.h"
+#include "run/interactive_loop.h"
 #include "irl/environment.h"
-#include "args.h"
-#include "table_renderer.h"
+#include "cli/args.h"
+#include "cli/table_renderer.h"
 
 namespace irl::cli {
 

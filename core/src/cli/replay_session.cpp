@@ -5,12 +5,12 @@
 
 #include <fmt/format.h>
 
-#include "../errors.h"
-#include "../experiment.h"
-#include "../instantiate.h"
-#include "../live/session_log.h"
-#include "commands.h"
-#include "replay_media.h"
+#include "util/errors.h"
+#include "config/experiment.h"
+#include "config/instantiate.h"
+#include "live/session_log.h"
+#include "cli/commands.h"
+#include "cli/replay_media.h"
 
 namespace irl::cli {
 

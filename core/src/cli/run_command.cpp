@@ -7,15 +7,16 @@
 
 #include <fmt/format.h>
 
-#include "../comparisons.h"
-#include "../experiment.h"
-#include "../plan.h"
-#include "../results.h"
-#include "../runner.h"
-#include "../stage_inputs.h"
-#include "../suite.h"
-#include "commands.h"
-#include "progress.h"
+#include "results/comparisons.h"
+#include "config/experiment.h"
+#include "run/plan.h"
+#include "results/results.h"
+#include "run/runner.h"
+#include "config/stage_inputs.h"
+#include "config/suite.h"
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "util/threads.h"
 
 namespace irl::cli {
 
@@ -157,7 +158,8 @@ void execute_run(PreparedRun& run, const Args& args, int threads_flag) {
       const int threads = resolve_threads(threads_flag >= 0 ? threads_flag : point.run.threads);
       PointWriter folder(dir, point);
       const PointResult result =
-          run_point(point, run.setups[k], threads, progress.episodes(), &folder.returns());
+          run_point(point, run.setups[k], threads, progress.episodes(),
+                    [&](int agent, std::span<const double> r) { folder.returns().add(agent, r); });
       folder.finish(experiment, point, result);
       // The summary of what was just written, without reading it back.
       summaries.emplace(point.id, summarize_point(result, point));

@@ -11,12 +11,13 @@
 #include <fmt/format.h>
 #include <boost/dll/runtime_symbol_info.hpp>
 
-#include "../plan.h"
-#include "../results.h"
-#include "../runner.h"
-#include "../shell.h"
-#include "../stage_inputs.h"
-#include "commands.h"
+#include "run/plan.h"
+#include "results/results.h"
+#include "run/runner.h"
+#include "util/shell.h"
+#include "config/stage_inputs.h"
+#include "cli/commands.h"
+#include "util/text_file.h"
 
 namespace irl::cli {
 

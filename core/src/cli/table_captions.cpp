@@ -5,8 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "table_drawing.h"
-#include "table_renderer.h"
+#include "cli/table_drawing.h"
+#include "cli/table_renderer.h"
 
 namespace irl::cli {
 

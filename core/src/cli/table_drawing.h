@@ -8,7 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "table_renderer.h"
+#include "cli/table_verdict.h"
 
 namespace irl::cli::drawing {
 

@@ -4,7 +4,7 @@
 // with the elbow up. A planar two-link arm drawn in the picture's plane would have to
 // flip its elbow whenever the hand passed below its shoulder; turning the waist lets
 // the arm sweep from one section to the other continuously.
-#include "table_renderer.h"
+#include "cli/table_renderer.h"
 
 #include <algorithm>
 #include <array>
@@ -13,8 +13,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "../errors.h"
-#include "table_drawing.h"
+#include "util/errors.h"
+#include "cli/table_drawing.h"
 
 namespace irl::cli {
 

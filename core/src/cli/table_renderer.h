@@ -11,6 +11,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "cli/table_verdict.h"
+
 namespace irl::cli {
 
 /// The picture sizes: video frames are a scene over a caption panel; strip tiles
@@ -50,10 +52,6 @@ struct StepMotion {
   bool failed = false;
   double t = 1;
 };
-
-/// How a picture is marked: the failed state in red, the final state in green, an
-/// episode cut off at max_steps in amber.
-enum class Verdict { none, failed, final, truncated };
 
 /// What a frame's caption says; the replay command composes the words.
 struct CaptionText {

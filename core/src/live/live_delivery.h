@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "feedback_channel.h"
+#include "feedback/feedback_channel.h"
 #include "irl/integration.h"
 
 namespace irl::live {

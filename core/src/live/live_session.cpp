@@ -2,13 +2,14 @@
 
 #include <fmt/format.h>
 
-#include "errors.h"
-#include "instantiate.h"
+#include "util/errors.h"
+#include "config/instantiate.h"
 #include "live/page_message.h"
-#include "recorded_feedback.h"
-#include "recording_bank.h"
-#include "results.h"
-#include "runner.h"
+#include "feedback/recorded_feedback.h"
+#include "feedback/recording_bank.h"
+#include "results/results.h"
+#include "run/runner.h"
+#include "util/yaml_quote.h"
 
 namespace irl::live {
 

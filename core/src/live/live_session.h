@@ -20,8 +20,8 @@
 #include <thread>
 #include <vector>
 
-#include "experiment.h"
-#include "interactive_loop.h"
+#include "config/experiment.h"
+#include "run/interactive_loop.h"
 #include "irl/affordance.h"
 #include "irl/recognizer.h"
 #include "live/live_delivery.h"

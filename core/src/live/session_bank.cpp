@@ -9,7 +9,7 @@
 
 #include "irl/wav.h"
 #include "live/page_message.h"
-#include "results.h"
+#include "results/results.h"
 
 namespace irl::live {
 

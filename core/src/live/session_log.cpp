@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "errors.h"
-#include "results.h"
+#include "util/errors.h"
+#include "results/results.h"
 
 namespace irl::live {
 

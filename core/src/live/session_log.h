@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "interactive_loop.h"
+#include "run/interactive_loop.h"
 #include "irl/environment.h"
 #include "irl/learner.h"
 

@@ -12,7 +12,7 @@
 
 #include "bank.h"
 #include "depth.h"
-#include "recording_bank.h"
+#include "feedback/recording_bank.h"
 #include "skeleton.h"
 #include "small_bank.h"
 #include "test_support.h"

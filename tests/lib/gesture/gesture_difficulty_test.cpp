@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "bank.h"
-#include "recording_bank.h"
+#include "feedback/recording_bank.h"
 #include "skeleton.h"
 #include "small_bank.h"
 #include "sloppy_strokes.h"
