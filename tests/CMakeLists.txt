@@ -14,6 +14,13 @@ function(irl_add_test name)
     IRL_FAULTY_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/faulty_plugins")
   add_dependencies(${name} irl irl_plugins irl_faulty_plugins)
   target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+  # The test code itself at -O1 (the host and plugins under test keep the build's -O3 or
+  # -O2) and googletest, fmt and the standard headers precompiled: together they about
+  # halve the time to build the tests, most of the README's test command on a fresh
+  # machine (docs/development.md, "Test build time").
+  target_compile_options(${name} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <fmt/format.h> <filesystem> <map>
+                            <memory> <string> <vector>)
   irl_set_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
                        PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "IRL_PLUGIN_PATH=unset:")
@@ -43,32 +50,22 @@ foreach(copy a b)
   add_dependencies(irl_faulty_plugins irl_fault_duplicate_${copy})
 endforeach()
 
-irl_add_test(core_tests SOURCES
-  core/comparisons_test.cpp
-  core/config_test.cpp
-  core/experiment_test.cpp
-  core/portable_math_test.cpp
-  core/feedback_types_test.cpp
-  core/file_io_test.cpp
-  core/action_set_test.cpp
-  core/interactive_loop_test.cpp
-  core/recorded_feedback_test.cpp
-  core/registry_test.cpp
-  core/returns_file_test.cpp
-  core/rng_stats_test.cpp)
-irl_add_test(plugin_tests SOURCES
-  plugins/affordance_test.cpp
+# Every test file of a folder is found by its name (*_test.cpp): adding a test, or a
+# plugin with tests of its own (plugins/NAME/*_test.cpp), edits nothing here.
+file(GLOB core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+irl_add_test(core_tests SOURCES ${core_test_sources})
 
-  plugins/cleaning_table_test.cpp
-  plugins/environment_contract_test.cpp
-  plugins/grid_worlds_test.cpp
-  plugins/integration_test.cpp
+# The plugins: the contract tests of every kind (tests/plugins/*_contract_test.cpp,
+# each over every built plugin of its kind), the tests of plugins by kind, and the tests
+# a plugin's folder holds.
+file(GLOB plugin_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*_test.cpp
+     ${PROJECT_SOURCE_DIR}/plugins/*/*_test.cpp)
+irl_add_test(plugin_tests SOURCES ${plugin_test_sources} plugins/contract.cpp)
+# The recogniser contract makes its gesture bank with the build's irl_make_gesture_bank;
+# gesture_gwr's own tests train on the gesture library's banks.
+target_link_libraries(plugin_tests PRIVATE irl_gesture $<TARGET_NAME_IF_EXISTS:irl_gesture_synth>)
+add_dependencies(plugin_tests irl_make_gesture_bank)
 
-
-  plugins/learners_beyond_sarsa_test.cpp
-  plugins/learners_test.cpp
-  plugins/oracle_test.cpp
-  plugins/trainers_test.cpp)
 # The support libraries' own tests (tests/lib mirrors plugins/lib).
 irl_add_test(mlp_tests SOURCES lib/mlp/levenberg_marquardt_test.cpp lib/mlp/fixed_order_test.cpp)
 target_link_libraries(mlp_tests PRIVATE irl_mlp)
@@ -77,30 +74,13 @@ irl_add_test(speech_tests SOURCES lib/speech/speech_test.cpp)
 target_link_libraries(speech_tests PRIVATE irl_speech)
 
 
-# The gesture library's tests, and the gesture_gwr plugin's (it trains on the library's banks).
+# The gesture library's tests.
 file(GLOB gesture_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/gesture/*_test.cpp)
-irl_add_test(gesture_tests SOURCES ${gesture_test_sources} plugins/gesture_gwr_test.cpp)
+irl_add_test(gesture_tests SOURCES ${gesture_test_sources})
 target_link_libraries(gesture_tests PRIVATE irl_gesture $<TARGET_NAME_IF_EXISTS:irl_gesture_synth>)
 
-irl_add_test(cli_tests SOURCES
-  cli/affordance_run_test.cpp
-
-
-  cli/bad_input_test.cpp
-  cli/bench_test.cpp
-  cli/help_test.cpp
-  cli/feedback_bad_input_test.cpp
-  cli/replay_test.cpp
-  cli/run_test.cpp
-  cli/recorded_metadata_test.cpp
-  cli/slurm_scripts_test.cpp
-  cli/speech_run_test.cpp
-
-  cli/sweep_test.cpp
-  cli/suite_test.cpp
-  cli/trainers_run_test.cpp
-
-  cli/textbook_test.cpp)
+file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+irl_add_test(cli_tests SOURCES ${cli_test_sources})
 target_link_libraries(cli_tests PRIVATE opencv_videoio opencv_imgcodecs ${IRL_YAML_CPP})
 
 
@@ -143,6 +123,10 @@ endfunction()
 irl_add_script_test(PlotTool.DrawsCurvesAndRefusesBadInput 120
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
+# The Python tools' statistics (tools/irl_stats.py) against irl's on the same runs.
+irl_add_script_test(Statistics.PythonToolsGiveTheIntervalsIrlWrites 120
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/stats_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+
 irl_add_script_test(PlotTool.ReturnsReaderNamesFaultsAndSmoothingMatchesTheLoop 60
                     /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_returns_test.py ${PROJECT_SOURCE_DIR})
 
@@ -151,6 +135,10 @@ irl_add_script_test(NpyReturns.NumpyReadsTheRunAndMergePlotReportAgree 120
 
 irl_add_script_test(DrawingLibrary.MissingIsNamedAndLiveHelpStillAnswers 60
                     ${CMAKE_CURRENT_SOURCE_DIR}/cli/drawing_library_missing_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+
+# core/src's rooms: no include loops, no include that points up (core/src/README.md).
+irl_add_script_test(IncludeGraph.NoLoopsAndNoArrowsBackUp 60
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/include_graph_test.sh ${PROJECT_SOURCE_DIR})
 
 irl_add_script_test(Tools.EveryToolAnswersHelpBeforeABuild 120
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/tools_help_test.sh ${PROJECT_SOURCE_DIR})
@@ -205,7 +193,7 @@ if(benchmark_FOUND)
   function(irl_add_bench name source)
     add_executable(${name} ${source} test_support.cpp)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${name} PRIVATE irl_host ${ARGN} benchmark::benchmark)
+    target_link_libraries(${name} PRIVATE irl_host ${ARGN} benchmark::benchmark GTest::gtest)
     target_compile_definitions(${name} PRIVATE IRL_EXE="$<TARGET_FILE:irl>"
                                                IRL_FAULTY_PLUGIN_DIR="")
     add_dependencies(${name} irl_plugins)

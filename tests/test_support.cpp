@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
@@ -19,14 +23,92 @@ const Registry& built_plugins() {
   return registry;
 }
 
-fs::path temp_dir(const std::string& name) {
+std::string known(Kind kind) {
+  std::string out;
+  for (const auto& n : built_plugins().names(kind)) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+namespace {
+
+/// The temporary folders that temp_dir made, each owned by what was running when it was
+/// made: a test (removed when the test ends), a test suite's set-up (removed when the
+/// suite ends) or the program (removed when it ends). A failed test's folders are kept
+/// only when IRL_KEEP_TEST_DIRS is set, and the test says where they are.
+class TempDirOwner final : public ::testing::EmptyTestEventListener {
+ public:
+  static TempDirOwner& instance() {
+    // Owned by googletest's listener list, which deletes it when the program ends.
+    static TempDirOwner* owner = [] {
+      auto* o = new TempDirOwner;
+      ::testing::UnitTest::GetInstance()->listeners().Append(o);
+      return o;
+    }();
+    return *owner;
+  }
+
+  void add(const fs::path& dir, bool shared) {
+    const auto* unit = ::testing::UnitTest::GetInstance();
+    std::lock_guard lock(mutex_);
+    (shared                                  ? program_
+     : unit->current_test_info() != nullptr  ? test_
+     : unit->current_test_suite() != nullptr ? suite_
+                                             : program_)
+        .push_back(dir);
+  }
+
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    const bool keep = info.result()->Failed() && std::getenv("IRL_KEEP_TEST_DIRS") != nullptr;
+    remove(test_, keep);
+  }
+  void OnTestSuiteEnd(const ::testing::TestSuite& suite) override {
+    remove(suite_, suite.Failed() && std::getenv("IRL_KEEP_TEST_DIRS") != nullptr);
+  }
+  void OnTestProgramEnd(const ::testing::UnitTest&) override {
+    remove(test_, false);
+    remove(suite_, false);
+    remove(program_, false);
+  }
+
+ private:
+  void remove(std::vector<fs::path>& dirs, bool keep) {
+    std::vector<fs::path> owned;
+    {
+      std::lock_guard lock(mutex_);
+      owned.swap(dirs);
+    }
+    for (const auto& d : owned) {
+      if (keep) {
+        std::printf("kept for IRL_KEEP_TEST_DIRS: %s\n", d.c_str());
+        continue;
+      }
+      std::error_code ec;
+      fs::remove_all(d, ec);
+    }
+  }
+
+  std::mutex mutex_;
+  std::vector<fs::path> test_, suite_, program_;
+};
+
+// Registered before main runs, so that every test's folders have their owner.
+[[maybe_unused]] const bool kTempDirOwnerRegistered = (TempDirOwner::instance(), true);
+
+}  // namespace
+
+static fs::path make_temp_dir(const std::string& name, bool shared) {
   static std::atomic<int> counter{0};
   const fs::path dir = fs::temp_directory_path() / ("irl-test-" + std::to_string(getpid()) + "-" +
                                                     std::to_string(counter++) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
+  TempDirOwner::instance().add(dir, shared);
   return dir;
 }
+
+fs::path temp_dir(const std::string& name) { return make_temp_dir(name, false); }
+
+fs::path shared_temp_dir(const std::string& name) { return make_temp_dir(name, true); }
 
 static std::string quote(const std::string& s) {
   std::string q = "'";

@@ -13,8 +13,18 @@ namespace irl::test {
 /// The registry of the plugins this build made (loaded once).
 const Registry& built_plugins();
 
-/// A fresh, empty directory under the system's temporary directory.
+/// The built plugins of `kind`, as an unknown name's message lists them: "a, b, c".
+std::string known(Kind kind);
+
+/// A fresh, empty directory under the system's temporary directory, removed when the
+/// test that made it ends, passed or failed (made in a suite's set-up: when the suite
+/// ends; outside tests: when the program ends). With IRL_KEEP_TEST_DIRS set, a failed
+/// test keeps its folders and prints where they are.
 std::filesystem::path temp_dir(const std::string& name);
+
+/// A fresh, empty directory that the tests of this program share (a bank made once and
+/// kept in a static), removed when the program ends.
+std::filesystem::path shared_temp_dir(const std::string& name);
 
 struct Run {
   int status = -1;

@@ -3,7 +3,9 @@
 // label, the rest spread evenly over the other K - 1 classes), the distributions
 // multiplied class by class as independent evidence (naive Bayes with a uniform
 // prior), and normalised; the label is the most probable class, the confidence its
-// probability. A modality with no label contributes a uniform distribution.
+// probability. A modality with no label contributes a uniform distribution. The label
+// is one that a modality gave: a modality's confidence below 1/K makes every other class
+// more probable than its own, but a class that no modality named is not advice.
 // No parameters; K is the environment's number of actions.
 #include <algorithm>
 #include <stdexcept>
@@ -31,12 +33,13 @@ class ProductRule final : public Integration {
       for (int c = 0; c < classes_; ++c) score[c] *= c == p.label ? on : off;
     }
     if (!any) return {};
-    int best = 0;
+    int best = kNoLabel;
+    for (const Prediction& p : modalities)
+      if (p.label != kNoLabel && (best == kNoLabel || score[p.label] > score[best] ||
+                                  (score[p.label] == score[best] && p.label < best)))
+        best = p.label;
     double total = 0;
-    for (int c = 0; c < classes_; ++c) {
-      total += score[c];
-      if (score[c] > score[best]) best = c;
-    }
+    for (int c = 0; c < classes_; ++c) total += score[c];
     return {best, score[best] / total};
   }
 
@@ -49,7 +52,7 @@ static const Descriptor& describe_plugin() {
       .api_version = kApiVersion,
       .kind = Kind::integration,
       .name = "product_rule",
-      .version = "1.0.0",
+      .version = "1.1.0",
       .doc = "per-class product of the modalities' confidences (naive Bayes), normalised",
       .params = {},
       .create = [](const CreateArgs& args) -> std::unique_ptr<Plugin> {

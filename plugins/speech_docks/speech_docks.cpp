@@ -15,8 +15,9 @@
 
 namespace irl::speech_docks {
 
-/// From `tools/speech_speed` on the default bank (README "Decoding speed"): pocketsphinx's
-/// beams, without the second, flat-lexicon pass, and at most 500 active HMMs a frame.
+/// From `tools/speech_speed` on the default bank (docs/speech.md, "Decoding speed"):
+/// pocketsphinx's beams, without the second, flat-lexicon pass, and at most 500 active
+/// HMMs a frame.
 /// Capping the HMMs prunes by rank where the beams prune by score: it decodes at about
 /// a fifteenth of real time per core, with more utterances right than pocketsphinx's
 /// defaults (which decode at over half of real time).

@@ -91,8 +91,8 @@ std::vector<Case> cases() {
       {"unknown_plugin",
        "environment: {plugin: cleaning_table}\nlearner: {plugin: sarsaa}\n",
        {},
-       {"e.yaml:2:19: learner.plugin: no learner named 'sarsaa'; known: expected_sarsa, q_learning, sarsa, "
-        "sarsa_lambda (did you mean 'sarsa'?); searched: "}},
+       {"e.yaml:2:19: learner.plugin: no learner named 'sarsaa'; known: " + test::known(Kind::learner) +
+        " (did you mean 'sarsa'?); searched: "}},
       {"unknown_environment",
        "environment: {plugin: cleaning}\nlearner: {plugin: sarsa}\n",
        {},
@@ -100,8 +100,8 @@ std::vector<Case> cases() {
       {"missing_environment",
        "learner: {plugin: sarsa}\n",
        {},
-       {"environment: missing; add 'environment: {plugin: NAME}' (known: cleaning_table, "
-        "cliff_walking, windy_gridworld)"}},
+       {"environment: missing; add 'environment: {plugin: NAME}' (known: " +
+        test::known(Kind::environment) + ")"}},
 
       {"missing_include",
        good + "include: [configs/nothing_here.yaml]\n",
@@ -271,14 +271,14 @@ std::vector<Case> cases() {
       {"plugin_named_by_path",
        good + "trainer: {plugin: ../plugins/irl_oracle}\n",
        {},
-       {"e.yaml:5:19: trainer.plugin: no trainer named '../plugins/irl_oracle'; known: "
-        "agent_trainer, oracle, simulated_user",
+       {"e.yaml:5:19: trainer.plugin: no trainer named '../plugins/irl_oracle'; known: " +
+            test::known(Kind::trainer),
         "a plugin is given by its name, not by a file: plugins load only from the search path"}},
       {"plugin_named_by_file",
        good,
        {"learner.plugin=/tmp/irl_sarsa.so"},
-       {"command line: learner.plugin: no learner named '/tmp/irl_sarsa.so'; known: expected_sarsa, "
-        "q_learning, sarsa, sarsa_lambda",
+       {"command line: learner.plugin: no learner named '/tmp/irl_sarsa.so'; known: " +
+            test::known(Kind::learner),
         "plugins load only from the search path"}},
       {"condition_escapes_results",
        good + "conditions: {\"../x\": {}}\n",

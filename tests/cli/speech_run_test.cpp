@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 /// A bank of 3 classes x 5 phrasings, one train and one test speaker, clean audio.
 const fs::path& small_bank() {
   static const fs::path dir = [] {
-    const fs::path d = test::temp_dir("speech-bank");
+    const fs::path d = test::shared_temp_dir("speech-bank");
     const std::string command = test::source_path("tools/make_speech_bank").string() + " --out " +
                                 (d / "bank").string() +
                                 " --speakers 2 --train-speakers 1 --snr inf "

@@ -16,7 +16,7 @@ inline const std::filesystem::path& tiny_gesture_bank(const std::string& difficu
   static std::map<std::string, std::filesystem::path> banks;
   auto& dir = banks[difficulty];
   if (dir.empty()) {
-    const std::filesystem::path d = temp_dir("feedback_bank_" + difficulty);
+    const std::filesystem::path d = shared_temp_dir("feedback_bank_" + difficulty);
     const std::filesystem::path tool =
         std::filesystem::path(IRL_EXE).parent_path() / "irl_make_gesture_bank";
     const std::string command = tool.string() + " --out " + (d / "bank").string() +

@@ -132,8 +132,8 @@ TEST(Experiment, UnknownPluginSuggestsTheClosestName) {
   const std::string errors = problems_of(
       "environment: {plugin: cleaning_table}\n"
       "learner: {plugin: sarsaa}\n");
-  EXPECT_NE(errors.find("e.yaml:2:19: learner.plugin: no learner named 'sarsaa'; known: "
-                        "expected_sarsa, q_learning, sarsa, sarsa_lambda (did you mean 'sarsa'?)"),
+  EXPECT_NE(errors.find("e.yaml:2:19: learner.plugin: no learner named 'sarsaa'; known: " +
+                        test::known(Kind::learner) + " (did you mean 'sarsa'?)"),
             std::string::npos)
       << errors;
 }

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include "util/errors.h"
 #include "registry/registry.h"
 #include "test_support.h"
@@ -22,27 +25,35 @@ std::string load_error(const std::vector<fs::path>& dirs) {
   return "";
 }
 
-TEST(Registry, FindsTheBuiltPlugins) {
+// Every folder of plugins/ (but lib/, the libraries plugins share) is one plugin of
+// the folder's name, and the build made each of them: read from the source tree, so that
+// adding a plugin is its folder and nothing here.
+TEST(Registry, FindsOnePluginPerFolderOfPlugins) {
   const Registry& r = test::built_plugins();
-  EXPECT_EQ(r.names(Kind::environment),
-            (std::vector<std::string>{"cleaning_table", "cliff_walking", "windy_gridworld"}));
-  EXPECT_EQ(r.names(Kind::affordance),
-            (std::vector<std::string>{"affordance_mlp", "affordance_oracle"}));
-  EXPECT_EQ(r.names(Kind::integration),
-            (std::vector<std::string>{"cruz2018", "product_rule", "unimodal"}));
-
-
-  EXPECT_EQ(r.names(Kind::learner),
-            (std::vector<std::string>{"expected_sarsa", "q_learning", "sarsa", "sarsa_lambda"}));
-  EXPECT_EQ(r.names(Kind::trainer),
-            (std::vector<std::string>{"agent_trainer", "oracle", "simulated_user"}));
-  EXPECT_EQ(r.find(Kind::learner, "sarsa")->descriptor->api_version, kApiVersion);
+  std::set<std::string> folders;
+  for (const auto& d : fs::directory_iterator(test::source_path("plugins")))
+    if (d.is_directory() && d.path().filename() != "lib" && fs::exists(d.path() / "CMakeLists.txt"))
+      folders.insert(d.path().filename().string());
+  ASSERT_GE(folders.size(), 6u) << "one plugin of each kind at least";
+  std::set<std::string> loaded;
+  for (Kind kind : {Kind::environment, Kind::learner, Kind::trainer, Kind::recognizer,
+                    Kind::integration, Kind::affordance}) {
+    const auto names = r.names(kind);
+    EXPECT_FALSE(names.empty()) << "no " << kind_name(kind) << " plugin was built";
+    EXPECT_TRUE(std::is_sorted(names.begin(), names.end())) << kind_name(kind);
+    for (const auto& n : names) {
+      EXPECT_TRUE(loaded.insert(n).second) << "two plugins named " << n;
+      EXPECT_EQ(r.find(kind, n)->descriptor->api_version, kApiVersion) << n;
+      EXPECT_EQ(r.find(kind, n)->file.filename(), "irl_" + n + ".so");
+    }
+  }
+  EXPECT_EQ(loaded, folders);
 }
 
 TEST(Registry, UnknownNameSuggestsAndListsTheSearchPath) {
   const std::string m = test::built_plugins().unknown_message(Kind::learner, "qlearning");
-  EXPECT_NE(m.find("no learner named 'qlearning'; known: expected_sarsa, q_learning, sarsa, "
-                   "sarsa_lambda (did you mean 'q_learning'?); searched: "),
+  EXPECT_NE(m.find("no learner named 'qlearning'; known: " + test::known(Kind::learner) +
+                   " (did you mean 'q_learning'?); searched: "),
             std::string::npos)
       << m;
 }

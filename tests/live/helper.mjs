@@ -314,22 +314,20 @@ export class LiveTest {
       await this.cleanup();
       clearTimeout(watchdog);
     }
-    if (!failed) {
-      this.log(`passed in ${((Date.now() - this.started) / 1000).toFixed(1)} s`);
-      if (!process.env.IRL_LIVE_KEEP) this.removeAllButScreenshots();
-    } else {
+    if (!failed) this.log(`passed in ${((Date.now() - this.started) / 1000).toFixed(1)} s`);
+    // Kept when asked: always with IRL_LIVE_KEEP, after a failure with IRL_KEEP_TEST_DIRS
+    // (as the C++ tests keep theirs).
+    if (process.env.IRL_LIVE_KEEP || (failed && process.env.IRL_KEEP_TEST_DIRS)) {
       console.error(`[${this.name}] kept ${this.tmp}`);
+    } else {
+      this.removeTemp();
     }
     process.exit(failed ? 1 : 0);
   }
 
-  /// The temp dir goes, except the screenshots when they were saved there.
-  removeAllButScreenshots() {
-    for (const entry of fs.readdirSync(this.tmp)) {
-      if (entry.endsWith(".png")) continue;
-      fs.rmSync(path.join(this.tmp, entry), { recursive: true, force: true, maxRetries: 3 });
-    }
-    if (!fs.readdirSync(this.tmp).length) fs.rmdirSync(this.tmp);
+  /// The temp dir goes, screenshots and all (IRL_LIVE_SCREENSHOTS=DIR keeps them in DIR).
+  removeTemp() {
+    fs.rmSync(this.tmp, { recursive: true, force: true, maxRetries: 3 });
   }
 
   dumpStderr() {

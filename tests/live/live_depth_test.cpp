@@ -235,7 +235,9 @@ TEST(LiveDepthCamera, ADeviceThatIsNotThereIsRefusedByName) {
                frame.type());
   auto env = test::make_plugin<Environment>(Kind::environment, "cleaning_table");
   auto gwr = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr", {}, env.get());
-  SessionBank gestures(test::temp_dir("live_dummy"), "tester", kClasses,
+  // Removed by hand: _Exit below runs no test's end.
+  const fs::path dir = test::temp_dir("live_dummy");
+  SessionBank gestures(dir, "tester", kClasses,
                        {.folder = "gestures", .extension = "csv", .manifest = "m.csv"});
   std::atomic<int> began{0};
   LiveGestures::Hooks hooks;
@@ -254,6 +256,8 @@ TEST(LiveDepthCamera, ADeviceThatIsNotThereIsRefusedByName) {
   }
   std::fprintf(stderr, "gestures begun: %d\n", began.load());
   std::fflush(stderr);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
   std::_Exit(0);
 }
 

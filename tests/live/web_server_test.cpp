@@ -3,6 +3,7 @@
 // clients' messages both ways. The clients (web_client.h) bound every wait, so that no
 // test can hang.
 #include "live/web_server.h"
+#include "test_support.h"
 #include "web_client.h"
 
 #include <gtest/gtest.h>
@@ -37,14 +38,7 @@ const std::string kToken = "0123456789abcdef0123456789abcdef";
 const std::string kUnauthorized = "401: this page needs the session token printed by irl live";
 const std::string kSecret = "TOP SECRET CONTENT";
 
-fs::path fresh_dir(const std::string& name) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() /
-                       ("irl-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return irl::test::temp_dir(name); }
 
 void write_file(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());

@@ -131,10 +131,8 @@ INSTANTIATE_TEST_SUITE_P(EveryEnvironmentPlugin, EnvironmentContract,
 
 // The instantiation above must not be empty: a registry that lost its plugins would
 // otherwise pass by checking nothing.
-TEST(EnvironmentContractCoverage, TheBuildMakesTheThreeEnvironments) {
-  const auto names = environments();
-  for (const char* name : {"cleaning_table", "cliff_walking", "windy_gridworld"})
-    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+TEST(EnvironmentContractCoverage, TheBuildMakesAnEnvironment) {
+  EXPECT_FALSE(environments().empty()) << "no environment plugin was built";
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ endif()
 
 # The damped solves are dense linear algebra (a 630 x 630 Cholesky factorisation per
 # trial): with AVX2 and FMA (x86-64 CPUs since 2013) Eigen runs them about twice as
-# fast as with x86-64's baseline SSE2 (README "Contextual affordances"). OFF by
+# fast as with x86-64's baseline SSE2 (docs/affordance.md). OFF by
 # default: Eigen's AVX2 kernels fuse multiply-adds and sum in another order, so the
 # trained network's weights (and the golden test's hashes) would depend on the
 # machine the project was built on, and the binaries would not run on older CPUs.

@@ -24,7 +24,7 @@ struct DecoderSettings {
   bool dither =
       false;  ///< add 1/2-bit noise (pocketsphinx -dither): digital silence has no spectrum
   bool remove_noise = true;  ///< pocketsphinx's noise tracking (-remove_noise)
-  // The search's pruning and the acoustic model's cost (README "Decoding speed"):
+  // The search's pruning and the acoustic model's cost (docs/speech.md, "Decoding speed"):
   double beam = 1e-48;   ///< -beam: HMMs kept within this ratio of the best
   double wbeam = 7e-29;  ///< -wbeam: word exits kept within this ratio
   double pbeam = 1e-48;  ///< -pbeam: phone transitions kept within this ratio
