@@ -6,7 +6,7 @@
 #
 # Affordances: affordance_oracle (the environment's own model) at eta 0.5, not the
 # paper's trained network (affordances.yaml). The network predicts all 371 outcomes of
-# the cleaning table exactly (README, Contextual affordances), so its verdicts are the
+# the cleaning table exactly (docs/affordance.md), so its verdicts are the
 # oracle's; the oracle needs no training or cache, which keeps this file at about a
 # second. eta 0.5 is the middle of the paper's sweep, where affordances neither do
 # nothing nor decide everything (at eta 1 every learner reaches about 0.85).

@@ -37,7 +37,7 @@ quickstart=(
   # irl live's depth camera (OpenNI2; irl builds without it, and then has none)
   libopenni2-dev
   # plots and reports
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy python3-yaml
 )
 rest=(
   clang-format
@@ -54,7 +54,7 @@ rest=(
   chromium nodejs
 )
 # The release, said once: the package names above are Debian's, the same on 12 and 13
-# (README, Supported systems).
+# (docs/development.md, Supported systems).
 if [[ -r /etc/os-release ]]; then
   # shellcheck disable=SC1091
   release=$(. /etc/os-release && echo "${PRETTY_NAME:-${ID:-unknown} ${VERSION_ID:-}}")

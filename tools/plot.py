@@ -18,7 +18,7 @@ modalities, affordances), orders them and, for affordances, draws one panel per 
 Colours follow the condition in every figure: RL is always black, IRL with multi-modal
 feedback at theta_min 0.25 always blue.
 
-Runs with Debian's /usr/bin/python3 (python3-matplotlib, python3-numpy).
+Runs with Debian's /usr/bin/python3 (python3-matplotlib, python3-numpy, python3-yaml).
 """
 import argparse
 import csv
@@ -32,6 +32,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from irl_stats import mean_ci  # noqa: E402
 
 
 class PlotError(Exception):
@@ -41,18 +45,6 @@ class PlotError(Exception):
 def fail(message):
     print(f"plot.py: error: {message}", file=sys.stderr)
     sys.exit(2)
-
-
-def t_975(dof):
-    """Two-sided 95% Student t quantile (Cornish-Fisher for dof >= 8)."""
-    small = [0, 12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646]
-    if dof <= 0:
-        return 0.0
-    if dof < 8:
-        return small[dof]
-    z, n = 1.959963984540054, float(dof)
-    return (z + (z**3 + z) / (4 * n) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * n * n)
-            + (3 * z**7 + 19 * z**5 + 17 * z**3 - 15 * z) / (384 * n**3))
 
 
 RETURNS_FILES = ("returns.csv", "returns.npy")
@@ -167,11 +159,7 @@ def smooth(returns, window):
 
 
 def curve(returns, window):
-    s = smooth(returns, window)
-    n = s.shape[0]
-    mean = s.mean(axis=0)
-    half = t_975(n - 1) * s.std(axis=0, ddof=1) / math.sqrt(n) if n > 1 else np.zeros_like(mean)
-    return mean, mean - half, mean + half
+    return mean_ci(smooth(returns, window), axis=0)
 
 
 def parse_id(point):
@@ -224,128 +212,25 @@ def replicate_curve(root, members, window):
     agents = curves[-1][3]
     if len(curves) == 1:
         return curves[0]
-    means = np.array([c[0] for c in curves])
-    n = means.shape[0]
-    mean = means.mean(axis=0)
-    half = t_975(n - 1) * means.std(axis=0, ddof=1) / math.sqrt(n)
-    return mean, mean - half, mean + half, agents
-
-
-# --- A small YAML reader for the files irl writes (config.yaml, metadata.yaml) --------
-# Block mappings and lists, flow mappings and lists ({a: 1, b: "x"}, [1, 2]), quoted or
-# plain scalars, all values as strings. Debian's python3-yaml is not a dependency.
-
-def _split_flow(body):
-    """'a: 1, b: {c: 2}' -> ['a: 1', 'b: {c: 2}']: commas outside quotes and brackets."""
-    parts, depth, quote, start = [], 0, None, 0
-    for i, c in enumerate(body):
-        if quote:
-            if c == "\\" and quote == '"':
-                continue
-            if c == quote and (i == 0 or body[i - 1] != "\\"):
-                quote = None
-        elif c in "\"'":
-            quote = c
-        elif c in "{[":
-            depth += 1
-        elif c in "}]":
-            depth -= 1
-        elif c == "," and depth == 0:
-            parts.append(body[start:i])
-            start = i + 1
-    parts.append(body[start:])
-    return [p.strip() for p in parts if p.strip()]
-
-
-def _scalar(text):
-    text = text.strip()
-    if len(text) >= 2 and text[0] == text[-1] and text[0] in "\"'":
-        body = text[1:-1]
-        return body.replace('\\"', '"').replace("\\\\", "\\") if text[0] == '"' else body.replace("''", "'")
-    if len(text) >= 2 and text[0] == "[" and text[-1] == "]":
-        return [_scalar(p) for p in _split_flow(text[1:-1])]
-    if len(text) >= 2 and text[0] == "{" and text[-1] == "}":
-        out = {}
-        for part in _split_flow(text[1:-1]):
-            kv = _split_key(part)
-            if kv is None:
-                return text
-            out[kv[0]] = _scalar(kv[1])
-        return out
-    hash_at = text.find(" #")
-    return text[:hash_at].rstrip() if hash_at >= 0 else text
-
-
-def _split_key(content):
-    """'key: value' -> (key, value) or None; the key may be quoted."""
-    if content[:1] in "\"'":
-        end = content.find(content[0], 1)
-        if end < 0 or content[end + 1:end + 2] != ":":
-            return None
-        return content[1:end], content[end + 2:].strip()
-    m = re.match(r"([^:#]+?):(?:\s+(.*))?$", content)
-    return (m.group(1).strip(), (m.group(2) or "").strip()) if m else None
-
-
-def parse_yaml(text):
-    lines = []
-    for raw in text.splitlines():
-        stripped = raw.strip()
-        if not stripped or stripped.startswith("#") or stripped in ("---", "..."):
-            continue
-        lines.append((len(raw) - len(raw.lstrip(" ")), stripped))
-
-    def block(i, indent):
-        if i < len(lines) and lines[i][1].startswith("- "):
-            return seq(i, lines[i][0])
-        return mapping(i, indent)
-
-    def mapping(i, indent):
-        out = {}
-        while i < len(lines) and lines[i][0] == indent and not lines[i][1].startswith("- "):
-            kv = _split_key(lines[i][1])
-            if kv is None:
-                i += 1
-                continue
-            key, value = kv
-            i += 1
-            if value:
-                out[key] = _scalar(value)
-            elif i < len(lines) and (lines[i][0] > indent or
-                                     (lines[i][0] == indent and lines[i][1].startswith("- "))):
-                out[key], i = block(i, lines[i][0])
-            else:
-                out[key] = ""
-        return out, i
-
-    def seq(i, indent):
-        out = []
-        while i < len(lines) and lines[i][0] == indent and lines[i][1].startswith("- "):
-            item = lines[i][1][2:].strip()
-            kv = _split_key(item)
-            if kv is None or item[:1] in "{[":
-                out.append(_scalar(item))
-                i += 1
-                continue
-            # A mapping whose first key shares the dash's line: the rest sit at indent + 2.
-            lines[i] = (indent + 2, item)
-            value, i = mapping(i, indent + 2)
-            out.append(value)
-        return out, i
-
-    if not lines:
-        return {}
-    value, _ = block(0, lines[0][0])
-    return value if isinstance(value, dict) else {}
+    return mean_ci(np.array([c[0] for c in curves]), axis=0) + (agents,)
 
 
 def read_yaml(path):
-    """The file as nested dicts and lists of strings; {} if it is missing."""
+    """The file (config.yaml, metadata.yaml) as nested dicts and lists of strings, as
+    written (no number or boolean conversion); {} if it is missing or not a mapping.
+    Damaged YAML is a PlotError naming the file and line."""
     try:
         with open(path) as f:
-            return parse_yaml(f.read())
+            text = f.read()
     except OSError:
         return {}
+    try:
+        value = yaml.load(text, Loader=yaml.BaseLoader)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}" if mark is not None else path
+        raise PlotError(f"{where}: not YAML: {getattr(e, 'problem', None) or e}")
+    return value if isinstance(value, dict) else {}
 
 
 def lookup(tree, dotted, default=None):

@@ -7,8 +7,8 @@
 # (experiments/robot_teaches_robot.yaml), the simulated trainers
 # (experiments/trainers.yaml) and the comparison repeated with three learners
 # (experiments/learners.yaml), and writes the figures and a report.
-# `tools/report results --check-readme README.md` then compares the README's result
-# tables with what this run gave (CI does).
+# `tools/report results --check-readme README.md docs/*.md` then compares the result
+# tables of the README and docs/ with what this run gave (CI does).
 set -euo pipefail
 case "${1:-}" in
   "") ;;
@@ -17,7 +17,7 @@ case "${1:-}" in
 esac
 cd "$(dirname "$0")/.."
 
-# Each phase's wall time, printed as it ends and again at the end (README, Performance).
+# Each phase's wall time, printed as it ends and again at the end (docs/performance.md).
 phases=()
 phase() {
   local name=$1 start=$SECONDS

@@ -1,11 +1,14 @@
-"""The README's result tables, written by `tools/report ROOT --readme README.md` between
-markers and checked by `tools/report ROOT --check-readme README.md` (status 1 and a diff
-when they differ from what the results give).
+"""The result tables of the README and of docs/, written by
+`tools/report ROOT --readme README.md docs/*.md` between markers and checked by
+`tools/report ROOT --check-readme README.md docs/*.md` (status 1 and a diff when they
+differ from what the results give).
 
 A block is the text between a line `<!-- report:NAME ... -->` and the line
-`<!-- /report:NAME -->`; NAME is one of BLOCKS. Everything outside the blocks is left
-as it is. Numbers inside the blocks come only from the results folder, so a README
-whose blocks pass the check shows what a run at its settings produces.
+`<!-- /report:NAME -->`; NAME is one of BLOCKS, and a block may be in any of the files
+given. Everything outside the blocks is left as it is. Numbers inside the blocks come
+only from the results folder, so files whose blocks pass the check show what a run at
+their settings produces. The provenance block, in whichever file holds it, says for
+the blocks of every file where their tables were made (see check()).
 """
 import csv
 import difflib
@@ -16,6 +19,7 @@ import re
 import numpy as np
 
 import plot
+from irl_stats import mean_ci
 
 BLOCK = re.compile(r"(^<!-- report:([a-z_]+)\b[^\n]*-->\n)(.*?)(^<!-- /report:\2 -->$)",
                    re.M | re.S)
@@ -87,13 +91,6 @@ def depends_on_made_bank(metadata, roots):
     return any(_made_bank(_bank_dir(b, roots)) for b in _banks(metadata).values())
 
 
-def _mean_ci(values):
-    n = len(values)
-    mean = float(np.mean(values))
-    half = plot.t_975(n - 1) * float(np.std(values, ddof=1)) / np.sqrt(n) if n > 1 else 0.0
-    return mean, mean - half, mean + half
-
-
 def _share(values):
     values = [v for v in values if v is not None]
     return "—" if not values else f"{np.mean(values):.3f}"
@@ -109,7 +106,7 @@ def families(rows, describe, roots=None):
         reps = [by_point[p] for p in members]
         means = [r["return"][0] for r in reps]
         if len(reps) > 1:
-            mean, low, high = _mean_ci(means)
+            mean, low, high = mean_ci(means)
         else:
             mean, low, high = reps[0]["return"]
         accuracy = {}
@@ -354,6 +351,19 @@ BLOCKS = {"provenance": block_provenance, "paper": block_paper, "affordances": b
           "learners": block_learners}
 
 
+def has_blocks(text):
+    """Whether `text` holds at least one `<!-- report:NAME -->` block."""
+    return BLOCK.search(text) is not None
+
+
+def committed_provenance(text):
+    """The text of `text`'s provenance block as it stands (None if it has none)."""
+    for m in BLOCK.finditer(text):
+        if m.group(2) == "provenance":
+            return m.group(3)
+    return None
+
+
 def rewrite(text, experiments, path, produced=None):
     """`text` with every block replaced by what `experiments` give; BlockError names the
     file and line of a block that is unknown or cannot be filled. `produced`, a dict,
@@ -386,24 +396,27 @@ def _cells(line):
     return [c.strip() for c in line.strip().strip("|").split("|")]
 
 
-def check(text, experiments, path):
+def check(text, experiments, path, provenance=None):
     """Compares `text`'s blocks with what `experiments` give: (ok, report lines). Where
     the provenance block agrees (the same system and bank tools), every digit must be
     the same. Elsewhere the cells that depend on a per-release bank (Row.made) may
     differ and are counted; every other cell, and each comparison's verdict, must be the
-    same, and a difference there fails the check."""
+    same, and a difference there fails the check. The provenance block is `text`'s own,
+    or else `provenance`, the committed provenance block of another file checked with it
+    (committed_provenance()); with neither, every digit must be the same."""
     produced = {}
     new = rewrite(text, experiments, path, produced)
     if new == text:
         return True, [f"report: {path}: its result blocks match the results"]
     old_blocks = {m.group(2): m.group(3) for m in BLOCK.finditer(text)}
-    if "provenance" not in produced or old_blocks.get("provenance") == \
-            "\n".join(produced["provenance"][1]) + "\n":
+    committed = old_blocks.get("provenance", provenance)
+    here = produced["provenance"][1] if "provenance" in produced else block_provenance(experiments)
+    if committed is None or committed == "\n".join(here) + "\n":
         return False, [diff(text, new, path),
                        f"report: {path}: its result blocks differ from the results (above)"]
     out = [f"report: {path}: its tables were made elsewhere:",
-           "  README:  " + old_blocks.get("provenance", "").strip(),
-           "  here:    " + produced["provenance"][1][0]]
+           "  README:  " + committed.strip(),
+           "  here:    " + here[0]]
     compared = moved = 0
     failures = []
     for name, (line, rows) in produced.items():

@@ -65,51 +65,105 @@ grep -q '^advice_with_affordances,irl_affordances,rl_affordances,0.3,1,' results
   { echo "affordances: no comparison at eta 0.3"; cat results/affordances/comparisons.csv; exit 1; }
 grep -q "^Comparisons" results/report.md || { echo "no comparisons in the report"; exit 1; }
 
-# The README's result blocks: written from the results, then checked against them; a
-# changed number fails the check with a diff, and the check changes nothing.
+# The result blocks of the README and of docs/ (each block in whichever file holds it):
+# written from the results, then checked against them; a changed number fails the
+# check with a diff, and the check changes nothing.
 cp "$src/README.md" readme.md
-"$src/tools/report" results --readme readme.md > /dev/null
-grep -q '| thresholds | `irl_theta_0_25` − `rl` |' <<< "$(grep -A3 '^<!-- report:comparisons' readme.md)" ||
-  { echo "readme: the comparisons block was not written"; grep -A3 'report:comparisons' readme.md; exit 1; }
-grep -q '^| `sarsa_lambda` | -\?[0-9.]* \[' <<< "$(grep -A5 '^<!-- report:learners' readme.md)" ||
-  { echo "readme: the learners block was not written"; grep -A5 'report:learners' readme.md; exit 1; }
-grep -q '^| `agent_trainer` | -\?[0-9.]* \[' <<< "$(grep -A5 '^<!-- report:agent_trainer' readme.md)" ||
-  { echo "readme: the agent_trainer block was not written"; grep -A5 'report:agent_trainer' readme.md; exit 1; }
-"$src/tools/report" results --check-readme readme.md > check.log
+mkdir docs
+cp "$src"/docs/*.md docs/
+pages=(readme.md docs/*.md)
+block() { cat "${pages[@]}" | grep -A"$2" "^<!-- report:$1"; }       # NAME LINES
+holder() { grep -l "^<!-- report:$1" "${pages[@]}"; }                # the file with block NAME
+for b in provenance paper recognisers comparisons rl_vs_irl; do
+  grep -q "^<!-- report:$b" readme.md || { echo "readme: no block $b"; exit 1; }
+done
+for b in trainers agent_trainer learners affordances; do
+  [[ $(holder $b | wc -l) -eq 1 ]] || { echo "block $b is in $(holder $b | wc -l) files, not one"; exit 1; }
+done
+"$src/tools/report" results --readme "${pages[@]}" > /dev/null
+grep -q '| thresholds | `irl_theta_0_25` − `rl` |' <<< "$(block comparisons 3)" ||
+  { echo "readme: the comparisons block was not written"; block comparisons 3; exit 1; }
+grep -q '^| `sarsa_lambda` | -\?[0-9.]* \[' <<< "$(block learners 5)" ||
+  { echo "docs: the learners block was not written"; block learners 5; exit 1; }
+grep -q '^| `agent_trainer` | -\?[0-9.]* \[' <<< "$(block agent_trainer 5)" ||
+  { echo "docs: the agent_trainer block was not written"; block agent_trainer 5; exit 1; }
+grep -q '^| `paper` | -\?[0-9.]* \[' <<< "$(block trainers 5)" ||
+  { echo "docs: the trainers block was not written"; block trainers 5; exit 1; }
+grep -q '^| 0.3 | -\?[0-9.]* \[' <<< "$(block affordances 3)" ||
+  { echo "docs: the affordances block was not written"; block affordances 3; exit 1; }
+"$src/tools/report" results --check-readme "${pages[@]}" > check.log
+grep -q "report: $(holder learners): its result blocks match the results" check.log ||
+  { echo "the check does not name the docs page it checked"; cat check.log; exit 1; }
+cp -r docs docs.written
 sed -i '/^<!-- report:paper/,/^<!-- \/report:paper/ s/| thresholds | RL | -/| thresholds | RL | 9/' readme.md
 cp readme.md changed.md
-if "$src/tools/report" results --check-readme readme.md > check.log 2>&1; then
+if "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
   echo "the check passed a changed README"; exit 1
 fi
 grep -q '^-| thresholds | RL | 9' check.log || { echo "no diff line in the check's output"; cat check.log; exit 1; }
 cmp -s readme.md changed.md || { echo "--check-readme changed the file"; exit 1; }
-# Tables made on another release (another provenance line): a moved number of a row
-# that hears the speech bank passes and is counted; a moved RL number, or a changed
-# verdict, fails and is named.
-"$src/tools/report" results --readme readme.md > /dev/null
+# A changed number in a block of a docs page fails too, naming that page.
+"$src/tools/report" results --readme "${pages[@]}" > /dev/null
+trainers=$(holder trainers)
+sed -i '/^<!-- report:trainers/,/^<!-- \/report:trainers/ s/^| `rl` | -/| `rl` | 9/' "$trainers"
+if "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
+  echo "the check passed a changed docs page"; exit 1
+fi
+grep -q "^--- $trainers (committed)" check.log && grep -q '^-| `rl` | 9' check.log ||
+  { echo "the check does not name the changed docs page"; cat check.log; exit 1; }
+rm -r docs && cp -r docs.written docs
+# One file without blocks is an error; among several it is skipped (docs/method.md has
+# none), but not when none of them has any.
+printf '# no blocks here\n' > none.md
+if "$src/tools/report" results --check-readme none.md 2> none.log; then
+  echo "a file without blocks passed the check alone"; exit 1
+fi
+grep -q "none.md: no '<!-- report:NAME -->' blocks" none.log || { echo "unclear error:"; cat none.log; exit 1; }
+"$src/tools/report" results --check-readme none.md "${pages[@]}" > /dev/null ||
+  { echo "a file without blocks among several failed the check"; exit 1; }
+if "$src/tools/report" results --check-readme none.md docs/method.md 2> none.log; then
+  echo "files none of which has blocks passed the check"; exit 1
+fi
+grep -q "none of none.md, docs/method.md holds" none.log || { echo "unclear error:"; cat none.log; exit 1; }
+# Tables made on another release (another provenance line, in the README: it stands for
+# the docs pages' blocks too): a moved number of a row that hears the speech bank passes
+# and is counted; a moved RL number, or a changed verdict, fails and is named.
 sed -i '/^<!-- report:provenance/,/^<!-- \/report:provenance/ s/ on [^`]* by / on Another OS 99 by /' readme.md
 grep -q "Another OS 99" readme.md || { echo "the provenance block was not rewritten"; grep -A2 'report:provenance' readme.md; exit 1; }
 cp readme.md elsewhere.md
 sed -i '/^<!-- report:paper/,/^<!-- \/report:paper/ s/^\(| thresholds | IRL, θ_min = 0.25 | \)-\?[0-9.]*/\1-9.999/' readme.md
-"$src/tools/report" results --check-readme readme.md > check.log 2>&1 ||
+"$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1 ||
   { echo "a moved speech-dependent number failed the check elsewhere"; cat check.log; exit 1; }
 grep -q "made elsewhere" check.log && grep -q " 1 of the rows that hear the speech bank moved" check.log ||
   { echo "the check elsewhere does not say what moved"; cat check.log; exit 1; }
 cp elsewhere.md readme.md
+affordances=$(holder affordances)
+sed -i '/^<!-- report:affordances/,/^<!-- \/report:affordances/ s/^\(| 0.3 | [^|]* | \)-\?[0-9.]*/\1-9.999/' "$affordances"
+"$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1 ||
+  { echo "a moved speech-dependent number of a docs page failed the check elsewhere"; cat check.log; exit 1; }
+grep -q "report: $affordances: its tables were made elsewhere" check.log ||
+  { echo "the docs page was not checked as made elsewhere"; cat check.log; exit 1; }
+sed -i '/^<!-- report:trainers/,/^<!-- \/report:trainers/ s/^| `rl` | -/| `rl` | 9/' "$trainers"
+if "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
+  echo "the check elsewhere passed a changed trainers row"; exit 1
+fi
+grep -q "$trainers:[0-9]*: block 'trainers': a cell that does not depend on the speech bank differs" check.log ||
+  { echo "the check elsewhere does not name the trainers row"; cat check.log; exit 1; }
+rm -r docs && cp -r docs.written docs
 sed -i '/^<!-- report:paper/,/^<!-- \/report:paper/ s/| thresholds | RL | -/| thresholds | RL | 9/' readme.md
-if "$src/tools/report" results --check-readme readme.md > check.log 2>&1; then
+if "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
   echo "the check elsewhere passed a changed RL row"; exit 1
 fi
 grep -q "block 'paper': a cell that does not depend on the speech bank differs" check.log ||
   { echo "the check elsewhere does not name the RL row"; cat check.log; exit 1; }
 cp elsewhere.md readme.md
 sed -i '/^<!-- report:comparisons/,/^<!-- \/report:comparisons/ s/| neither (0 in the interval) |$/| `zzz` |/' readme.md
-if ! cmp -s readme.md elsewhere.md && "$src/tools/report" results --check-readme readme.md > check.log 2>&1; then
+if ! cmp -s readme.md elsewhere.md && "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
   echo "the check elsewhere passed a changed verdict"; exit 1
 fi
 cp elsewhere.md readme.md
 # rl_vs_irl's block needs that experiment: a clear error naming the file and line.
-if "$src/tools/report" results/thresholds --check-readme readme.md 2> missing.log; then
+if "$src/tools/report" results/thresholds --check-readme "${pages[@]}" 2> missing.log; then
   echo "a results root without the paper passed the check"; exit 1
 fi
 grep -q "readme.md:[0-9]*: block 'paper' needs the experiment 'modalities'" missing.log ||

@@ -1,5 +1,5 @@
-// A point's per-agent returns on disk (README, "Output files"), in one of two
-// formats:
+// A point's per-agent returns on disk (docs/experiments.md, "Output files"), in one of
+// two formats:
 //   returns.csv  a header "agent,1,2,...,E", then one row per agent: the agent and each
 //                episode's return (shortest decimal that reads back to the same double);
 //   returns.npy  NumPy's format 1.0: little-endian float32, shape (agents, episodes),
