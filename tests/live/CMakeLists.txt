@@ -27,10 +27,18 @@ if(NOT IRL_SANITIZE)
            COMMAND $<TARGET_FILE:irl> affordance train ${PROJECT_SOURCE_DIR}/experiments/live.yaml
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(Live.Setup.AffordanceNetwork PROPERTIES TIMEOUT 300 FIXTURES_SETUP live_network)
+  # irl live --bind: localhost, IPv6 bare and in brackets; the printed URL answers. In
+  # the build folder, whose affordance network the set-up trained.
+  add_test(NAME Live.BindTakesLocalhostAndIPv6
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bind_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR}
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(Live.BindTakesLocalhostAndIPv6 PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED live_network)
   add_test(NAME Live.Keyboard COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/keyboard.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Speech COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/speech.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Refusals COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/refusals.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.TwoPages COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/twopages.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  add_test(NAME Live.OtherLocalPagesAreRefused
+           COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/origin.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Frames COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/frames.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Gestures COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/gestures.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR}
                                          $<TARGET_FILE:irl_make_gesture_bank>)
@@ -40,7 +48,7 @@ if(NOT IRL_SANITIZE)
   # 30 s in fresh-clone CI runs (puppeteer's "Runtime.callFunctionOn timed out" while
   # Live.Keyboard waited for the ask prompt), twice in two sessions.
   set_tests_properties(Live.Keyboard Live.Speech Live.Refusals Live.TwoPages Live.Frames
-                       PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE RESOURCE_LOCK chromium
+                       Live.OtherLocalPagesAreRefused PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE RESOURCE_LOCK chromium
                                   FIXTURES_REQUIRED live_network)
 endif()
 

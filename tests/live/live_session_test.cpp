@@ -312,6 +312,34 @@ TEST(SessionBank, SavesTheBytesSentAndWritesAManifestThatLoadsAsABank) {
   EXPECT_EQ(again.add(a, file), 3);
 }
 
+// 200 utterances sent at once (a page gone wrong, or another program with the token):
+// the first ten are stored, then two a second; each refusal says why.
+TEST(SessionBank, StoresNoMoreRecordingsThanAPersonSpeaks) {
+  const auto dir = test::temp_dir("live_bank_rate");
+  SessionBank bank(dir, "person", kClasses);
+  std::filesystem::path file;
+  const auto short_one = wav(16000, 16, 0.2);
+  const auto start = std::chrono::steady_clock::now();
+  int stored = 0, refused = 0;
+  for (int i = 0; i < 200; ++i) {
+    try {
+      bank.add(short_one, file);
+      ++stored;
+    } catch (const std::invalid_argument& e) {
+      ++refused;
+      EXPECT_NE(std::string(e.what()).find("this one was not stored"), std::string::npos) << e.what();
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(stored, 10);
+  EXPECT_LE(stored, 10 + static_cast<int>(2 * seconds) + 1) << seconds << " s";
+  EXPECT_EQ(stored + refused, 200);
+  EXPECT_EQ(bank.size(), stored);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  EXPECT_NO_THROW(bank.add(short_one, file));  // the rate refills
+  EXPECT_NO_THROW(bank.add(short_one, file));
+}
+
 TEST(SessionBank, RefusesRecordingsTheRecognisersCannotTake) {
   const auto dir = test::temp_dir("live_bank_bad");
   SessionBank bank(dir, "person", kClasses);

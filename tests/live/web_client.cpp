@@ -98,7 +98,8 @@ struct WsClient::Impl {
   }
 };
 
-WsClient::WsClient(std::uint16_t port, const std::string& target, const std::string& cookie)
+WsClient::WsClient(std::uint16_t port, const std::string& target, const std::string& cookie,
+                   const std::string& origin)
     : impl_(std::make_unique<Impl>()) {
   Impl& i = *impl_;
   const tcp::endpoint endpoint = local(port);
@@ -106,9 +107,10 @@ WsClient::WsClient(std::uint16_t port, const std::string& target, const std::str
   i.ec = run_bounded(i.ioc, [&](auto h) { layer.async_connect(endpoint, h); }, i.close_fn());
   if (i.ec) return;
   i.ws.read_message_max(64u << 20);
-  if (!cookie.empty())
-    i.ws.set_option(websocket::stream_base::decorator(
-        [cookie](websocket::request_type& req) { req.set(http::field::cookie, cookie); }));
+  i.ws.set_option(websocket::stream_base::decorator([cookie, origin](websocket::request_type& req) {
+    if (!cookie.empty()) req.set(http::field::cookie, cookie);
+    if (!origin.empty()) req.set(http::field::origin, origin);
+  }));
   i.ec = run_bounded(
       i.ioc,
       [&](auto h) { i.ws.async_handshake(i.response, "127.0.0.1:" + std::to_string(port), target, h); },

@@ -29,9 +29,10 @@ Reply request(std::uint16_t port, const std::string& target, const std::string& 
 /// A WebSocket client of the server.
 class WsClient {
  public:
-  /// Connects and upgrades at `target` (with `cookie` as the upgrade's Cookie header if
-  /// not empty); ok() says whether the upgrade was accepted.
-  WsClient(std::uint16_t port, const std::string& target, const std::string& cookie = {});
+  /// Connects and upgrades at `target` (with `cookie` as the upgrade's Cookie header and
+  /// `origin` as its Origin, each if not empty); ok() says whether the upgrade was accepted.
+  WsClient(std::uint16_t port, const std::string& target, const std::string& cookie = {},
+           const std::string& origin = {});
   ~WsClient();
   WsClient(const WsClient&) = delete;
   WsClient& operator=(const WsClient&) = delete;

@@ -182,12 +182,17 @@ TEST_F(WebServerTest, CookieAloneServes) {
   EXPECT_EQ(r.header("set-cookie"), "");
 }
 
-TEST_F(WebServerTest, RootServesIndexAndEditsShowOnReload) {
+// The files are read at start: an edit shows once the server starts again.
+TEST_F(WebServerTest, RootServesIndexAndEditsShowAfterARestart) {
   start();
   Reply r = request(port(), "/?token=" + kToken);
   EXPECT_EQ(r.status, 200u);
   EXPECT_EQ(r.body, "<!doctype html><title>irl live</title>");
   write_file(ui_ / "index.html", "edited");
+  r = request(port(), "/?token=" + kToken);
+  EXPECT_EQ(r.body, "<!doctype html><title>irl live</title>");
+  server_.reset();
+  start();
   r = request(port(), "/?token=" + kToken);
   EXPECT_EQ(r.body, "edited");
 }
@@ -356,7 +361,7 @@ TEST_F(WebServerTest, BroadcastReachesEveryClientAndSendOnlyOne) {
   EXPECT_EQ(m.data, "after");  // not "only for b"
 }
 
-TEST_F(WebServerTest, OversizeMessageClosesThatClientOnly) {
+TEST_F(WebServerTest, OversizeMessageGetsItsErrorThenClosesThatClientOnly) {
   start(1024);
   WsClient big(port(), ws_target());
   ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 1; }));
@@ -367,6 +372,11 @@ TEST_F(WebServerTest, OversizeMessageClosesThatClientOnly) {
   ASSERT_EQ(fine.write(std::string(1024, 'x'), false), "");  // at the limit: fine
   ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 1; }));
   (void)big.write(std::string(1025, 'y'), true);
+  const auto error = big.read();  // what docs/live.md promises, before the close
+  EXPECT_FALSE(error.closed) << error.error;
+  EXPECT_FALSE(error.binary);
+  EXPECT_NE(error.data.find("\"type\":\"error\""), std::string::npos) << error.data;
+  EXPECT_NE(error.data.find("over 1024 bytes"), std::string::npos) << error.data;
   const auto m = big.read();
   EXPECT_TRUE(m.closed) << m.error;
   EXPECT_EQ(big.close_code(), 1009);  // too big
@@ -382,6 +392,67 @@ TEST_F(WebServerTest, OversizeMessageClosesThatClientOnly) {
   std::lock_guard lock(events_.mutex);
   EXPECT_EQ(events_.messages[1].client, 2);
   EXPECT_EQ(events_.messages[1].data, "still here");
+}
+
+// Messages are read in chunks of 64 KiB: one of many chunks at the limit arrives whole,
+// one a chunk over it gets the error and the close, and the server held no more of it.
+TEST_F(WebServerTest, MessagesOfManyChunksArriveWholeUpToTheLimit) {
+  start(300u << 10);
+  WsClient c(port(), ws_target());
+  ASSERT_TRUE(c.ok());
+  std::string at_limit(300u << 10, 'a');
+  at_limit[1000] = 'b';
+  ASSERT_EQ(c.write(at_limit, true), "");
+  ASSERT_TRUE(events_.wait([&] { return events_.messages.size() == 1; }));
+  {
+    std::lock_guard lock(events_.mutex);
+    EXPECT_EQ(events_.messages[0].data, at_limit);
+    EXPECT_TRUE(events_.messages[0].binary);
+  }
+  (void)c.write(std::string(4u << 20, 'z'), true);
+  const auto error = c.read();
+  EXPECT_NE(error.data.find("over 307200 bytes"), std::string::npos) << error.data << error.error;
+  EXPECT_TRUE(c.read().closed);
+  EXPECT_EQ(c.close_code(), 1009);
+  std::lock_guard lock(events_.mutex);
+  EXPECT_EQ(events_.messages.size(), 1u);
+}
+
+// Another local page (another port's origin) is refused the socket, with the token and
+// the cookie; the page's own origin, and a client that is no browser (no Origin), are not.
+TEST_F(WebServerTest, UpgradeFromAnotherOriginIsRefused) {
+  start();
+  const std::string own = "http://127.0.0.1:" + std::to_string(port());
+  const std::string cookie = "irl_token=" + kToken;
+  for (const std::string& origin : {std::string("http://127.0.0.1:1"), std::string("http://localhost:") +
+                                        std::to_string(port()), std::string("null"),
+                                    std::string("https://127.0.0.1:") + std::to_string(port())}) {
+    WsClient c(port(), ws_target(), cookie, origin);
+    EXPECT_FALSE(c.ok()) << origin;
+    EXPECT_EQ(c.response_status(), 403u) << origin;
+    EXPECT_NE(c.response_body().find("may not open this session"), std::string::npos) << c.response_body();
+  }
+  WsClient same(port(), ws_target(), "", own);
+  EXPECT_TRUE(same.ok()) << same.error();
+  WsClient program(port(), ws_target());
+  EXPECT_TRUE(program.ok()) << program.error();
+  ASSERT_TRUE(events_.wait([&] { return events_.opened.size() == 2; }));
+}
+
+// The UI files are read when the server starts: a folder replaced by a symlink to
+// secrets afterwards, or a file rewritten, changes nothing that is served.
+TEST_F(WebServerTest, UiFilesAreReadOnceAtStart) {
+  start();
+  fs::remove_all(ui_ / "sub");
+  fs::create_directory_symlink(root_ / "outside", ui_ / "sub");
+  fs::copy_file(root_ / "secret.txt", ui_ / "live.js", fs::copy_options::overwrite_existing);
+  const Reply icon = request(port(), "/sub/icon.svg?token=" + kToken);
+  EXPECT_EQ(icon.status, 200u);
+  EXPECT_EQ(icon.body, "<svg/>");
+  const Reply secret = request(port(), "/sub/secret.txt?token=" + kToken);
+  EXPECT_EQ(secret.status, 404u);
+  const Reply live = request(port(), "/live.js?token=" + kToken);
+  EXPECT_EQ(live.body, "console.log('live');");
 }
 
 TEST_F(WebServerTest, SlowClientLosesOldFramesNeverTextAndDoesNotStallOthers) {

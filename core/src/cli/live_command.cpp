@@ -38,6 +38,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// --bind's text as an address to listen on: `localhost` is 127.0.0.1, and an IPv6
+/// address may come in brackets, as in a URL ([::1]).
+std::string listen_address(std::string text) {
+  if (text == "localhost") return "127.0.0.1";
+  if (text.size() > 2 && text.front() == '[' && text.back() == ']') return text.substr(1, text.size() - 2);
+  return text;
+}
+
+/// The page's host in its URL for a listen address: IPv6 in brackets; every IPv4 or
+/// IPv6 address (0.0.0.0, ::) as the loopback one.
+std::string url_host(const std::string& address) {
+  if (address == "0.0.0.0") return "127.0.0.1";
+  if (address == "::") return "[::1]";
+  return address.find(':') != std::string::npos ? "[" + address + "]" : address;
+}
+
 constexpr const char* kUsage =
     "usage: irl live FILE [key.path=value ...] [--port N] [--bind ADDR] [--results DIR]\n"
     "                [--resume SESSION] [--point ID] [--ui DIR] [--exit-when-done] [--headless]\n"
@@ -47,8 +63,9 @@ constexpr const char* kUsage =
     "person advises it by keys, voice and gestures (feedback.delivery: live; docs/live.md,\n"
     "docs/gestures.md).\n"
     "  --port N          port to listen on (default 8018; 0: any free port)\n"
-    "  --bind ADDR       address to listen on (default 127.0.0.1; anything else is\n"
-    "                    reachable from other machines: a warning is printed)\n"
+    "  --bind ADDR       address to listen on: 127.0.0.1 (the default), localhost, an\n"
+    "                    IPv6 address such as [::1]; anything but loopback is reachable\n"
+    "                    from other machines: a warning is printed\n"
     "  --results DIR     results root: the session goes to DIR/live/<date-time>/\n"
     "  --resume SESSION  continue the session in folder SESSION from its log\n"
     "  --point ID        the point (default the first)\n"
@@ -238,7 +255,7 @@ int live_command(int argc, char** argv) {
                                  "'{}' uses '{}'",
                                  point.id, point.environment.descriptor().name));
   const int port = int_flag(args, "port", 0, 65535, 8018, "a port (0: any free one)");
-  const std::string address = args.flag("bind").value_or("127.0.0.1");
+  const std::string address = listen_address(args.flag("bind").value_or("127.0.0.1"));
   const fs::path ui = args.flag("ui") ? fs::path(*args.flag("ui")) : default_ui_dir();
   if (!fs::exists(ui / "index.html"))
     throw InputError(fmt::format("--ui: {} holds no index.html (the page's folder)", ui.string()));
@@ -295,13 +312,13 @@ int live_command(int argc, char** argv) {
   }
   if (sensor) session->play_sensor(std::move(sensor));
   server->start();
-  if (address != "127.0.0.1" && address != "::1" && address != "localhost")
+  if (address != "127.0.0.1" && address != "::1")
     fmt::print(stderr,
                "[irl] warning: listening on {}: the page (and the agent) can be reached from "
                "other machines by anyone with the token\n",
                address);
-  fmt::print("irl live: open http://{}:{}/?token={}\n", address == "0.0.0.0" ? "127.0.0.1" : address,
-             server->port(), server_options.token);
+  fmt::print("irl live: open http://{}:{}/?token={}\n", url_host(address), server->port(),
+             server_options.token);
   fmt::print("irl live: session {}\n", options.dir.string());
   std::fflush(stdout);
 

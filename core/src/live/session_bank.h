@@ -8,6 +8,7 @@
 // change, so `irl run` and `irl recognizer eval` can read it at any time.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <mutex>
@@ -33,8 +34,12 @@ class SessionBank final {
 
   /// Checks and saves one utterance; returns its number (from 1) and sets `file`. A
   /// recording that is no 16 kHz mono 16-bit WAV, is empty or lasts over 30 s throws
-  /// std::invalid_argument saying so; nothing is saved then.
+  /// std::invalid_argument saying so; nothing is saved then. So does one beyond the
+  /// rate a person can speak at: kUtteranceBurst at once, then kUtterancesPerSecond.
   int add(std::span<const unsigned char> wav, std::filesystem::path& file);
+
+  static constexpr double kUtteranceBurst = 10;
+  static constexpr double kUtterancesPerSecond = 2;
   /// Saves one recording that `write` writes to the path it is given (then renamed into
   /// place); returns its number and sets `file`. What `write` throws is passed on.
   int add_file(const std::function<void(const std::filesystem::path&)>& write,
@@ -57,6 +62,9 @@ class SessionBank final {
 
   std::filesystem::path dir_;
   BankLayout layout_;
+  // The rate limit of add(): a token bucket, full at start.
+  double tokens_ = kUtteranceBurst;
+  std::chrono::steady_clock::time_point refilled_ = std::chrono::steady_clock::now();
   std::string speaker_;
   std::vector<std::string> classes_;
   mutable std::mutex mutex_;

@@ -48,6 +48,7 @@ constexpr std::size_t kRequestHeaderLimit = 16 * 1024;
 constexpr auto kHttpReadTimeout = 30s;
 constexpr std::size_t kBinaryBacklogLimit = 8u << 20;  // then drop the oldest frames
 constexpr std::size_t kBacklogHardLimit = 64u << 20;   // then give up on the client
+constexpr std::size_t kReadChunk = 64u << 10;          // a WebSocket message is read in these
 constexpr auto kCloseGrace = 500ms;                    // for close handshakes at stop()
 constexpr auto kStopBackstop = 3s;                     // then the io_context is stopped
 constexpr std::string_view kUnauthorized =
@@ -186,6 +187,13 @@ std::optional<std::string> read_plain_file(const std::filesystem::path& file) {
   return out;
 }
 
+/// A header's text fit to quote in a message: printable ASCII, at most 200 characters.
+std::string printable(std::string_view text) {
+  std::string out;
+  for (const char c : text.substr(0, 200)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  return out;
+}
+
 /// A Host header fit to appear in the Content-Security-Policy (no ';' or spaces).
 std::string safe_host(std::string_view host) {
   for (const char c : host) {
@@ -196,10 +204,19 @@ std::string safe_host(std::string_view host) {
   return std::string(host);
 }
 
+/// A file of the UI folder, read when the server starts: nothing is opened by path
+/// afterwards, so a file or folder replaced later (by a symlink, say) changes nothing.
 struct ServedFile {
-  std::filesystem::path file;
+  std::shared_ptr<const std::string> content;
   std::string content_type;
 };
+
+/// The Origin a page of this server has when the request's Host is `host`: the page and
+/// its socket share scheme, host and port. A page of another local server (another
+/// port) has another; "" when the request names no host.
+std::string own_origin(std::string_view host) {
+  return host.empty() ? std::string() : "http://" + std::string(host);
+}
 
 struct Outgoing {
   std::shared_ptr<const std::string> data;
@@ -249,6 +266,7 @@ struct WebServer::Impl {
   std::vector<std::weak_ptr<Connection>> connections;
 
   void list_ui_dir();
+  void serve(const std::string& url, const std::filesystem::path& file);
   void listen();
   void do_accept();
   void track(const std::shared_ptr<Connection>& c);
@@ -256,7 +274,11 @@ struct WebServer::Impl {
   void client_gone(int id);
 
   bool authorised(const http::request<http::string_body>& req, bool* via_query) const;
+  /// Why a WebSocket upgrade from a page of another origin is refused ("": it is not).
+  std::string foreign_origin(const http::request<http::string_body>& req) const;
   http::response<http::string_body> respond(const http::request<http::string_body>& req) const;
+  http::response<http::string_body> refuse(const http::request<http::string_body>& req,
+                                           http::status status, std::string body) const;
   void add_common_headers(http::response<http::string_body>& res,
                           const http::request<http::string_body>& req) const;
 
@@ -287,12 +309,14 @@ class WebServer::Impl::WsSession final : public Connection,
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.set_option(websocket::stream_base::decorator(
         [](websocket::response_type& res) { res.erase(http::field::server); }));
-    ws_.read_message_max(impl_.options.max_message_bytes);
+    // Messages are read in chunks and counted here (on_read), so that one over the limit
+    // gets its error before the close; Beast's own limit lies beyond it, a backstop.
+    ws_.read_message_max(impl_.options.max_message_bytes + kReadChunk + 1);
     ws_.async_accept(req_, [self = shared_from_this()](beast::error_code ec) { self->on_accept(ec); });
   }
 
   void queue(const Outgoing& message) {
-    if (closing_ || id_ == 0) return;
+    if (closing_ || too_big_ || id_ == 0) return;
     queue_.push_back(message);
     queued_bytes_ += message.data->size();
     // Too far behind: drop the oldest binary messages (frames) not yet being written.
@@ -338,18 +362,49 @@ class WebServer::Impl::WsSession final : public Connection,
   }
 
   void do_read() {
-    ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    ws_.async_read_some(buffer_, kReadChunk, [self = shared_from_this()](beast::error_code ec, std::size_t) {
       self->on_read(ec);
     });
   }
 
+  void gone() {
+    hard_close();
+    if (!gone_) {
+      gone_ = true;
+      impl_.client_gone(id_);
+    }
+  }
+
+  /// A message over the limit: an error message for the page, then the close (1009, too
+  /// big) once it is written; nothing more is read or queued.
+  void refuse_oversize() {
+    queue({std::make_shared<const std::string>(
+               "{\"type\":\"error\",\"message\":\"a message over " +
+               std::to_string(impl_.options.max_message_bytes) +
+               " bytes is refused, and the page's connection closes\"}"),
+           false});
+    too_big_ = true;
+    buffer_.consume(buffer_.size());
+    if (!writing_) close_too_big();
+  }
+
+  void close_too_big() {
+    closing_ = true;
+    ws_.async_close(websocket::close_code::too_big,
+                    [self = shared_from_this()](beast::error_code) { self->gone(); });
+  }
+
   void on_read(beast::error_code ec) {
     if (ec) {
-      hard_close();
-      if (!gone_) {
-        gone_ = true;
-        impl_.client_gone(id_);
-      }
+      gone();
+      return;
+    }
+    if (buffer_.size() > impl_.options.max_message_bytes) {
+      refuse_oversize();
+      return;
+    }
+    if (!ws_.is_message_done()) {
+      do_read();
       return;
     }
     if (impl_.handler.on_message && !closing_) {
@@ -381,6 +436,10 @@ class WebServer::Impl::WsSession final : public Connection,
       hard_close();
       return;
     }
+    if (too_big_ && queue_.empty()) {
+      close_too_big();
+      return;
+    }
     write_next();
   }
 
@@ -405,6 +464,7 @@ class WebServer::Impl::WsSession final : public Connection,
   int id_ = 0;  // 0 until the upgrade is done
   bool writing_ = false;
   bool closing_ = false;
+  bool too_big_ = false;  // refused a message over the limit: closing after its error
   bool gone_ = false;
 };
 
@@ -444,6 +504,13 @@ class WebServer::Impl::HttpSession final : public Connection,
     if (websocket::is_upgrade(req)) {
       bool via_query = false;
       const bool ok = impl_.authorised(req, &via_query);
+      if (const std::string refusal = ok ? impl_.foreign_origin(req) : ""; !refusal.empty()) {
+        response_ = impl_.refuse(req, http::status::forbidden, refusal);
+        http::async_write(stream_, response_, [self = shared_from_this()](beast::error_code wec, std::size_t) {
+          self->on_write(wec);
+        });
+        return;
+      }
       if (ok && split_target(std::string_view(req.target().data(), req.target().size())).path == "/ws") {
         moved_ = true;
         auto ws = std::make_shared<WsSession>(impl_, std::move(stream_));
@@ -501,7 +568,7 @@ void WebServer::Impl::list_ui_dir() {
     if (!fs::is_regular_file(status)) continue;  // symlinks, sockets, ...; folders recurse
     const std::string rel = p.lexically_relative(root).generic_string();
     if (rel.empty() || rel.find('\\') != std::string::npos) continue;
-    files.emplace("/" + rel, ServedFile{p, content_type_for(p)});
+    serve("/" + rel, p);
   }
   // MediaPipe Pose (docs/gestures.md), installed by npm beside the page: only these
   // files of the package, by exact name, as /mediapipe/pose/NAME; a name that is not a
@@ -523,8 +590,15 @@ void WebServer::Impl::list_ui_dir() {
   for (const std::string_view name : kMediaPipePose) {
     const fs::path p = package / name;
     if (fs::is_regular_file(fs::symlink_status(p, ec)) && !ec)
-      files.emplace("/mediapipe/pose/" + std::string(name), ServedFile{p, content_type_for(p)});
+      serve("/mediapipe/pose/" + std::string(name), p);
   }
+}
+
+void WebServer::Impl::serve(const std::string& url, const std::filesystem::path& file) {
+  // Read now (not through a symlink); a file that cannot be read is not served.
+  if (auto content = read_plain_file(file))
+    files.emplace(url, ServedFile{std::make_shared<const std::string>(std::move(*content)),
+                                  content_type_for(file)});
 }
 
 void WebServer::Impl::listen() {
@@ -594,6 +668,30 @@ void WebServer::Impl::shutdown_all() {
   }
 }
 
+std::string WebServer::Impl::foreign_origin(const http::request<http::string_body>& req) const {
+  const auto origin = req[http::field::origin];
+  if (origin.empty()) return "";  // not a browser's page (a browser always sends it)
+  const auto host = req[http::field::host];
+  const std::string own = own_origin(std::string_view(host.data(), host.size()));
+  const std::string_view given(origin.data(), origin.size());
+  if (!own.empty() && given == own) return "";
+  return "403: a page of " + printable(given) + " may not open this session (only its own page, " +
+         printable(own) + ")";
+}
+
+http::response<http::string_body> WebServer::Impl::refuse(const http::request<http::string_body>& req,
+                                                          http::status status, std::string body) const {
+  http::response<http::string_body> res;
+  res.version(req.version());
+  res.keep_alive(false);
+  add_common_headers(res, req);
+  res.result(status);
+  res.set(http::field::content_type, "text/plain; charset=utf-8");
+  res.content_length(body.size());
+  res.body() = std::move(body);
+  return res;
+}
+
 bool WebServer::Impl::authorised(const http::request<http::string_body>& req, bool* via_query) const {
   const Target t = split_target(std::string_view(req.target().data(), req.target().size()));
   *via_query = query_has_token(t.query, options.token);
@@ -645,16 +743,14 @@ http::response<http::string_body> WebServer::Impl::respond(const http::request<h
   std::optional<std::string> path = percent_decode(t.path, true);
   if (path && *path == "/") path = "/index.html";
   const auto it = path ? files.find(*path) : files.end();
-  std::optional<std::string> content;
-  if (it != files.end()) content = read_plain_file(it->second.file);
-  if (!content) {
+  if (it == files.end()) {
     text(http::status::not_found, "404: not found");
     return res;
   }
   res.result(http::status::ok);
   res.set(http::field::content_type, it->second.content_type);
-  res.content_length(content->size());
-  if (req.method() != http::verb::head) res.body() = std::move(*content);
+  res.content_length(it->second.content->size());
+  if (req.method() != http::verb::head) res.body() = *it->second.content;
   return res;
 }
 
