@@ -401,6 +401,12 @@
     if (m.advised) {
       ui.advised.textContent = "advised";
       ui.advised.classList.add("tag-good");
+    } else if (m.advice_note) {
+      // What became of the advice: nobody answered, below theta_min, or predicted to fail
+      // by the affordance model (then the agent did another action, shown beside).
+      ui.advised.textContent = m.advice_note.startsWith("your advice")
+        ? `${m.advice_note}; the agent did ${m.action}` : `asked · ${m.advice_note}`;
+      ui.advised.classList.add("tag-warn");
     } else if (m.asked) {
       ui.advised.textContent = "asked · decided alone";
       ui.advised.classList.add("tag-warn");
@@ -428,7 +434,11 @@
     cancelAnimationFrame(askFrame);
     const asking = session.asking;
     if (!asking) return;
-    const left = Math.max(0, asking.deadline - performance.now());
+    // Paused, the agent's window stands still (docs/live.md), and so does the countdown.
+    const now = performance.now();
+    if (session.paused && asking.tick !== undefined) asking.deadline += now - asking.tick;
+    asking.tick = now;
+    const left = Math.max(0, asking.deadline - now);
     const share = asking.window > 0 ? left / (asking.window * 1000) : 0;
     ui.askBar.style.width = `${(share * 100).toFixed(1)}%`;
     ui.askSeconds.textContent = `${(left / 1000).toFixed(1)} s`;

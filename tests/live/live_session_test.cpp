@@ -369,6 +369,60 @@ TEST(SessionBank, RefusesRecordingsTheRecognisersCannotTake) {
 // answer goes back as soon as the ask is seen) is waiting to see what came of it. (A
 // page that answered within 33 ms of the previous step's message never saw its
 // decision: Live.Keyboard timed out so in a CI run.)
+// The page is told what became of advice: an ask nobody answers decides with the note
+// "nobody answered" (not "below theta_min"), and advice taken has no note.
+TEST(LiveSession, ADecisionSaysWhenNobodyAnswered) {
+  const auto dir = test::temp_dir("live_nobody");
+  test::write_file(dir / "e.yaml", R"(name: t
+environment: {plugin: cleaning_table}
+learner: {plugin: sarsa}
+trainer: {plugin: oracle}
+run: {agents: 1, episodes: 1, max_steps: 4}
+feedback:
+  delivery: live
+  integration: {plugin: cruz2018}
+  theta_min: 0.25
+  modalities:
+    keyboard: {source: keys}
+live: {ask: always, advice_window: 2, fusion_window: 0.1, pace: 0}
+)");
+  const Experiment e = load_experiment(dir / "e.yaml", {}, test::built_plugins());
+  std::filesystem::create_directories(dir / "session");
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<nlohmann::json> decisions;
+  int asks = 0;
+  Outbox outbox;
+  outbox.text = [&](int, std::string text) {
+    const auto m = nlohmann::json::parse(text);
+    std::lock_guard lock(mutex);
+    if (m.value("type", "") == "decision") decisions.push_back(m);
+    if (m.value("type", "") == "ask") ++asks;
+    changed.notify_all();
+  };
+  LiveSession session(e, e.points[0], {.dir = dir / "session", .name = "t", .wait_for_page = false},
+                      outbox);
+  std::thread agent([&] { session.run(); });
+  {
+    // The first ask goes unanswered; the second gets a key.
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(changed.wait_for(lock, 20s, [&] { return asks >= 2; }));
+  }
+  session.on_message(1, false, R"({"type":"advice","label":"go_home"})");
+  {
+    std::unique_lock lock(mutex);
+    changed.wait_for(lock, 20s, [&] { return decisions.size() >= 2; });
+  }
+  session.stop();
+  agent.join();
+  std::lock_guard lock(mutex);
+  ASSERT_GE(decisions.size(), 2u);
+  EXPECT_EQ(decisions[0]["advised"], false);
+  EXPECT_EQ(decisions[0]["advice_note"], "nobody answered") << decisions[0].dump();
+  EXPECT_EQ(decisions[1]["advised"], true) << decisions[1].dump();
+  EXPECT_EQ(decisions[1]["advice_note"], "") << decisions[1].dump();
+}
+
 TEST(LiveSession, EveryAskedDecisionReachesThePagesAtFullPace) {
   const auto dir = test::temp_dir("live_full_pace");
   test::write_file(dir / "e.yaml", R"(name: t

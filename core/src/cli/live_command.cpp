@@ -203,7 +203,7 @@ class FrameSender final {
           fmt::format("episode {}   step {}", v.episode, v.step),
           std::string(env.action_name(v.action)) + (v.executed ? "" : "  (about to be taken)"),
           v.advised,
-          v.asked && !v.advised,
+          v.advice_note,
           v.bypasses,
           fmt::format("return {:+.2f}", v.ret),
           ""};

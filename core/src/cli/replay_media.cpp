@@ -139,7 +139,7 @@ ReplayFiles write_replay(const ReplayEpisode& e, const fs::path& dir, int fps) {
 
   const int initial = e.steps.front().state;
   StepMotion still{scene_of(env, initial), scene_of(env, initial), TableAction::go_home, false, 1};
-  CaptionText caption{title(0), "start", false, false, 0, "return +0.00", env.describe(initial)};
+  CaptionText caption{title(0), "start", false, "", 0, "return +0.00", env.describe(initial)};
   video.write(draw_frame(still, Verdict::none, caption), kStartFrames);
   tiles.push_back(draw_tile(still, Verdict::none, "start", "return +0.00", false));
 
@@ -156,7 +156,8 @@ ReplayFiles write_replay(const ReplayEpisode& e, const fs::path& dir, int fps) {
     caption = {title(k + 1),
                name,
                s.advised,
-               s.advice_offered && !s.advised,
+               // A run's record knows that advice came and was not taken, not why.
+               s.advice_offered && !s.advised ? "advice not taken" : "",
                s.bypasses,
                fmt::format("reward {:+.2f}   return {:+.2f}", s.reward, ret),
                "next: " + (failed ? std::string("failed state") : env.describe(s.next))};

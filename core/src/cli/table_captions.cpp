@@ -30,8 +30,8 @@ cv::Mat draw_frame(const StepMotion& motion, Verdict verdict, const CaptionText&
   int base = 0;
   int x = 28 + cv::getTextSize(c.action, cv::FONT_HERSHEY_SIMPLEX, 1.0, 2, &base).width;
   if (c.advised) x += 8 + label(panel, "advised", {x, 60}, 0.55, kGreen, white);
-  if (c.advice_rejected)
-    x += 8 + label(panel, "advice below theta_min", {x, 60}, 0.55, Scalar(110, 110, 110), white);
+  if (!c.advice_note.empty())
+    x += 8 + label(panel, c.advice_note, {x, 60}, 0.55, Scalar(110, 110, 110), white);
   if (c.bypasses > 0)
     x += 8 + label(panel, "bypassed " + std::to_string(c.bypasses), {x, 60}, 0.55, kAmber, kInk);
   int vw = cv::getTextSize(c.values, cv::FONT_HERSHEY_SIMPLEX, 0.65, 1, &base).width;

@@ -58,7 +58,9 @@ struct CaptionText {
   std::string title;             ///< experiment, point, agent, episode, step
   std::string action;            ///< the action's name as the environment writes it
   bool advised = false;          ///< the action came from accepted advice
-  bool advice_rejected = false;  ///< advice was offered but not above theta_min
+  /// What became of advice that was not taken ("nobody answered", "advice below
+  /// theta_min", "your advice go_left predicted to fail"); "" when none was asked for.
+  std::string advice_note;
   int bypasses = 0;              ///< candidates the affordance model bypassed
   std::string values;            ///< reward and return so far
   std::string detail;            ///< the state in words

@@ -1,5 +1,7 @@
 #include "live/live_session.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "util/errors.h"
@@ -32,6 +34,21 @@ std::string learning_config(const Point& point) {
   return fmt::format("{:016x}", fnv1a(text));
 }
 
+/// What became of the advice of a decision whose action was not the advised one, for
+/// the page and the table's caption: "" when none was asked for or it was taken.
+std::string advice_note(const StepRecord& decided, const AdviceRecord& advice,
+                        const std::vector<std::string>& classes) {
+  if (!decided.advice_offered || decided.advised) return "";
+  const bool answered = std::any_of(advice.modalities.begin(), advice.modalities.end(),
+                                    [](const ModalityAdvice& m) { return m.prediction.label >= 0; });
+  if (!answered) return "nobody answered";
+  if (advice.accepted && advice.fused.label >= 0 && decided.bypasses > 0)
+    return "your advice " + classes[static_cast<std::size_t>(advice.fused.label)] +
+           " predicted to fail";
+  if (!advice.accepted) return "advice below theta_min";
+  return "advice not taken";
+}
+
 }  // namespace
 
 /// Paces and shows every step, and remembers it for the learner's log line.
@@ -46,6 +63,7 @@ class LiveSession::Observer final : public StepObserver {
       std::lock_guard lock(s_.control_mutex_);
       s_.ask_.reset();
     }
+    note_ = advice_note(decided, advice_, s_.classes_);
     if (s_.show_step(decided.advice_offered))
       s_.send(0, {{"type", "decision"},
                 {"episode", episode_},
@@ -54,8 +72,9 @@ class LiveSession::Observer final : public StepObserver {
                 {"action", s_.classes_[static_cast<std::size_t>(decided.action)]},
                 {"advised", decided.advised},
                 {"asked", decided.advice_offered && advice_.asked},
+                {"advice_note", note_},
                 {"bypasses", decided.bypasses}});
-    s_.show(decided, false, ret_, episode_, step_);
+    s_.show(decided, false, ret_, episode_, step_, note_);
     s_.pace_step();
   }
 
@@ -68,7 +87,7 @@ class LiveSession::Observer final : public StepObserver {
               {"failed", step.next == kFailedState}};
     if (step.next != kFailedState) m["state"] = s_.environment_->describe(step.next);
     if (s_.show_step(step.terminal || step.advice_offered)) s_.send(0, m);
-    s_.show(step, true, ret_, episode_, step_);
+    s_.show(step, true, ret_, episode_, step_, note_);
   }
 
   /// The log line of the step just executed, now that the action it bootstraps on is known.
@@ -124,6 +143,7 @@ class LiveSession::Observer final : public StepObserver {
  private:
   LiveSession& s_;
   AdviceRecord advice_;
+  std::string note_;  ///< advice_note() of the decision being shown
   StepRecord executed_;
   int episode_ = 0, step_ = 0;
   double ret_ = 0;
@@ -416,7 +436,8 @@ bool LiveSession::show_step(bool always) {
   return true;
 }
 
-void LiveSession::show(const StepRecord& step, bool executed, double ret, int episode, int n) {
+void LiveSession::show(const StepRecord& step, bool executed, double ret, int episode, int n,
+                       const std::string& advice_note) {
   const Environment& env = *environment_;
   std::lock_guard lock(view_mutex_);
   view_.from.assign(static_cast<std::size_t>(env.encoding_size()), 0.f);
@@ -432,6 +453,7 @@ void LiveSession::show(const StepRecord& step, bool executed, double ret, int ep
   view_.final = executed && step.terminal && step.next != kFailedState;
   view_.advised = step.advised;
   view_.asked = step.advice_offered;
+  view_.advice_note = advice_note;
   view_.bypasses = step.bypasses;
   view_.episode = episode;
   view_.step = n;

@@ -42,6 +42,7 @@ struct TableView {
   std::vector<float> from, to;  ///< state encodings; `to` empty while deciding or when failed
   int action = -1;
   bool executed = false, failed = false, final = false, advised = false, asked = false;
+  std::string advice_note;  ///< what became of advice not taken (advice_note())
   int bypasses = 0, episode = 0, step = 0;
   double ret = 0;
   std::chrono::steady_clock::time_point since{};  ///< when this view began
@@ -116,7 +117,8 @@ class LiveSession final {
   /// advice: the person who gave it is waiting to see the decision).
   bool show_step(bool always);
   /// Sets the table view to a step being decided or just executed.
-  void show(const StepRecord& step, bool executed, double ret, int episode, int n);
+  void show(const StepRecord& step, bool executed, double ret, int episode, int n,
+            const std::string& advice_note);
   void resume_from_log();
   void write_metadata(double seconds) const;
 
