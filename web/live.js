@@ -98,13 +98,16 @@
       if (typeof event.data === "string") receiveText(event.data);
       else receiveFrame(event.data);
     };
-    ws.onclose = () => {
+    ws.onclose = (event) => {
       if (socket !== ws) return;
       irlLive.connected = false;
       socket = null;
       setControlsEnabled(false);
-      if (session.done) {
-        setConnection("closed", "session ended");
+      // 1001 "going away": irl live stopped (Ctrl-C, a signal). A session that runs
+      // again (--resume) has another address and token: this tab has nothing to wait for.
+      if (session.done || event.code === 1001) {
+        setConnection("closed", session.done ? "session ended" : "session ended: irl live stopped");
+        endAsk("The session has ended.");
         return;
       }
       setConnection("closed", "reconnecting…");

@@ -60,4 +60,12 @@ await test.run(async (t) => {
   await t.screenshot(a, "live-twopages-a");
   await b.bringToFront();
   await t.screenshot(b, "live-twopages-b");
+
+  // irl live stopped (as by Ctrl-C): each tab says the session ended, and stops
+  // reconnecting.
+  irl.child.kill("SIGINT");
+  for (const [name, page] of [["A", a], ["B", b]]) {
+    await t.waitIn(page, () => document.querySelector("#connection-text").textContent === "session ended: irl live stopped",
+                   10000, `page ${name} to say the session ended`);
+  }
 });
