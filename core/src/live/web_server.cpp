@@ -389,6 +389,7 @@ class WebServer::Impl::WsSession final : public Connection,
   }
 
   void close_too_big() {
+    if (closing_) return;  // a close (the server's stop) is under way already
     closing_ = true;
     ws_.async_close(websocket::close_code::too_big,
                     [self = shared_from_this()](beast::error_code) { self->gone(); });
