@@ -125,6 +125,34 @@ TEST(LiveDelivery, AskedWithoutAdviceWaitsTheWindowThenGivesNothing) {
   EXPECT_TRUE(f.delivery.last().asked);
 }
 
+// At full pace the window shrinks while nobody answers (docs/live.md, "Advice, in
+// time"): three full windows, then halves down to 0.25 s; advice restores it. At
+// another pace it never shrinks.
+TEST(LiveDelivery, AtFullPaceTheWindowShrinksWhileNobodyAnswers) {
+  Fusion f({1.0, 0.2});
+  EXPECT_EQ(f.delivery.window(), 1.0);
+  f.delivery.set_full_pace(true);
+  std::vector<double> windows;
+  for (int i = 0; i < 7; ++i) {
+    windows.push_back(f.delivery.window());
+    const double waited = seconds_of([&] { (void)f.delivery.deliver(0, f.rng); });  // nobody answers
+    EXPECT_GE(waited, windows.back() - 0.01) << "ask " << i;
+    EXPECT_LT(waited, windows.back() + 0.5) << "ask " << i;
+  }
+  EXPECT_EQ(windows, (std::vector<double>{1.0, 1.0, 1.0, 0.5, 0.25, 0.25, 0.25}));
+  EXPECT_EQ(f.asked, 7);
+  f.delivery.set_full_pace(false);
+  EXPECT_EQ(f.delivery.window(), 1.0) << "another pace waits the whole window";
+  f.delivery.set_full_pace(true);
+  EXPECT_EQ(f.delivery.window(), 1.0) << "the count starts again";
+  for (int i = 0; i < 4; ++i) (void)f.delivery.deliver(0, f.rng);
+  EXPECT_EQ(f.delivery.window(), 0.25);
+  f.delivery.deliver_modality(1, {{2, 1.0}, -1, "key"});
+  Prediction advice;
+  EXPECT_TRUE(f.delivery.volunteered(advice));  // advice, even unprompted, restores it
+  EXPECT_EQ(f.delivery.window(), 1.0);
+}
+
 TEST(LiveDelivery, AKeyWhileAskingDecidesAtOnce) {
   Fusion f({5.0, 1.0});
   std::thread person([&] {

@@ -15,9 +15,9 @@
 #include <fmt/format.h>
 
 #include "config/instantiate.h"
+#include "irl/file_io.h"
 #include "irl/hash.h"
 #include "util/progress_line.h"
-#include "util/text_file.h"
 #include "util/threads.h"
 
 namespace irl {

@@ -1,6 +1,7 @@
 #include "live/live_delivery.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace irl::live {
 
@@ -96,8 +97,9 @@ Prediction LiveDelivery::fuse(bool asked, Clock::time_point started) const {
 Prediction LiveDelivery::deliver(int, Rng&) const {
   const auto started = Clock::now();
   std::unique_lock lock(mutex_);
-  if (waiting_ && listener_.asking) listener_.asking(timing_.advice_window);
-  auto deadline = started + to_duration(timing_.advice_window);
+  const double window = window_locked();
+  if (waiting_ && listener_.asking) listener_.asking(window);
+  auto deadline = started + to_duration(window);
   asking_ = true;
   released_ = false;
   bool ready = wait_ready(lock, deadline);
@@ -106,12 +108,14 @@ Prediction LiveDelivery::deliver(int, Rng&) const {
     ready = wait_ready(lock, Clock::now() + to_duration(timing_.fusion_window));
   asking_ = false;
   if (!ready) {
+    ++unanswered_;
     last_ = AdviceRecord{};
     last_.asked = true;
     last_.modalities.resize(slots_.size());
     last_.waited = Seconds(Clock::now() - started).count();
     return {};
   }
+  unanswered_ = 0;
   const Prediction p = fuse(true, started);
   const AdviceRecord record = last_;
   lock.unlock();
@@ -123,6 +127,7 @@ bool LiveDelivery::volunteered(Prediction& advice) const {
   const auto started = Clock::now();
   std::unique_lock lock(mutex_);
   if (!any_pending() || !wait_ready(lock, started)) return false;
+  unanswered_ = 0;
   advice = fuse(false, started);
   const AdviceRecord record = last_;
   lock.unlock();
@@ -166,6 +171,24 @@ void LiveDelivery::set_paused(bool paused) {
   std::lock_guard lock(mutex_);
   paused_ = paused;
   changed_.notify_all();
+}
+
+void LiveDelivery::set_full_pace(bool full) {
+  std::lock_guard lock(mutex_);
+  full_pace_ = full;
+  if (!full) unanswered_ = 0;
+}
+
+double LiveDelivery::window() const {
+  std::lock_guard lock(mutex_);
+  return window_locked();
+}
+
+double LiveDelivery::window_locked() const {
+  const double full = timing_.advice_window;
+  if (!full_pace_ || unanswered_ < kFullWindows) return full;
+  return std::max(std::min(full, kShortestWindow),
+                  full * std::pow(0.5, unanswered_ - kFullWindows + 1));
 }
 
 void LiveDelivery::release() {

@@ -72,6 +72,15 @@ class LiveDelivery final : public FeedbackChannel {
   void set_waiting(bool wait);
   /// While paused the advice window does not run out: the agent keeps waiting.
   void set_paused(bool paused);
+  /// At full pace (live.pace 0) the window shrinks while nobody answers: after
+  /// kFullWindows unanswered asks in a row, each next window is half the one before,
+  /// down to kShortestWindow seconds; any advice (asked for or not) restores the full
+  /// window. At another pace every ask waits the whole window.
+  void set_full_pace(bool full);
+  /// The window the next ask waits, in seconds (the rule above).
+  double window() const;
+  static constexpr int kFullWindows = 3;
+  static constexpr double kShortestWindow = 0.25;
   /// Ends the wait of an open question now (no advice): one step while paused.
   void release();
   /// The advice of the last decision that had any (deliver or volunteered).
@@ -92,6 +101,9 @@ class LiveDelivery final : public FeedbackChannel {
   /// deliver() is waiting for advice (mutex_).
   mutable bool asking_ = false, released_ = false;
   bool paused_ = false;
+  bool full_pace_ = false;
+  mutable int unanswered_ = 0;  ///< asks in a row that got no advice
+  double window_locked() const;
   /// Fuses and clears the pending advice (lock held).
   Prediction fuse(bool asked, Clock::time_point started) const;
 

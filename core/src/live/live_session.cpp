@@ -243,6 +243,7 @@ LiveSession::LiveSession(const Experiment& experiment, const Point& point, Sessi
   pace_ = point.live.pace;
   paused_ = point.live.paused;
   channel_->set_paused(paused_);
+  channel_->set_full_pace(pace_ <= 0);
 
   const fs::path log_file = options_.dir / "log.jsonl";
   if (options_.resume) resume_from_log();

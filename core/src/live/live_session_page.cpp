@@ -130,6 +130,7 @@ void LiveSession::control(int, const PageMessage& message) {
     std::lock_guard lock(control_mutex_);
     if (const auto* pace = std::get_if<SetPace>(&message)) {
       pace_ = pace->steps_per_second;
+      channel_->set_full_pace(pace_ <= 0);
     } else {
       switch (std::get<Control>(message)) {
         case Control::pause: paused_ = true; break;

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "irl/file_io.h"
+
 
 namespace irl {
 
