@@ -231,14 +231,14 @@ def block_comparisons(experiments):
                 "replicate_ci95_high", "agents_ci95_half", "a_better_replicates", "verdict")]
             where = "".join(f", {k.split('.')[-1]} = {c[k]}" for k in sweep)
             verdict = {"a": f"`{c['a']}`", "b": f"`{c['b']}`"}.get(c["verdict"], "neither (0 in the interval)")
-            # A comparison with a point that hears the speech bank keeps its verdict
-            # (the last cell) on another release; its numbers may move.
+            # A comparison with a point that hears the speech bank may move on another
+            # release, its verdict (the last cell) too: a difference near 0 can cross it.
             lines.append(Row(
                 f"| {name} | `{c['a']}` − `{c['b']}`{where} | {float(c['difference']):.3f} "
                 f"[{float(c['replicate_ci95_low']):.3f}, {float(c['replicate_ci95_high']):.3f}] "
                 f"| ±{float(c['agents_ci95_half']):.3f} | {c['a_better_replicates']} of "
                 f"{c['replicates']} | {verdict} |",
-                (2, 3, 4) if {c["a"], c["b"]} & made_conditions else ()))
+                (2, 3, 4, 5) if {c["a"], c["b"]} & made_conditions else ()))
     return lines
 
 
@@ -340,8 +340,9 @@ def block_provenance(experiments):
         return ["Made from banks that are the same on every release."]
     return ["Made with the speech bank " + "; ".join(parts) + ". On another release (or other "
             "versions of these tools) the speech bank differs a little, and `--check-readme` "
-            "compares exactly what does not hear it (the RL and gesture rows) and, of the rest, "
-            "each comparison's verdict (docs/statistics.md, \"Where the tables hold\")."]
+            "compares exactly what does not hear it (the RL and gesture rows); the rows that hear "
+            "it may move, a comparison's verdict too, and are counted (docs/statistics.md, "
+            "\"Where the tables hold\")."]
 
 
 BLOCKS = {"provenance": block_provenance, "paper": block_paper, "affordances": block_affordances,
@@ -400,8 +401,8 @@ def check(text, experiments, path, provenance=None):
     """Compares `text`'s blocks with what `experiments` give: (ok, report lines). Where
     the provenance block agrees (the same system and bank tools), every digit must be
     the same. Elsewhere the cells that depend on a per-release bank (Row.made) may
-    differ and are counted; every other cell, and each comparison's verdict, must be the
-    same, and a difference there fails the check. The provenance block is `text`'s own,
+    differ and are counted (a comparison's verdict among them: its moves are listed); every
+    other cell must be the same, and a difference there fails the check. The provenance block is `text`'s own,
     or else `provenance`, the committed provenance block of another file checked with it
     (committed_provenance()); with neither, every digit must be the same."""
     produced = {}
@@ -418,7 +419,7 @@ def check(text, experiments, path, provenance=None):
            "  README:  " + committed.strip(),
            "  here:    " + here[0]]
     compared = moved = 0
-    failures = []
+    failures, verdicts = [], []
     for name, (line, rows) in produced.items():
         if name == "provenance":
             continue
@@ -437,8 +438,11 @@ def check(text, experiments, path, provenance=None):
             compared += len(nc) - len(made)
             if o != n:
                 moved += 1
-    out.append(f"  {compared} cells that do not depend on the speech bank (and the verdicts) "
+                if name == "comparisons" and oc[-1] != nc[-1]:
+                    verdicts.append(f"  {path}:{line + 1 + i}: the verdict of {oc[1]} moved: "
+                                    f"{oc[-1]} -> {nc[-1]} ({oc[2]} -> {nc[2]})")
+    out.append(f"  {compared} cells that do not depend on the speech bank "
                f"compared: {'all the same' if not failures else f'{len(failures)} rows differ'}; "
                f"{moved} of the rows that hear the speech bank moved, as a bank made by other tool "
-               "versions does (docs/statistics.md)")
-    return not failures, failures + out
+               f"versions does, {len(verdicts)} verdicts among them (docs/statistics.md)")
+    return not failures, failures + out + verdicts

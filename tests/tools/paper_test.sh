@@ -127,7 +127,8 @@ fi
 grep -q "none of none.md, docs/method.md holds" none.log || { echo "unclear error:"; cat none.log; exit 1; }
 # Tables made on another release (another provenance line, in the README: it stands for
 # the docs pages' blocks too): a moved number of a row that hears the speech bank passes
-# and is counted; a moved RL number, or a changed verdict, fails and is named.
+# and is counted, and so does a comparison's verdict (listed); a moved RL number fails
+# and is named.
 sed -i '/^<!-- report:provenance/,/^<!-- \/report:provenance/ s/ on [^`]* by / on Another OS 99 by /' readme.md
 grep -q "Another OS 99" readme.md || { echo "the provenance block was not rewritten"; grep -A2 'report:provenance' readme.md; exit 1; }
 cp readme.md elsewhere.md
@@ -157,9 +158,12 @@ fi
 grep -q "block 'paper': a cell that does not depend on the speech bank differs" check.log ||
   { echo "the check elsewhere does not name the RL row"; cat check.log; exit 1; }
 cp elsewhere.md readme.md
-sed -i '/^<!-- report:comparisons/,/^<!-- \/report:comparisons/ s/| neither (0 in the interval) |$/| `zzz` |/' readme.md
-if ! cmp -s readme.md elsewhere.md && "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
-  echo "the check elsewhere passed a changed verdict"; exit 1
+sed -i '/^<!-- report:comparisons/,/^<!-- \/report:comparisons/ s/^\(| modalities | `multimodal` − `speech` |.*\)| [^|]* |$/\1| `zzz` |/' readme.md
+if ! cmp -s readme.md elsewhere.md; then
+  "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1 ||
+    { echo "the check elsewhere failed a moved verdict of a comparison that hears the speech bank"; cat check.log; exit 1; }
+  grep -q "the verdict of .* moved: \`zzz\` -> " check.log ||
+    { echo "the check elsewhere does not list the moved verdict"; cat check.log; exit 1; }
 fi
 cp elsewhere.md readme.md
 # rl_vs_irl's block needs that experiment: a clear error naming the file and line.
