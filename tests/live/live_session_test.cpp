@@ -392,29 +392,31 @@ TEST(SessionBank, RefusesRecordingsTheRecognisersCannotTake) {
   EXPECT_FALSE(std::filesystem::exists(dir / "utterances" / "0001.wav"));
 }
 
-// At full pace (pace 0) the pages are sent at most one step in 33 ms, but a decision
-// the agent asked about always reaches them: a person who answers at once (here the
-// answer goes back as soon as the ask is seen) is waiting to see what came of it. (A
-// page that answered within 33 ms of the previous step's message never saw its
-// decision: Live.Keyboard timed out so in a CI run.)
+/// A live experiment whose one modality is keys, written to DIR/e.yaml and loaded;
+/// `run` and `live` are those sections as YAML flow mappings.
+Experiment keys_experiment(const std::filesystem::path& dir, const std::string& run,
+                           const std::string& live) {
+  test::write_file(dir / "e.yaml", "name: t\n"
+                                   "environment: {plugin: cleaning_table}\n"
+                                   "learner: {plugin: sarsa}\n"
+                                   "trainer: {plugin: oracle}\n"
+                                   "run: " + run + "\n"
+                                   "feedback:\n"
+                                   "  delivery: live\n"
+                                   "  integration: {plugin: cruz2018}\n"
+                                   "  theta_min: 0.25\n"
+                                   "  modalities:\n"
+                                   "    keyboard: {source: keys}\n"
+                                   "live: " + live + "\n");
+  return load_experiment(dir / "e.yaml", {}, test::built_plugins());
+}
+
 // The page is told what became of advice: an ask nobody answers decides with the note
 // "nobody answered" (not "below theta_min"), and advice taken has no note.
 TEST(LiveSession, ADecisionSaysWhenNobodyAnswered) {
   const auto dir = test::temp_dir("live_nobody");
-  test::write_file(dir / "e.yaml", R"(name: t
-environment: {plugin: cleaning_table}
-learner: {plugin: sarsa}
-trainer: {plugin: oracle}
-run: {agents: 1, episodes: 1, max_steps: 4}
-feedback:
-  delivery: live
-  integration: {plugin: cruz2018}
-  theta_min: 0.25
-  modalities:
-    keyboard: {source: keys}
-live: {ask: always, advice_window: 2, fusion_window: 0.1, pace: 0}
-)");
-  const Experiment e = load_experiment(dir / "e.yaml", {}, test::built_plugins());
+  const Experiment e = keys_experiment(dir, "{agents: 1, episodes: 1, max_steps: 4}",
+                                       "{ask: always, advice_window: 2, fusion_window: 0.1, pace: 0}");
   std::filesystem::create_directories(dir / "session");
   std::mutex mutex;
   std::condition_variable changed;
@@ -451,22 +453,15 @@ live: {ask: always, advice_window: 2, fusion_window: 0.1, pace: 0}
   EXPECT_EQ(decisions[1]["advice_note"], "") << decisions[1].dump();
 }
 
+// At full pace (pace 0) the pages are sent at most one step in 33 ms, but a decision
+// the agent asked about always reaches them: a person who answers at once (here the
+// answer goes back as soon as the ask is seen) is waiting to see what came of it. (A
+// page that answered within 33 ms of the previous step's message never saw its
+// decision: Live.Keyboard timed out so in a CI run.)
 TEST(LiveSession, EveryAskedDecisionReachesThePagesAtFullPace) {
   const auto dir = test::temp_dir("live_full_pace");
-  test::write_file(dir / "e.yaml", R"(name: t
-environment: {plugin: cleaning_table}
-learner: {plugin: sarsa}
-trainer: {plugin: oracle}
-run: {agents: 1, episodes: 2, max_steps: 25}
-feedback:
-  delivery: live
-  integration: {plugin: cruz2018}
-  theta_min: 0.25
-  modalities:
-    keyboard: {source: keys}
-live: {ask: always, advice_window: 10, fusion_window: 1.0, pace: 0}
-)");
-  const Experiment e = load_experiment(dir / "e.yaml", {}, test::built_plugins());
+  const Experiment e = keys_experiment(dir, "{agents: 1, episodes: 2, max_steps: 25}",
+                                       "{ask: always, advice_window: 10, fusion_window: 1.0, pace: 0}");
   ASSERT_EQ(e.points.size(), 1u);
   std::filesystem::create_directories(dir / "session");
   std::mutex mutex;
