@@ -1,7 +1,7 @@
 // The recognizer contract (core/include/irl/recognizer.h), for every recognizer plugin
 // the build makes, on a small bank of its modality made by the project's own tools
 // (chosen by the file endings its descriptor declares as inputs): trained on the bank's
-// train split, it answers every test recording with one of the environment's classes
+// train split, it answers every test recording (as the host asks: recognize_recording) with one of the environment's classes
 // or none, with a confidence in [0, 1] (0 for none), the same answer twice and the same
 // answer from a second instance trained alike; a file that is not of its modality is an
 // std::invalid_argument. A new recogniser of a known modality is checked without a line
@@ -47,9 +47,12 @@ std::optional<BankMaker> bank_maker(const std::string& ending) {
   return std::nullopt;
 }
 
-/// The first input ending of a recogniser that has a bank maker ("" if none).
+/// The first input ending of a recogniser that has a bank maker ("" if none); one that
+/// declares no inputs reads any recording, and is given a speech bank.
 std::string bank_ending(const std::string& plugin) {
-  for (const auto& e : test::built_plugins().find(Kind::recognizer, plugin)->descriptor->inputs)
+  const auto& inputs = test::built_plugins().find(Kind::recognizer, plugin)->descriptor->inputs;
+  if (inputs.empty()) return ".wav";
+  for (const auto& e : inputs)
     if (bank_maker(e)) return e;
   return "";
 }
@@ -96,7 +99,7 @@ TEST_P(RecognizerContract, AnswersAClassOrNoneTheSameEveryTime) {
   auto second = trained();
   for (const auto& r : test_) {
     SCOPED_TRACE(r.file.string());
-    const Recognition a = first->recognize(r.file);
+    const Recognition a = first->recognize_recording(r);
     ASSERT_TRUE(a.prediction.label == kNoLabel ||
                 (a.prediction.label >= 0 && a.prediction.label < env_->num_actions()))
         << "label " << a.prediction.label;
@@ -105,10 +108,10 @@ TEST_P(RecognizerContract, AnswersAClassOrNoneTheSameEveryTime) {
     if (a.prediction.label == kNoLabel) {
       EXPECT_EQ(a.prediction.confidence, 0.0);
     }
-    const Recognition again = first->recognize(r.file);
+    const Recognition again = first->recognize_recording(r);
     EXPECT_EQ(again.prediction.label, a.prediction.label);
     EXPECT_EQ(again.prediction.confidence, a.prediction.confidence);
-    const Recognition other = second->recognize(r.file);
+    const Recognition other = second->recognize_recording(r);
     EXPECT_EQ(other.prediction.label, a.prediction.label) << "a second instance trained alike";
     EXPECT_EQ(other.prediction.confidence, a.prediction.confidence);
   }

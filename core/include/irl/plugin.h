@@ -40,7 +40,7 @@
 namespace irl {
 
 /// Raised whenever the layout of Descriptor or of a plugin interface changes.
-inline constexpr int kApiVersion = 5;
+inline constexpr int kApiVersion = 6;
 
 enum class Kind { environment, learner, trainer, recognizer, integration, affordance };
 
@@ -77,6 +77,10 @@ struct Descriptor {
   /// Recognisers: whether train() learns from the training recordings. Predictions of
   /// one that does not are cached whatever the training split (replicates redraw it).
   bool trains = true;
+  /// Recognisers whose learning depends on their parameters (a speech recogniser that
+  /// adapts to its teacher only when asked): when set, whether train() learns with
+  /// these parameters, in place of `trains`.
+  bool (*trains_with)(const Params& params) = nullptr;
   /// Recognisers: what one recording is, so that a bank of another modality is refused
   /// before anything runs: file name endings (".wav") and "/" for a folder (a depth
   /// recording). Empty: not declared, every file is tried.

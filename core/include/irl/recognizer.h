@@ -36,6 +36,13 @@ class IRL_API Recognizer : public Plugin {
   /// Recognises one recording. A file that cannot be read as this modality's input
   /// throws std::invalid_argument naming the file and what was found.
   virtual Recognition recognize(const std::filesystem::path& file) = 0;
+  /// Recognises one recording of a bank, whose class the host knows: the host's path
+  /// for banks (irl run, irl recognizer eval). A recogniser of a signal answers from the
+  /// file alone (this default); simulated_recognizer, whose answers come from dials
+  /// instead of signal processing, draws its answer from the recording's class.
+  virtual Recognition recognize_recording(const Recording& recording) {
+    return recognize(recording.file);
+  }
 };
 
 }  // namespace irl

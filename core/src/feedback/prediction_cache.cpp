@@ -70,7 +70,7 @@ std::string cache_key(const PluginChoice& recognizer, const Bank& bank) {
   }
   for (const auto& c : bank.classes) h.update("|" + c);
   // What the recogniser trains on is part of what it predicts, if it trains.
-  if (d.trains)
+  if (d.trains_with != nullptr ? d.trains_with(recognizer.params) : d.trains)
     for (const auto& r : bank.recordings)
       if (!r.test) h.update("|" + file_hash(r.file) + ":" + std::to_string(r.label));
   return fmt::format("{}-{:016x}", d.name, h.value());
@@ -204,9 +204,10 @@ std::vector<Recognition> bank_predictions(const PluginChoice& recognizer, const 
         auto instance = first_taken.exchange(true) ? create() : std::move(first);
         double busy = 0;
         for (std::size_t i = next++; i < todo.size(); i = next++) {
-          const fs::path& f = bank.recordings[which[todo[i]]].file;
+          const Recording& recording = bank.recordings[which[todo[i]]];
+          const fs::path& f = recording.file;
           const double c0 = thread_cpu_seconds();
-          out[todo[i]] = instance->recognize(f);
+          out[todo[i]] = instance->recognize_recording(recording);
           busy += thread_cpu_seconds() - c0;
           if (!valid(out[todo[i]].prediction, bank.classes.size()))
             throw std::runtime_error(fmt::format(

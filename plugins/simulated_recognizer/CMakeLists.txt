@@ -1,0 +1,1 @@
+irl_add_plugin(simulated_recognizer SOURCES simulated_recognizer.cpp dials.cpp confusion_file.cpp)
