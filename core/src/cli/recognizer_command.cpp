@@ -1,8 +1,11 @@
 // irl recognizer eval CONFIG: a recogniser plugin on a bank: accuracy, per-class
 // accuracy, confusion matrix, mean confidence of right and of wrong predictions,
 // optionally per value of a manifest column (--by snr_db), and a reliability table
-// and plot (accuracy per confidence bin). Predictions come from the cache.
+// and plot (accuracy per confidence bin), the confusion matrix as confusion.csv and
+// the recogniser's measured dials as a simulated_recognizer that imitates it
+// (simulated.yaml). Predictions come from the cache.
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <numeric>
@@ -20,6 +23,7 @@
 #include "cli/commands.h"
 #include "irl/environment.h"
 #include "util/text_file.h"
+#include "util/yaml_quote.h"
 
 namespace irl::cli {
 
@@ -72,6 +76,56 @@ void print_scores(const std::string& title, const Scores& s,
     for (int v : s.confusion[t]) fmt::print(" {:>8}", v);
     fmt::print("  {:>7.1f}%\n", 100.0 * s.confusion[t][t] / total);
   }
+}
+
+/// Mean and standard deviation (n - 1) of `v`; 0 and 0 for none, sd 0 for one.
+std::pair<double, double> mean_sd(const std::vector<double>& v) {
+  if (v.empty()) return {0.0, 0.0};
+  double m = 0;
+  for (double x : v) m += x;
+  m /= static_cast<double>(v.size());
+  double ss = 0;
+  for (double x : v) ss += (x - m) * (x - m);
+  return {m, v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0};
+}
+
+/// The confusion matrix as simulated_recognizer reads it: `true,CLASS,...,none`.
+std::string confusion_csv(const Scores& s, const std::vector<std::string>& classes) {
+  std::string out = fmt::format("true,{},none\n", fmt::join(classes, ","));
+  for (std::size_t t = 0; t < classes.size(); ++t)
+    out += fmt::format("{},{}\n", classes[t], fmt::join(s.confusion[t], ","));
+  return out;
+}
+
+/// The measured dials: a simulated_recognizer section that imitates the recogniser
+/// (docs/recognizers.md), its mistakes read from confusion.csv beside it.
+std::string simulated_yaml(const Bank& bank, const std::vector<std::size_t>& which,
+                           const std::vector<Recognition>& predictions, const std::string& what,
+                           const fs::path& confusion) {
+  std::vector<double> right, wrong;
+  std::size_t none = 0;
+  for (std::size_t i = 0; i < which.size(); ++i) {
+    const Prediction& p = predictions[i].prediction;
+    if (p.label == kNoLabel)
+      ++none;
+    else
+      (p.label == bank.recordings[which[i]].label ? right : wrong).push_back(p.confidence);
+  }
+  const double n = static_cast<double>(which.size());
+  const auto [right_mean, right_sd] = mean_sd(right);
+  const auto [wrong_mean, wrong_sd] = mean_sd(wrong);
+  return fmt::format(
+      "# {}: its measured dials, as a simulated recogniser that imitates it\n"
+      "# ({} recordings: {} right, {} wrong, {} without a label; confidence of wrong answers\n"
+      "# over the labelled ones). mistakes: imitate takes each class's rates from the\n"
+      "# confusion matrix; mistakes: confusion only its mistakes, with the accuracy below.\n"
+      "recognizer:\n  plugin: simulated_recognizer\n  accuracy: {:.6f}\n  no_label: {:.6f}\n"
+      "  mistakes: confusion\n  confusion: {}\n"
+      "  confidence_right_mean: {:.6f}\n  confidence_right_sd: {:.6f}\n"
+      "  confidence_wrong_mean: {:.6f}\n  confidence_wrong_sd: {:.6f}\n",
+      what, which.size(), right.size(), wrong.size(), none, right.size() / n, none / n,
+      yaml_quote(confusion.string()), right_mean, right_sd, wrong.empty() ? 0.5 : wrong_mean,
+      wrong_sd);
 }
 
 }  // namespace
@@ -151,7 +205,8 @@ int recognizer_command(int argc, char** argv) {
   fmt::print("\n");
   std::vector<std::size_t> all(which.size());
   std::iota(all.begin(), all.end(), std::size_t{0});
-  print_scores("all", score(bank, which, predictions, all), classes);
+  const Scores scores = score(bank, which, predictions, all);
+  print_scores("all", scores, classes);
   if (by < bank.annotation_names.size()) {
     std::map<std::string, std::vector<std::size_t>> groups;
     for (std::size_t i = 0; i < which.size(); ++i)
@@ -195,13 +250,20 @@ int recognizer_command(int argc, char** argv) {
   }
   write_text(out / "predictions.csv", rows);
   write_text(out / "reliability.csv", bins);
+  write_text(out / "confusion.csv", confusion_csv(scores, classes));
+  write_text(out / "simulated.yaml",
+             simulated_yaml(bank, which, predictions,
+                            fmt::format("{} on {} ({} split)", choice.descriptor().name,
+                                        manifest.string(), split),
+                            out / "confusion.csv"));
   const std::string plot = fmt::format(
       "/usr/bin/python3 {} {} --title {} > /dev/null",
       shell_quote(std::string(IRL_SOURCE_DIR) + "/tools/plot_reliability.py"),
       shell_quote((out / "reliability.csv").string()),
       shell_quote(choice.descriptor().name + " on " + manifest.parent_path().filename().string()));
   const bool plotted = std::system(plot.c_str()) == 0;
-  fmt::print("written: {}/predictions.csv, reliability.csv{}\n", out.string(),
+  fmt::print("written: {}/predictions.csv, reliability.csv, confusion.csv, simulated.yaml{}\n",
+             out.string(),
              plotted ? ", reliability.png" : " (plot failed)");
   return kExitOk;
 }
