@@ -203,3 +203,38 @@ TEST(Sweep, PlanListsThePoints) {
 
 }  // namespace
 }  // namespace irl
+
+namespace irl {
+namespace {
+
+// An axis of keys swept together: its points set every key to the value of the same
+// position, are named by the axis and its first key's value, and lists of two lengths
+// are refused with where.
+TEST(Sweep, KeysSweptTogetherSetEachOthersValueByValue) {
+  const fs::path cwd = test::temp_dir("together");
+  const std::string exp = test::source_path("experiments/rl_vs_irl.yaml").string();
+  const auto r = test::run_irl(
+      {"plan", exp, "run.agents=2", "run.episodes=5",
+       "sweep={step: {learner.alpha: [0.1, 0.3], learner.gamma: [0.5, 0.9]}}"},
+      cwd);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("irl+step=0.3"), std::string::npos) << r.out;
+  const std::string plan = test::read_file(cwd / "results/rl_vs_irl/plan.yaml");
+  EXPECT_NE(plan.find("id: irl+step=0.3\n    condition: irl\n    config_hash: "), std::string::npos);
+  EXPECT_NE(plan.find("    sweep:\n      learner.alpha: 0.3\n      learner.gamma: 0.9\n"),
+            std::string::npos)
+      << plan;
+  EXPECT_EQ(plan.find("learner.alpha: 0.3\n      learner.gamma: 0.5"), std::string::npos) << plan;
+  EXPECT_EQ(plan.find("id: irl+step=0.9"), std::string::npos) << "4 points, not 8";
+  EXPECT_EQ(plan.find("index: 4"), std::string::npos) << plan;
+  const auto bad = test::run_irl(
+      {"plan", exp, "sweep={step: {learner.alpha: [0.1, 0.3], learner.gamma: [0.5]}}"}, cwd);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("sweep.step.learner.gamma: 1 values; the keys swept together need "
+                         "lists of one length"),
+            std::string::npos)
+      << bad.err;
+}
+
+}  // namespace
+}  // namespace irl

@@ -157,29 +157,64 @@ std::vector<RawPoint> expand_points(const ConfigNode& tree) {
   }
   if (conditions.empty()) conditions.push_back({"", nullptr});
 
+  // An axis sets one key (`key: [values]`) or several together, value by value (`name:
+  // {key: [values], key: [values]}`, lists of one length): its points are named
+  // `name=value of the first key`.
   struct Axis {
-    std::string key;
-    Origin key_origin;
-    std::vector<ConfigNode> values;
+    std::string name;
+    std::vector<std::string> keys;
+    std::vector<Origin> key_origins;
+    std::vector<std::vector<ConfigNode>> values;  ///< per key
   };
   std::vector<Axis> axes;
+  auto check_key = [](const std::string& key, const Origin& origin) {
+    const std::string head = split_path(key).front();
+    if (head == "include" || head == "conditions" || head == "sweep" || head == "compare")
+      throw ConfigError(Diagnostic{origin, "sweep." + key,
+                                   "'" + head + "' cannot be swept; sweep the keys it would set"});
+  };
+  auto check_values = [](const ConfigNode& list, const std::string& where) {
+    if (!list.is_sequence() || list.items().empty())
+      throw ConfigError(Diagnostic{list.origin(), where, "expected a non-empty list of values"});
+    for (const auto& v : list.items())
+      if (!v.is_scalar()) throw ConfigError(Diagnostic{v.origin(), where, "expected a scalar value"});
+  };
   if (const ConfigNode* s = tree.find("sweep"); s != nullptr && !s->is_null()) {
     if (!s->is_mapping())
       throw ConfigError(Diagnostic{s->origin(), "sweep", "expected a mapping of keys to lists"});
     for (const auto& e : s->entries()) {
-      const std::string head = split_path(e.key).front();
-      if (head == "include" || head == "conditions" || head == "sweep" || head == "compare")
-        throw ConfigError(
-            Diagnostic{e.key_origin, "sweep." + e.key,
-                       "'" + head + "' cannot be swept; sweep the keys it would set"});
-      if (!e.value.is_sequence() || e.value.items().empty())
-
-        throw ConfigError(
-            Diagnostic{e.value.origin(), "sweep." + e.key, "expected a non-empty list of values"});
-      for (const auto& v : e.value.items())
-        if (!v.is_scalar())
-          throw ConfigError(Diagnostic{v.origin(), "sweep." + e.key, "expected a scalar value"});
-      axes.push_back({e.key, e.key_origin, e.value.items()});
+      Axis axis{e.key, {}, {}, {}};
+      if (!e.value.is_mapping()) {
+        check_key(e.key, e.key_origin);
+        check_values(e.value, "sweep." + e.key);
+        axis.keys.push_back(e.key);
+        axis.key_origins.push_back(e.key_origin);
+        axis.values.push_back(e.value.items());
+      } else {
+        if (!valid_condition_name(e.key))
+          throw ConfigError(Diagnostic{e.key_origin, "sweep." + e.key,
+                                       "the name of an axis of keys swept together uses letters, "
+                                       "digits, '_' and '-'"});
+        if (e.value.entries().empty())
+          throw ConfigError(Diagnostic{e.value.origin(), "sweep." + e.key,
+                                       "expected the keys swept together, each with its list"});
+        for (const auto& k : e.value.entries()) {
+          const std::string where = "sweep." + e.key + "." + k.key;
+          check_key(k.key, k.key_origin);
+          check_values(k.value, where);
+          if (!axis.values.empty() && k.value.items().size() != axis.values.front().size())
+            throw ConfigError(Diagnostic{
+                k.value.origin(), where,
+                fmt::format("{} values; the keys swept together need lists of one length ({} "
+                            "has {})",
+                            k.value.items().size(), axis.keys.front(),
+                            axis.values.front().size())});
+          axis.keys.push_back(k.key);
+          axis.key_origins.push_back(k.key_origin);
+          axis.values.push_back(k.value.items());
+        }
+      }
+      axes.push_back(std::move(axis));
     }
   }
 
@@ -190,21 +225,22 @@ std::vector<RawPoint> expand_points(const ConfigNode& tree) {
     std::vector<std::pair<std::string, Origin>> set;
     for (const auto& e : condition.overrides->entries()) set_paths(e.key, e.value, e.key_origin, set);
     for (const auto& axis : axes)
-      for (const auto& [path, origin] : set)
-        if (overlapping(axis.key, path))
-          throw ConfigError(Diagnostic{
-              axis.key_origin, "sweep." + axis.key,
-              fmt::format("condition '{}' sets {} too ({}): the sweep would replace the "
-                          "condition's value in every point; sweep it in a condition of its "
-                          "own, or set it in one place",
-                          condition.name, path, origin.where())});
+      for (std::size_t k = 0; k < axis.keys.size(); ++k)
+        for (const auto& [path, origin] : set)
+          if (overlapping(axis.keys[k], path))
+            throw ConfigError(Diagnostic{
+                axis.key_origins[k], "sweep." + axis.keys[k],
+                fmt::format("condition '{}' sets {} too ({}): the sweep would replace the "
+                            "condition's value in every point; sweep it in a condition of its "
+                            "own, or set it in one place",
+                            condition.name, path, origin.where())});
   }
 
   // Each point is a copy of the tree, checked on its own: a few lines of sweep could
   // otherwise ask for more points than memory holds. (Counted in doubles: no overflow.)
   constexpr double kMaxExpandedValues = 1e6;
   double expanded = static_cast<double>(conditions.size());
-  for (const auto& a : axes) expanded *= static_cast<double>(a.values.size());
+  for (const auto& a : axes) expanded *= static_cast<double>(a.values.front().size());
   const std::size_t values = values_in(tree);  // a point holds at most the whole tree
   if (expanded * static_cast<double>(values) > kMaxExpandedValues) {
     const ConfigNode* sweep = tree.find("sweep");
@@ -229,13 +265,15 @@ std::vector<RawPoint> expand_points(const ConfigNode& tree) {
       std::vector<std::string> parts;
       if (!condition.name.empty()) parts.push_back(condition.name);
       for (std::size_t a = 0; a < axes.size(); ++a) {
-        const ConfigNode& v = axes[a].values[index[a]];
-        p.tree.set_path(axes[a].key, v, axes[a].key_origin);
-        p.assignment.emplace_back(axes[a].key, v.text());
-        std::string value = v.text();
+        for (std::size_t k = 0; k < axes[a].keys.size(); ++k) {
+          const ConfigNode& v = axes[a].values[k][index[a]];
+          p.tree.set_path(axes[a].keys[k], v, axes[a].key_origins[k]);
+          p.assignment.emplace_back(axes[a].keys[k], v.text());
+        }
+        std::string value = axes[a].values.front()[index[a]].text();
         for (char& c : value)
           if (c == '/' || c == ',' || c == '+' || c == ' ') c = '_';
-        parts.push_back(axes[a].key + "=" + value);
+        parts.push_back(axes[a].name + "=" + value);
       }
       p.id = parts.empty() ? "default" : fmt::format("{}", fmt::join(parts, "+"));
       points.push_back(std::move(p));
@@ -243,7 +281,7 @@ std::vector<RawPoint> expand_points(const ConfigNode& tree) {
     std::size_t a = axes.size();
     while (a > 0) {
       --a;
-      if (++index[a] < axes[a].values.size()) break;
+      if (++index[a] < axes[a].values.front().size()) break;
       index[a] = 0;
       if (a == 0) return points;
     }
