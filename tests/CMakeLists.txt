@@ -152,6 +152,10 @@ irl_add_script_test(StartupBench.PrintsItsFiguresAndRefusesBadInput 120
 irl_add_script_test(ReportTool.TablesFiguresAndRefusesBadInput 180
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 
+# Where the paper's findings hold (docs/claims_map.md), on a tiny grid.
+irl_add_script_test(ClaimsMap.TinyGridGivesHeatmapsTablesAndTheReadmeBlock 300
+                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/claims_map_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+
 irl_add_script_test(Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures 600
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
 

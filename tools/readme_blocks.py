@@ -345,7 +345,30 @@ def block_provenance(experiments):
             "\"Where the tables hold\")."]
 
 
-BLOCKS = {"provenance": block_provenance, "paper": block_paper, "affordances": block_affordances,
+def block_claims(experiments):
+    """Where the paper's findings hold, from the two maps of experiments/claims_map.yaml
+    (tools/claims_map.py): per finding, the cells where it holds, is reversed and is
+    undecided, and where it holds; then where the measured recognisers lie."""
+    import claims_map
+    lines = []
+    for name in ("claims_accuracy", "claims_calibration"):
+        folder, rows, describe = _require(experiments, name, "claims")
+        if not claims_map.is_map(folder):
+            raise BlockError(f"block 'claims': {folder} is not swept over two axes with comparisons")
+        lines += claims_map.holds_table(folder, name) + [""]
+    points = claims_map.measured_points(experiments)
+    roots = _roots(experiments)
+    # Measured on the speech bank, which differs a little from one release to the next.
+    made = any(depends_on_made_bank(r["metadata"], roots)
+               for _, rows, _ in experiments.values() for r in rows)
+    lines.append(Row("The measured recognisers (mean accuracy over the points of each experiment): "
+                     + ("; ".join(f"{label}: speech {s:.3f}, gestures {g:.3f}" for label, (s, g)
+                                  in points.items()) or "none in these results") + ".",
+                     (0,) if made else ()))
+    return lines
+
+
+BLOCKS = {"provenance": block_provenance, "claims": block_claims, "paper": block_paper, "affordances": block_affordances,
           "recognisers": block_recognisers,
           "comparisons": block_comparisons, "rl_vs_irl": block_rl_vs_irl,
           "trainers": points_block("trainers"), "agent_trainer": points_block("agent_trainer"),

@@ -125,6 +125,12 @@ fs::path find_bank(const std::string& text, const Origin& origin, std::vector<fs
 
 std::string bank_hint(const fs::path& manifest) {
   const std::string name = manifest.string();
+  // The virtual banks shaped like the default ones (experiments/claims_map/conditions.yaml).
+  if (name.find("virtual_speech") != std::string::npos)
+    return "tools/make_virtual_bank --out banks/virtual_speech --takes 15";
+  if (name.find("virtual_gestures") != std::string::npos)
+    return "tools/make_virtual_bank --out banks/virtual_gestures --takes 4";
+  if (name.find("virtual") != std::string::npos) return "tools/make_virtual_bank";
   if (name.find("depth") != std::string::npos) return "tools/make_gesture_bank --depth";
   if (name.find("speech_people") != std::string::npos) return "tools/make_speech_bank --people";
   if (name.find("gesture") != std::string::npos) return "tools/make_gesture_bank";
