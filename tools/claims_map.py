@@ -134,6 +134,16 @@ def draw(folder, out, experiments=None):
     found = findings(rows)
     (x_col, *_), (y_col, *_) = x_axis, y_axis = axes(rows)
     points = measured_points(experiments or {}) if _is_accuracy_map(rows) else {}
+    # The measured recognisers, one point per place (experiments that share their banks
+    # and recognisers lie on one another), numbered and listed under the panels.
+    places = []
+    for label, (sx, gy) in points.items():
+        for place in places:
+            if abs(place[0][0] - sx) < 0.005 and abs(place[0][1] - gy) < 0.005:
+                place[1].append(label)
+                break
+        else:
+            places.append([(sx, gy), [label]])
     cols = 3
     nrows = (len(found) + cols - 1) // cols
     fig, axs = plt.subplots(nrows, cols, figsize=(5.2 * cols, 4.6 * nrows), squeeze=False)
@@ -158,10 +168,9 @@ def draw(folder, out, experiments=None):
                 if decided:
                     ax.add_patch(Rectangle((x - dx / 2, y - dy / 2), dx, dy, fill=False,
                                            lw=2, ec="black" if verdict[i][j] == "a" else "tab:orange"))
-        for label, (sx, gy) in points.items():
-            ax.plot(sx, gy, marker="o", ms=6, mfc="yellow", mec="black")
-            ax.annotate(label.split(" (")[0], (sx, gy), xytext=(4, 4), textcoords="offset points",
-                        fontsize=6)
+        for number, ((sx, gy), _) in enumerate(places, 1):
+            ax.plot(sx, gy, marker="o", ms=9, mfc="yellow", mec="black")
+            ax.annotate(str(number), (sx, gy), ha="center", va="center", fontsize=6)
         ax.set_xticks(xs)
         ax.set_yticks(ys)
         ax.set_xlabel(axis_label(x_axis))
@@ -172,7 +181,11 @@ def draw(folder, out, experiments=None):
         axs[k // cols][k % cols].axis("off")
     fig.suptitle(f"{os.path.basename(folder)}: the difference, mean over {replicates} replicates; "
                  "framed black where its 95% interval lies above 0, orange below", fontsize=11)
-    fig.tight_layout()
+    legend = "   ".join(f"{n}: speech {p[0]:.2f}, gestures {p[1]:.2f}: " + ", ".join(labels)
+                           for n, (p, labels) in enumerate(places, 1))
+    if legend:
+        fig.text(0.01, 0.005, "measured recognisers: " + legend, fontsize=7, wrap=True)
+    fig.tight_layout(rect=(0, 0.03 if legend else 0, 1, 1))
     fig.savefig(out, dpi=90)
     plt.close(fig)
 
