@@ -119,6 +119,20 @@ def measured_points(experiments):
     return points
 
 
+def measured_places(points):
+    """measured_points() as [((speech, gestures), [labels])]: experiments that share their
+    banks and recognisers lie on one another and are one place."""
+    places = []
+    for label, (sx, gy) in points.items():
+        for place in places:
+            if abs(place[0][0] - sx) < 0.0005 and abs(place[0][1] - gy) < 0.0005:
+                place[1].append(label)
+                break
+        else:
+            places.append([(sx, gy), [label]])
+    return places
+
+
 def _is_accuracy_map(rows):
     (x_col, *_), (y_col, *_) = axes(rows)
     return x_col.endswith("speech.recognizer.accuracy") and y_col.endswith("gestures.recognizer.accuracy")
@@ -134,16 +148,8 @@ def draw(folder, out, experiments=None):
     found = findings(rows)
     (x_col, *_), (y_col, *_) = x_axis, y_axis = axes(rows)
     points = measured_points(experiments or {}) if _is_accuracy_map(rows) else {}
-    # The measured recognisers, one point per place (experiments that share their banks
-    # and recognisers lie on one another), numbered and listed under the panels.
-    places = []
-    for label, (sx, gy) in points.items():
-        for place in places:
-            if abs(place[0][0] - sx) < 0.005 and abs(place[0][1] - gy) < 0.005:
-                place[1].append(label)
-                break
-        else:
-            places.append([(sx, gy), [label]])
+    # The measured recognisers, numbered and listed under the panels.
+    places = measured_places(points)
     cols = 3
     nrows = (len(found) + cols - 1) // cols
     fig, axs = plt.subplots(nrows, cols, figsize=(5.2 * cols, 4.6 * nrows), squeeze=False)
@@ -202,7 +208,14 @@ def _ranges(values, all_values):
         return f"≥ {values[0]:g}"
     if values == all_values[:all_values.index(values[-1]) + 1]:
         return f"≤ {values[-1]:g}"
-    return ", ".join(f"{v:g}" for v in values)
+    runs = []  # runs of neighbouring values of the grid
+    for v in values:
+        if runs and all_values.index(v) == all_values.index(runs[-1][-1]) + 1:
+            runs[-1].append(v)
+        else:
+            runs.append([v])
+    return ", ".join(f"{r[0]:g}–{r[-1]:g}" if len(r) > 2 else ", ".join(f"{v:g}" for v in r)
+                     for r in runs)
 
 
 def where(xs, ys, verdict, want, x_name, y_name):

@@ -362,8 +362,9 @@ def block_claims(experiments):
     made = any(depends_on_made_bank(r["metadata"], roots)
                for _, rows, _ in experiments.values() for r in rows)
     lines.append(Row("The measured recognisers (mean accuracy over the points of each experiment): "
-                     + ("; ".join(f"{label}: speech {s:.3f}, gestures {g:.3f}" for label, (s, g)
-                                  in points.items()) or "none in these results") + ".",
+                     + ("; ".join(f"{', '.join(labels)}: speech {s:.3f}, gestures {g:.3f}"
+                                  for (s, g), labels in claims_map.measured_places(points))
+                        or "none in these results") + ".",
                      (0,) if made else ()))
     return lines
 
