@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tools/make_speech_bank --out: refuses a non-empty folder that is not a speech bank (and
 # leaves it as it was), and replaces a bank of its own whole, so that a bank made again
-# with fewer speakers keeps no WAV of the first; nothing is left beside the bank.
+# with fewer speakers keeps no WAV of the first; nothing is left beside the bank;
+# --takes extends the bank it makes without changing its first takes.
 # Usage: speech_bank_test.sh SOURCE_DIR
 set -euo pipefail
 src=$1
@@ -33,6 +34,27 @@ status=0
 wavs=$(find "$work/bank" -name '*.wav' | wc -l)
 rows=$(($(wc -l < "$work/bank/manifest.csv") - 1))
 [[ $wavs -eq $rows && $rows -gt 0 ]] || { echo "$wavs WAVs for $rows manifest rows"; exit 1; }
-left=$(ls -A "$work" | grep -v -x -e mine -e file -e bank -e err -e sentences.yaml || true)
+# --takes: take t says sentence t mod S; the first S are the bank without --takes bit
+# for bit, a later take says its sentence again with a pitch of its own.
+echo "go_left: [left, go left]" > "$work/two.yaml"
+takes=(--speakers 1 --train-speakers 0 --snr inf --sentences "$work/two.yaml" --jobs 2)
+"$tool" --out "$work/plain" "${takes[@]}" > /dev/null 2>&1
+"$tool" --out "$work/takes" "${takes[@]}" --takes 3 > /dev/null 2>&1
+for t in 0 1; do
+  cmp -s "$work/plain/test/s00/go_left_${t}_clean.wav" "$work/takes/test/s00/go_left_${t}_clean.wav" ||
+    { echo "take $t differs from the bank without --takes"; exit 1; }
+done
+row() { grep "^test/s00/go_left_$1_clean.wav," "$work/takes/manifest.csv"; }
+[[ $(row 2 | cut -d, -f6) == left ]] || { echo "take 2 does not say sentence 0: $(row 2)"; exit 1; }
+[[ $(row 2 | cut -d, -f12) != $(row 0 | cut -d, -f12) ]] ||
+  { echo "take 2 has take 0's pitch:"; row 0; row 2; exit 1; }
+! cmp -s "$work/takes/test/s00/go_left_0_clean.wav" "$work/takes/test/s00/go_left_2_clean.wav" ||
+  { echo "take 2 is take 0's utterance"; exit 1; }
+status=0
+"$tool" --out "$work/none" "${takes[@]}" --takes 0 > /dev/null 2> "$work/err" || status=$?
+[[ $status -eq 2 ]] && grep -q -- "--takes 0 is not in \[1, 1000\]" "$work/err" ||
+  { echo "--takes 0: status $status"; cat "$work/err"; exit 1; }
+left=$(ls -A "$work" | grep -v -x -e mine -e file -e bank -e err -e sentences.yaml -e two.yaml \
+  -e plain -e takes || true)
 [[ -z $left ]] || { echo "left beside the bank: $left"; exit 1; }
 echo "ok"
