@@ -33,6 +33,7 @@ add_library(irl_core SHARED
   src/feedback/prediction_cache.cpp
   src/feedback/recorded_feedback.cpp
   src/feedback/recording_bank.cpp
+  src/feedback/teacher_split.cpp
   src/run/interactive_loop.cpp
   src/run/plan.cpp
   src/run/runner.cpp

@@ -201,6 +201,35 @@ TEST(Experiment, WhereACacheLiesIsNoPartOfAPointsIdentity) {
             std::string::npos);
 }
 
+TEST(Experiment, TheSplitIsBySpeakerUnlessTheFileSaysTeacher) {
+  // The default leaves the resolved config (and so the config hash of every earlier
+  // point) as it was: the keys appear only where the file names them.
+  const Point plain = load(kBase).points[0];
+  EXPECT_EQ(plain.feedback.split, "speaker");
+  EXPECT_EQ(plain.resolved.to_yaml().find("split"), std::string::npos);
+  EXPECT_EQ(plain.resolved.to_yaml().find("train_per_class"), std::string::npos);
+  const Point teacher =
+      load(kBase, {"feedback.split=teacher", "feedback.train_per_class=3"}).points[0];
+  EXPECT_EQ(teacher.feedback.split, "teacher");
+  EXPECT_EQ(teacher.feedback.train_per_class, 3);
+  EXPECT_NE(teacher.config_hash, plain.config_hash);
+  EXPECT_NE(teacher.resolved.to_yaml().find("split: teacher"), std::string::npos);
+  EXPECT_EQ(load(kBase, {"feedback.split=teacher"}).points[0].feedback.train_per_class, 4);
+  // Named, it is part of the config, as every named key is.
+  EXPECT_NE(load(kBase, {"feedback.split=speaker"}).points[0].config_hash, plain.config_hash);
+  const std::string bad = problems_of(kBase, {"feedback.split=speakers"});
+  EXPECT_NE(bad.find("feedback.split: expected one of: speaker, teacher, got 'speakers' (did "
+                     "you mean 'speaker'?)"),
+            std::string::npos)
+      << bad;
+  EXPECT_NE(problems_of(kBase, {"feedback.train_per_class=2"})
+                .find("feedback.train_per_class: applies to feedback.split: teacher only"),
+            std::string::npos);
+  EXPECT_NE(problems_of(kBase, {"feedback.split=teacher", "feedback.train_per_class=0"})
+                .find("feedback.train_per_class: expected integer in [1, 1000], got '0'"),
+            std::string::npos);
+}
+
 TEST(RecordingBank, ARedrawnSplitKeepsSpeakersWholeAndTheTrainCount) {
   Bank bank;
   for (int s = 0; s < 10; ++s)

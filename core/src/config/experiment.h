@@ -53,6 +53,10 @@ struct FeedbackSettings {
   std::string type = "advice";   ///< "advice", "evaluation" or "persistent" (docs/trainers.md)
   double evaluation_weight = 0.1;  ///< evaluation: weight of a +1 / -1 rating in the reward
   double retention = 1;            ///< persistent: chance that a remembered advice is used
+  /// recorded: how a replicate splits each bank; "speaker" (train and test speakers) or
+  /// "teacher" (one speaker's takes; docs/feedback.md, "The teacher split")
+  std::string split = "speaker";
+  int train_per_class = 4;  ///< teacher: the teacher's takes per class that train
   std::vector<Modality> modalities;  ///< recorded: in the order the experiment lists them
   PluginChoice integration;          ///< recorded: fuses the modalities' predictions
   Origin integration_origin;         ///< where the integration is configured, for messages

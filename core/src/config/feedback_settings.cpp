@@ -29,6 +29,17 @@ const std::vector<ParamSpec>& feedback_specs() {
       real("retention", 1.0,
            "persistent: chance that a remembered advice is used when its state recurs")
           .probability(),
+      choice("split", {"speaker", "teacher"}, "speaker",
+             "recorded: how each replicate splits a bank (docs/feedback.md); speaker: into "
+             "train and test speakers, the manifest's split or, with replicates, a redrawn "
+             "one; teacher: one speaker per replicate, its first train_per_class takes of "
+             "each class train the recogniser and its other takes are the advice, the "
+             "paper's protocol"),
+      integer("train_per_class", 4,
+              "split teacher: the teacher's takes of each class that train the recognisers "
+              "(its lowest take numbers); a bank needs at least one more take of every class")
+          .at_least(1)
+          .at_most(1000),
   };
   return specs;
 }
@@ -162,10 +173,24 @@ FeedbackSettings resolve_feedback(const ConfigNode& tree, const Registry& regist
     settings.evaluation_weight = p.get_real("evaluation_weight");
     settings.retention = p.get_real("retention");
   }
+  if (p.has("split") && p.has("train_per_class")) {
+    settings.split = p.get_text("split");
+    settings.train_per_class = static_cast<int>(p.get_int("train_per_class"));
+  }
   // Keys newer than the results they would describe are left out of the resolved
   // config unless the file names them, so that older points keep their config hash.
-  for (const char* key : {"type", "evaluation_weight", "retention"})
+  for (const char* key : {"type", "evaluation_weight", "retention", "split", "train_per_class"})
     if (section->find(key) == nullptr) out.erase(key);
+  if (const ConfigNode* n = section->find("train_per_class");
+      n != nullptr && settings.split != "teacher")
+    problems.push_back({n->origin(), "feedback.train_per_class",
+                        "applies to feedback.split: teacher only; this point splits the banks "
+                        "by speaker"});
+  if (const ConfigNode* n = section->find("split"); n != nullptr && settings.split == "teacher" &&
+                                                    settings.delivery == "live")
+    problems.push_back({n->origin(), "feedback.split",
+                        "teacher splits the banks of recorded delivery; irl live trains on a "
+                        "bank's manifest split"});
   if (settings.type != "advice" && settings.delivery == "live")
     problems.push_back({section->find("type")->origin(), "feedback.type",
                         "irl live takes advice only (feedback.type: advice)"});

@@ -10,6 +10,8 @@
 #include "config/instantiate.h"
 #include "feedback/prediction_cache.h"
 #include "feedback/recording_bank.h"
+#include "feedback/teacher_split.h"
+#include "irl/hash.h"
 #include "util/yaml_quote.h"
 
 namespace irl {
@@ -51,7 +53,6 @@ std::vector<std::string> class_names(const Environment& env) {
   return classes;
 }
 
-/// The bank of `m`, checked: it exists and holds test recordings of every class.
 /// Whether `file` is one of the inputs a recogniser declares (Descriptor::inputs).
 bool reads(const std::vector<std::string>& inputs, const fs::path& file) {
   if (inputs.empty()) return true;
@@ -84,8 +85,18 @@ void check_inputs(const Modality& m, const Bank& bank) {
     }
 }
 
+/// The tool that makes a bank like `bank`: the speech bank's for utterances.
+const char* bank_tool(const Bank& bank) {
+  for (const auto& r : bank.recordings)
+    if (r.file.extension() == ".wav") return "tools/make_speech_bank";
+  return "tools/make_gesture_bank";
+}
+
+/// The bank of `m` as `point` splits it (its replicate's draw; `teacher` is set under
+/// the teacher split), checked: it holds test recordings of every class, whose indices
+/// are appended to `test`.
 Bank checked_bank(const Modality& m, const std::vector<std::string>& classes,
-                  std::vector<std::size_t>& test, const Point& point) {
+                  std::vector<std::size_t>& test, const Point& point, std::string& teacher) {
   std::error_code ec;
   if (!fs::is_regular_file(m.bank, ec))
     throw InputError(fmt::format(
@@ -94,9 +105,19 @@ Bank checked_bank(const Modality& m, const std::vector<std::string>& classes,
         m.origin.where(), m.name, m.bank.string(), bank_hint(m.bank)));
   Bank bank = read_bank(m.bank, classes);
   check_inputs(m, bank);
-  // A replicate draws its own split of the bank (recording_bank.h), from the experiment
-  // seed, the replicate and the bank's content, never from a thread, a job or a path.
-  if (point.replicate > 0) redraw_split(bank, split_seed(point.seed, bank, point.replicate));
+  // A replicate draws its own split of the bank (recording_bank.h, teacher_split.h), from
+  // the experiment seed, the replicate and the bank's content, never from a thread, a job
+  // or a path.
+  if (point.feedback.split == "teacher") {
+    teacher = teacher_of(bank, point.seed, point.replicate);
+    split_by_teacher(
+        bank, teacher, point.feedback.train_per_class,
+        fmt::format("make a bank with more takes per class, such as {} --takes {} --out DIR, "
+                    "and name it at {}",
+                    bank_tool(bank), 2 * point.feedback.train_per_class, m.origin.where()));
+  } else if (point.replicate > 0) {
+    redraw_split(bank, split_seed(point.seed, bank, point.replicate));
+  }
   std::vector<int> per_class(classes.size(), 0);
   for (std::size_t i = 0; i < bank.recordings.size(); ++i)
     if (bank.recordings[i].test) {
@@ -126,10 +147,13 @@ const ModalityPredictions& predictions_for(const Point& point, const Modality& m
   const ConfigNode* resolved = point.resolved.find("feedback");
   resolved = resolved ? resolved->find("modalities") : nullptr;
   resolved = resolved ? resolved->find(m.name) : nullptr;
-  std::string split;  // a replicate's draw of the bank
-  for (const auto& r : bank.recordings) split += r.test ? 't' : 'T';
-  const std::string key = fs::weakly_canonical(m.bank).string() + "|" + split + "|" +
-                          (resolved ? resolved->find("recognizer")->to_yaml() : m.name);
+  // A replicate's draw of the bank: which recordings it keeps (the teacher split keeps
+  // one speaker's) and which of them are test recordings.
+  Fnv1a split;
+  for (const auto& r : bank.recordings) split.update(r.file.string() + (r.test ? "\tt\n" : "\tT\n"));
+  const std::string key = fmt::format("{}|{:016x}|{}", fs::weakly_canonical(m.bank).string(),
+                                      split.value(),
+                                      resolved ? resolved->find("recognizer")->to_yaml() : m.name);
   std::lock_guard lock(memo_mutex);
   auto& slot = memo[key];
   if (slot) return *slot;
@@ -179,16 +203,22 @@ std::unique_ptr<FeedbackChannel> make_recorded_delivery(const Point& point, cons
   const auto classes = class_names(env);
   std::vector<Bank> banks;
   std::vector<std::vector<std::size_t>> tests;
+  std::vector<std::string> teachers;
   for (const auto& m : point.feedback.modalities) {
     tests.emplace_back();
-    banks.push_back(checked_bank(m, classes, tests.back(), point));
+    teachers.emplace_back();
+    banks.push_back(checked_bank(m, classes, tests.back(), point, teachers.back()));
   }
   auto integration = make_bound_integration(point, env);
   if (!predict) return nullptr;
 
   std::vector<const ModalityPredictions*> tables;
-  std::string y = fmt::format("feedback:\n  delivery: recorded\n  integration: {}\n  modalities:\n",
+  std::string y = fmt::format("feedback:\n  delivery: recorded\n  integration: {}\n",
                               yaml_quote(point.feedback.integration.descriptor().name));
+  const bool by_teacher = point.feedback.split == "teacher";
+  if (by_teacher)
+    y += fmt::format("  split: teacher\n  train_per_class: {}\n", point.feedback.train_per_class);
+  y += "  modalities:\n";
   for (std::size_t i = 0; i < banks.size(); ++i) {
     const Modality& m = point.feedback.modalities[i];
     const ModalityPredictions& p = predictions_for(point, m, banks[i], tests[i], env, options);
@@ -198,6 +228,9 @@ std::unique_ptr<FeedbackChannel> make_recorded_delivery(const Point& point, cons
         "      accuracy: {:.6f}\n      above_theta_min: {:.6f}\n",
         yaml_quote(m.name), yaml_quote(m.recognizer.descriptor().name), yaml_quote(m.bank.string()),
         p.recordings, p.accuracy, share_above(p, point.feedback.theta_min));
+    if (by_teacher)
+      y += fmt::format("      teacher: {}\n      train_recordings: {}\n", yaml_quote(teachers[i]),
+                       banks[i].recordings.size() - tests[i].size());
   }
   return std::make_unique<RecordedDelivery>(tables, std::move(integration), std::move(y));
 }
