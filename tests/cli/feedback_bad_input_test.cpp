@@ -129,6 +129,13 @@ std::vector<Case> cases() {
                   "gesture_gwr}, bank: nowhere/manifest.csv}\n"),
        none,
        {"feedback.modalities.gestures.bank: no bank manifest at 'nowhere/manifest.csv'"}},
+      {"teacher_bank_missing",
+       experiment("  delivery: recorded\n  split: teacher\n  modalities:\n    gestures: "
+                  "{recognizer: {plugin: gesture_gwr}, bank: nowhere/gestures_teacher/manifest.csv}\n"),
+       none,
+       {"e.yaml:9:57: feedback.modalities.gestures.bank: no bank manifest at "
+        "'nowhere/gestures_teacher/manifest.csv' (make one with tools/make_gesture_bank --takes 8 "
+        "--out nowhere/gestures_teacher, or name another)"}},
       {"bank_missing_a_class",
        experiment(kGestures),
        [](const fs::path& b) {

@@ -143,6 +143,12 @@ std::string bank_hint(const fs::path& manifest) {
     return "tools/make_virtual_bank --out banks/virtual_gestures --takes 4";
   if (name.find("virtual") != std::string::npos) return "tools/make_virtual_bank";
   if (name.find("depth") != std::string::npos) return "tools/make_gesture_bank --depth";
+  // experiments/paper_protocol.yaml's banks: more takes per class (docs/feedback.md).
+  const std::string folder = manifest.parent_path().empty() ? "." : manifest.parent_path().string();
+  if (name.find("speech_teacher") != std::string::npos)
+    return "tools/make_speech_bank --takes 8 --out " + folder;
+  if (name.find("gestures_teacher") != std::string::npos)
+    return "tools/make_gesture_bank --takes 8 --out " + folder;
   if (name.find("speech_people") != std::string::npos) return "tools/make_speech_bank --people";
   if (name.find("gesture") != std::string::npos) return "tools/make_gesture_bank";
   if (name.find("speech") != std::string::npos) return "tools/make_speech_bank";

@@ -1,0 +1,10 @@
+# experiments/affordances.yaml under the paper's protocol (experiments/paper_protocol.yaml):
+# its points and comparisons, one teacher per replicate (configs/feedback/teacher.yaml),
+# 10 replicates, so that each speaker and subject of the banks teaches once.
+name: affordances_teacher
+description: SARSA on the cleaning table; RL and IRL with one teacher, with and without contextual affordances
+include:
+  - experiments/affordances.yaml
+  - configs/feedback/teacher.yaml
+run:
+  replicates: 10  # each its own teacher (docs/feedback.md, "The teacher split")
