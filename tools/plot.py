@@ -340,6 +340,16 @@ FIGURES = {
 }
 
 
+def figure_of(name):
+    """The paper's figure that an experiment named `name` draws: its own name's, or, for a
+    name such as thresholds_teacher (experiments/paper_protocol.yaml), the figure its
+    name begins with; None for any other experiment."""
+    for figure in FIGURES:
+        if name == figure or name.startswith(figure + "_"):
+            return figure
+    return None
+
+
 def list_points(root):
     return sorted(d for d in os.listdir(root)
                   if not d.startswith(".") and returns_file(os.path.join(root, d)))

@@ -3,6 +3,8 @@
 # preset, makes the speech and gesture banks (unless they exist), runs the paper's
 # three experiments (experiments/paper.yaml, five replicates each: the recognisers
 # and the affordance network are trained on the way, their predictions cached), the
+# same under the paper's protocol, one teacher per replicate
+# (experiments/paper_protocol.yaml, ten replicates, banks of its own), the
 # perfect-advice baseline with a second generation taught by its agents
 # (experiments/robot_teaches_robot.yaml), the simulated trainers
 # (experiments/trainers.yaml) and the comparison repeated with three learners
@@ -12,7 +14,7 @@
 set -euo pipefail
 case "${1:-}" in
   "") ;;
-  -h | --help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -h | --help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
   *) echo "quickstart: no options but --help (got '$1')" >&2; exit 2 ;;
 esac
 cd "$(dirname "$0")/.."
@@ -29,9 +31,13 @@ phase() {
 make_banks() {
   [[ -f banks/speech/manifest.csv ]] || ./tools/make_speech_bank
   [[ -f banks/gestures/manifest.csv ]] || ./tools/make_gesture_bank
+  # The paper's protocol: 8 takes of every class per speaker and subject (docs/feedback.md).
+  [[ -f banks/speech_teacher/manifest.csv ]] || ./tools/make_speech_bank --takes 8 --out banks/speech_teacher
+  [[ -f banks/gestures_teacher/manifest.csv ]] || ./tools/make_gesture_bank --takes 8 --out banks/gestures_teacher
 }
 experiments() {
   ./build/release/bin/irl run experiments/paper.yaml --results results
+  ./build/release/bin/irl run experiments/paper_protocol.yaml --results results
   # The perfect-advice baseline, saving its agents' Q tables, then a robot taught by one
   # of them (two stages), the simulated trainers' dials and three learners (seconds each).
   ./build/release/bin/irl run experiments/robot_teaches_robot.yaml --results results
@@ -74,6 +80,6 @@ echo
 echo "quickstart: $((SECONDS - started)) s in all:"
 printf '%s\n' "${phases[@]}"
 echo
-echo "results: $(pwd)/results/{thresholds,modalities,affordances}/  (summary.csv, one folder per point)"
-echo "figures: $(pwd)/results/{thresholds,modalities,affordances}.png"
+echo "results: $(pwd)/results/{thresholds,modalities,affordances}{,_teacher}/  (summary.csv, one folder per point)"
+echo "figures: $(pwd)/results/{thresholds,modalities,affordances}{,_teacher}.png"
 echo "report:  $(pwd)/results/report.md"

@@ -24,6 +24,9 @@ from irl_stats import mean_ci
 BLOCK = re.compile(r"(^<!-- report:([a-z_]+)\b[^\n]*-->\n)(.*?)(^<!-- /report:\2 -->$)",
                    re.M | re.S)
 PAPER = ["thresholds", "modalities", "affordances"]
+# The same three under the paper's protocol, one teacher per replicate
+# (experiments/paper_protocol.yaml; docs/feedback.md, "The teacher split").
+PROTOCOL = [name + "_teacher" for name in PAPER]
 
 
 class BlockError(Exception):
@@ -139,18 +142,18 @@ def _require(experiments, name, block):
     return experiments[name]
 
 
-def block_paper(experiments):
+def block_paper(experiments, names=PAPER, block="paper"):
     lines = ["| experiment | point | return, last 100: mean [95% CI over replicates] "
              "| 95% CI over agents, half width | replicate means: min, max | success "
              "| advice accepted / offered | correct / accepted |",
              "|---|---|---|---|---|---|---|---|"]
     roots = _roots(experiments)
-    for name in PAPER:
-        folder, rows, describe = _require(experiments, name, "paper")
+    for name in names:
+        folder, rows, describe = _require(experiments, name, block)
         previous_eta = None
         for f in families(rows, describe, roots):
             label = f["label"]
-            if name == "affordances":
+            if name.startswith("affordances"):
                 eta = f["eta"]
                 label = f"η = {eta}: {label}" if eta != previous_eta else label
                 previous_eta = eta
@@ -179,10 +182,10 @@ def block_affordances(experiments):
     return lines
 
 
-def block_recognisers(experiments):
+def block_recognisers(experiments, name="thresholds", block="recognisers"):
     """The recognisers' accuracy on each replicate's test recordings (from the threshold
     experiment: every condition of a replicate shares its draw of the banks)."""
-    folder, rows, describe = _require(experiments, "thresholds", "recognisers")
+    folder, rows, describe = _require(experiments, name, block)
     lines = ["| modality | recogniser | test recordings | accuracy: mean over replicates "
              "| min | max | replicates |", "|---|---|---|---|---|---|---|"]
     seen = {}
@@ -195,7 +198,7 @@ def block_recognisers(experiments):
         for key, values in f["accuracy"].items():
             seen.setdefault(key, values)
     if not seen:
-        raise BlockError("block 'recognisers': no point of 'thresholds' records a recogniser's "
+        raise BlockError(f"block '{block}': no point of '{name}' records a recogniser's "
                          "accuracy in its metadata.yaml")
     for (modality, recogniser, count), values in seen.items():
         lines.append(Row(f"| {modality} | {recogniser} | {count} | {np.mean(values):.3f} "
@@ -212,18 +215,18 @@ def read_comparisons(folder):
         return list(csv.DictReader(f))
 
 
-def block_comparisons(experiments):
+def block_comparisons(experiments, names=PAPER, block="comparisons"):
     lines = ["| experiment | comparison (a − b) | difference: mean [95% CI over replicates] "
              "| 95% CI over agents, half width | a higher in | which is higher |",
              "|---|---|---|---|---|---|"]
     roots = _roots(experiments)
-    for name in PAPER:
-        folder, rows, describe = _require(experiments, name, "comparisons")
+    for name in names:
+        folder, rows, describe = _require(experiments, name, block)
         made_conditions = {plot.parse_id(r["point"])[0] for r in rows
                            if depends_on_made_bank(r["metadata"], roots)}
         compared = read_comparisons(folder)
         if not compared:
-            raise BlockError(f"block 'comparisons': {os.path.join(folder, 'comparisons.csv')} "
+            raise BlockError(f"block '{block}': {os.path.join(folder, 'comparisons.csv')} "
                              "is missing or empty (the experiment has no `compare:` section?)")
         for c in compared:
             sweep = [k for k in c if k not in (
@@ -326,19 +329,23 @@ def _made_banks(experiments):
 def block_provenance(experiments):
     """Where the tables were made: the system and the versions of the tools that made
     each bank that differs per release (its provenance.yaml, from tools/make_speech_bank)."""
-    parts = []
+    where = {}  # how a bank was made -> the banks made so, in the order the results name them
     for name, folder in _made_banks(experiments):
         made = plot.read_yaml(os.path.join(folder, "provenance.yaml"))
         if not made:
-            parts.append(f"`{name}` by tools it does not record (no provenance.yaml: an older "
-                         "tools/make_speech_bank made it)")
-            continue
-        tools = [f"{k} {v}" for k, v in made.items() if k != "system"]
-        parts.append(f"`{name}` on {made.get('system', 'an unrecorded system')} by "
-                     + (", ".join(tools[:-1]) + " and " + tools[-1] if len(tools) > 1 else "".join(tools)))
-    if not parts:
+            how = ("by tools it does not record (no provenance.yaml: an older "
+                   "tools/make_speech_bank made it)")
+        else:
+            tools = [f"{k} {v}" for k, v in made.items() if k != "system"]
+            how = (f"on {made.get('system', 'an unrecorded system')} by "
+                   + (", ".join(tools[:-1]) + " and " + tools[-1] if len(tools) > 1 else "".join(tools)))
+        where.setdefault(how, []).append(f"`{name}`")
+    if not where:
         return ["Made from banks that are the same on every release."]
-    return ["Made with the speech bank " + "; ".join(parts) + ". On another release (or other "
+    parts = [(" and ".join(names) if len(names) < 3 else ", ".join(names[:-1]) + " and " + names[-1])
+             + " " + how for how, names in where.items()]
+    banks = sum(len(names) for names in where.values())
+    return [f"Made with the speech bank{'s' if banks > 1 else ''} " + "; ".join(parts) + ". On another release (or other "
             "versions of these tools) the speech bank differs a little, and `--check-readme` "
             "compares exactly what does not hear it (the RL and gesture rows); the rows that hear "
             "it may move, a comparison's verdict too, and are counted (docs/statistics.md, "
@@ -372,6 +379,9 @@ def block_claims(experiments):
 BLOCKS = {"provenance": block_provenance, "claims": block_claims, "paper": block_paper, "affordances": block_affordances,
           "recognisers": block_recognisers,
           "comparisons": block_comparisons, "rl_vs_irl": block_rl_vs_irl,
+          "protocol": lambda e: block_paper(e, PROTOCOL, "protocol"),
+          "protocol_recognisers": lambda e: block_recognisers(e, PROTOCOL[0], "protocol_recognisers"),
+          "protocol_comparisons": lambda e: block_comparisons(e, PROTOCOL, "protocol_comparisons"),
           "trainers": points_block("trainers"), "agent_trainer": points_block("agent_trainer"),
           "learners": block_learners}
 

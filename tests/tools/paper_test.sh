@@ -48,8 +48,14 @@ awk -v a="$(accepted irl_theta_0)" -v b="$(accepted irl_theta_0_75)" 'BEGIN {exi
 "$irl" run "$src/experiments/robot_teaches_robot.yaml" --results results --quiet run.agents=3 run.episodes=30 > /dev/null
 "$irl" run "$src/experiments/trainers.yaml" --results results --quiet run.agents=3 run.episodes=30 > /dev/null
 "$irl" run "$src/experiments/learners.yaml" --results results --quiet run.agents=3 run.episodes=30 > /dev/null
+# And the paper's protocol, one teacher per replicate, on the same small banks: 1 take
+# of each class trains (the speech bank has 5, the gesture bank 2).
+"$irl" run "$src/experiments/paper_protocol.yaml" --results results --quiet "${overrides[@]}" \
+  feedback.train_per_class=1 > /dev/null
+grep -q '^  split: teacher$' results/thresholds_teacher/irl_theta_0_25/metadata.yaml ||
+  { echo "the protocol's point does not record its split"; exit 1; }
 "$src/tools/report" results > /dev/null
-for e in thresholds modalities affordances; do
+for e in thresholds modalities affordances thresholds_teacher; do
   grep -q "^## $e" results/report.md || { echo "no section $e in the report"; exit 1; }
   [[ -f "results/$e.png" ]] || { echo "figure $e.png missing"; exit 1; }
   python3 "$src/tests/tools/check_png.py" "results/$e.png" 600 300  # size from IHDR, not blank
@@ -77,7 +83,7 @@ holder() { grep -l "^<!-- report:$1" "${pages[@]}"; }                # the file 
 for b in provenance paper recognisers comparisons rl_vs_irl; do
   grep -q "^<!-- report:$b" readme.md || { echo "readme: no block $b"; exit 1; }
 done
-for b in trainers agent_trainer learners affordances; do
+for b in trainers agent_trainer learners affordances protocol protocol_recognisers protocol_comparisons; do
   [[ $(holder $b | wc -l) -eq 1 ]] || { echo "block $b is in $(holder $b | wc -l) files, not one"; exit 1; }
 done
 "$src/tools/report" results --readme "${pages[@]}" > /dev/null
@@ -91,6 +97,8 @@ grep -q '^| `paper` | -\?[0-9.]* \[' <<< "$(block trainers 5)" ||
   { echo "docs: the trainers block was not written"; block trainers 5; exit 1; }
 grep -q '^| 0.3 | -\?[0-9.]* \[' <<< "$(block affordances 3)" ||
   { echo "docs: the affordances block was not written"; block affordances 3; exit 1; }
+grep -q '^| thresholds_teacher | RL | -\?[0-9.]* \[' <<< "$(block protocol 3)" ||
+  { echo "docs: the protocol block was not written"; block protocol 3; exit 1; }
 "$src/tools/report" results --check-readme "${pages[@]}" > check.log
 grep -q "report: $(holder learners): its result blocks match the results" check.log ||
   { echo "the check does not name the docs page it checked"; cat check.log; exit 1; }
