@@ -34,7 +34,12 @@ synthetic trainers facing the sensor; train and test subjects apart.
   --seed N              seed (default 2018): the same seed gives the same bank
   --subjects N          subjects in all (default 10)
   --train-subjects N    of which the first N are the train split (default 4)
-  --takes N             recordings per subject and class (default 4)
+  --takes N             recordings per subject and class (default 4); a take depends
+                        only on (seed, subject, class, take), so the first 4 of a bigger
+                        bank are the default bank's. The teacher split (docs/feedback.md)
+                        trains on a subject's first takes and advises with the others:
+                        experiments/paper_protocol.yaml reads a bank made with
+                        --takes 8 --out banks/gestures_teacher
   --classes LIST        comma-separated subset of go_left,go_right,go_home,grasp,place,wipe,abort
   --difficulty LEVEL    clean, default, realistic, hard, or mixed (every level, take by
                         take; default: default, the bank as it has always been made).
