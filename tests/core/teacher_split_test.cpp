@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "feedback/teacher_split.h"
@@ -70,8 +71,9 @@ TEST(TeacherSplit, KeepsOnlyTheTeachersTakesTrainOnTheLowestAndTestOnTheOthers) 
 TEST(TeacherSplit, ATeacherWithTooFewTakesOfAClassIsRefusedNamingBankTeacherAndClass) {
   Bank b = bank(3, 5);
   // s1 loses its take 22 of grasp (class 2): 4 takes left, as many as train.
-  std::erase_if(b.recordings,
-                [](const Recording& r) { return r.speaker == "s1" && r.label == 2 && r.take == 22; });
+  std::erase_if(b.recordings, [](const Recording& r) {
+    return r.speaker == "s1" && r.label == 2 && r.take == 22;
+  });
   b.annotations.resize(b.recordings.size());
   Bank ok = b;
   EXPECT_NO_THROW(split_by_teacher(ok, "s0", 4, "remedy"));  // s0 has 5 of every class

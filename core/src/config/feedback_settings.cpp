@@ -192,8 +192,8 @@ FeedbackSettings resolve_feedback(const ConfigNode& tree, const Registry& regist
     problems.push_back({n->origin(), "feedback.train_per_class",
                         "applies to feedback.split: teacher only; this point splits the banks "
                         "by speaker"});
-  if (const ConfigNode* n = section->find("split"); n != nullptr && settings.split == "teacher" &&
-                                                    settings.delivery == "live")
+  if (const ConfigNode* n = section->find("split");
+      n != nullptr && settings.split == "teacher" && settings.delivery == "live")
     problems.push_back({n->origin(), "feedback.split",
                         "teacher splits the banks of recorded delivery; irl live trains on a "
                         "bank's manifest split"});

@@ -150,10 +150,11 @@ const ModalityPredictions& predictions_for(const Point& point, const Modality& m
   // A replicate's draw of the bank: which recordings it keeps (the teacher split keeps
   // one speaker's) and which of them are test recordings.
   Fnv1a split;
-  for (const auto& r : bank.recordings) split.update(r.file.string() + (r.test ? "\tt\n" : "\tT\n"));
-  const std::string key = fmt::format("{}|{:016x}|{}", fs::weakly_canonical(m.bank).string(),
-                                      split.value(),
-                                      resolved ? resolved->find("recognizer")->to_yaml() : m.name);
+  for (const auto& r : bank.recordings)
+    split.update(r.file.string() + (r.test ? "\tt\n" : "\tT\n"));
+  const std::string key =
+      fmt::format("{}|{:016x}|{}", fs::weakly_canonical(m.bank).string(), split.value(),
+                  resolved ? resolved->find("recognizer")->to_yaml() : m.name);
   std::lock_guard lock(memo_mutex);
   auto& slot = memo[key];
   if (slot) return *slot;

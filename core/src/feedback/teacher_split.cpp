@@ -1,7 +1,6 @@
 #include "feedback/teacher_split.h"
 
 #include <algorithm>
-#include <map>
 #include <set>
 #include <vector>
 
