@@ -75,6 +75,9 @@ grep -q "^Comparisons" results/report.md || { echo "no comparisons in the report
 # written from the results, then checked against them; a changed number fails the
 # check with a diff, and the check changes nothing.
 cp "$src/README.md" readme.md
+# The claims block needs the claims map's results, which this test does not make
+# (tests/tools/claims_map_test.sh writes that block from a tiny map).
+sed -i '/^<!-- report:claims/,/^<!-- \/report:claims -->/d' readme.md
 mkdir docs
 cp "$src"/docs/*.md docs/
 pages=(readme.md docs/*.md)
