@@ -11,7 +11,7 @@ include:
 run:
   agents: 100
   episodes: 500
-  replicates: 5  # each its own draw of the banks' speakers and subjects (docs/statistics.md, Replicates)
+  replicates: 20  # each its own draw of the banks' speakers and subjects (docs/statistics.md, Replicates)
 trainer:
   plugin: oracle
 feedback:
