@@ -41,7 +41,9 @@ std::vector<std::string> merge_hypotheses(const std::string& best, int n,
 
 Decoder::Decoder(const DecoderSettings& settings) : settings_(settings) {
   const auto& dir = settings.model_dir;
-  const std::string hmm = (dir / "en-us").string(), dict = (dir / "cmudict-en-us.dict").string(),
+  const std::filesystem::path acoustic =
+      settings.acoustic_model.empty() ? dir / "en-us" : settings.acoustic_model;
+  const std::string hmm = acoustic.string(), dict = (dir / "cmudict-en-us.dict").string(),
                     lm = (dir / "en-us.lm.bin").string(), grammar = settings.grammar.string();
   for (const auto& p : {hmm, dict})
     if (!std::filesystem::exists(p))
@@ -61,7 +63,13 @@ Decoder::Decoder(const DecoderSettings& settings) : settings_(settings) {
                     maxwpf = std::to_string(settings.maxwpf),
                     lpbeam = fmt::format("{}", settings.lpbeam);
   const char* fwdflat = settings.fwdflat ? "yes" : "no";
-  if (settings.grammar.empty()) {
+  if (!settings.grammars.empty()) {
+    config_ = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-dict", dict.c_str(),
+                          "-bestpath", "yes", "-dither", dither, "-remove_noise", noise, "-beam",
+                          beam.c_str(), "-wbeam", wbeam.c_str(), "-pbeam", pbeam.c_str(), "-ds",
+                          ds.c_str(), "-topn", topn.c_str(), "-maxhmmpf", maxhmmpf.c_str(),
+                          "-logfn", log.c_str(), nullptr);
+  } else if (settings.grammar.empty()) {
     config_ = cmd_ln_init(
         nullptr, ps_args(), TRUE, "-hmm", hmm.c_str(), "-lm", lm.c_str(), "-dict", dict.c_str(),
         "-dither", dither, "-remove_noise", noise, "-beam", beam.c_str(), "-wbeam", wbeam.c_str(),
@@ -80,9 +88,16 @@ Decoder::Decoder(const DecoderSettings& settings) : settings_(settings) {
   decoder_ = ps_init(config_);
   if (decoder_ == nullptr) {
     cmd_ln_free_r(config_);
-    throw std::invalid_argument("pocketsphinx cannot load the model in " + dir.string() +
+    throw std::invalid_argument("pocketsphinx cannot load the model in " +
+                                (settings.acoustic_model.empty() ? dir.string() : hmm) +
                                 (grammar.empty() ? "" : " with the grammar " + grammar));
   }
+  for (const auto& [name, jsgf] : settings.grammars)
+    if (ps_set_jsgf_string(decoder_, name.c_str(), jsgf.c_str()) < 0) {
+      ps_free(decoder_);
+      cmd_ln_free_r(config_);
+      throw std::invalid_argument("pocketsphinx cannot use the grammar '" + name + "':\n" + jsgf);
+    }
 }
 
 Decoder::~Decoder() {
@@ -110,7 +125,7 @@ Hypotheses Decoder::decode(const std::vector<std::int16_t>& samples) {
   int32 score = 0;
   const char* hyp = ps_get_hyp(decoder_, &score);
   const std::string best = hyp != nullptr ? hyp : "";  // before the N-best search
-  if (!settings_.grammar.empty()) {
+  if (!settings_.grammar.empty() || !settings_.grammars.empty()) {
     h.texts = merge_hypotheses(best, 1, [] { return std::optional<std::string>(); });
     h.posterior = logmath_exp(ps_get_logmath(decoder_), ps_get_prob(decoder_));
     return h;
@@ -125,6 +140,12 @@ Hypotheses Decoder::decode(const std::vector<std::int16_t>& samples) {
   });
   if (nbest != nullptr) ps_nbest_free(nbest);
   return h;
+}
+
+Hypotheses Decoder::decode_with(const std::string& name, const std::vector<std::int16_t>& samples) {
+  if (ps_set_search(decoder_, name.c_str()) < 0)
+    throw std::logic_error("Decoder::decode_with: no grammar '" + name + "'");
+  return decode(samples);
 }
 
 }  // namespace irl::speech

@@ -20,6 +20,12 @@ namespace irl::speech {
 struct DecoderSettings {
   std::filesystem::path model_dir = "/usr/share/pocketsphinx/model/en-us";
   std::filesystem::path grammar;  ///< a JSGF file; empty: the generic language model
+  /// The acoustic model folder (-hmm); empty: model_dir/en-us. An adapted model
+  /// (acoustic_adaptation.h) is a folder of its own beside the dictionary's.
+  std::filesystem::path acoustic_model;
+  /// Named JSGF grammars (name, text) in place of the language model and `grammar`,
+  /// each searched by Decoder::decode_with (acoustic adaptation's transcripts).
+  std::vector<std::pair<std::string, std::string>> grammars;
   int nbest = 10;
   bool dither =
       false;  ///< add 1/2-bit noise (pocketsphinx -dither): digital silence has no spectrum
@@ -52,6 +58,9 @@ class Decoder final {
   Decoder& operator=(const Decoder&) = delete;
 
   Hypotheses decode(const std::vector<std::int16_t>& samples);
+
+  /// decode() with the grammar `name` of DecoderSettings::grammars.
+  Hypotheses decode_with(const std::string& name, const std::vector<std::int16_t>& samples);
 
   /// A numeric option as the decoder holds it ("-ds", "-beam"), to check the settings.
   double option(const char* name) const;

@@ -52,6 +52,30 @@ std::mutex espeak_mutex;  // espeak-ng keeps global state
 
 }  // namespace
 
+std::string arpabet_text(const PhonemeSequence& sequence) {
+  std::string out;
+  for (unsigned char p : sequence) {
+    if (p >= std::size(kArpabet)) throw std::logic_error("not an interned phoneme");
+    if (!out.empty()) out += ' ';
+    out += kArpabet[p];
+  }
+  return out;
+}
+
+std::optional<PhonemeSequence> parse_arpabet(const std::string& text) {
+  PhonemeSequence out;
+  std::istringstream symbols(text);
+  std::string symbol;
+  while (symbols >> symbol) {
+    const auto* end = std::end(kArpabet);
+    const auto* it =
+        std::find_if(std::begin(kArpabet), end, [&](const char* a) { return symbol == a; });
+    if (it == end) return std::nullopt;
+    out.push_back(static_cast<unsigned char>(it - std::begin(kArpabet)));
+  }
+  return out;
+}
+
 std::vector<std::string> split_words(const std::string& text) {
   std::vector<std::string> words;
   std::string word;

@@ -38,6 +38,11 @@ class Phonemizer final {
   std::unordered_map<std::string, std::vector<std::string>> words_;
 };
 
+/// A sequence as ARPAbet symbols separated by spaces ("G OW L EH F T"; "" for none).
+std::string arpabet_text(const PhonemeSequence& sequence);
+/// The inverse of arpabet_text; std::nullopt if a symbol is no ARPAbet phoneme.
+std::optional<PhonemeSequence> parse_arpabet(const std::string& text);
+
 /// Lower-cases and splits a text into words (letters, digits and apostrophes).
 std::vector<std::string> split_words(const std::string& text);
 
