@@ -70,7 +70,8 @@ add_dependencies(plugin_tests irl_make_gesture_bank)
 irl_add_test(mlp_tests SOURCES lib/mlp/levenberg_marquardt_test.cpp lib/mlp/fixed_order_test.cpp)
 target_link_libraries(mlp_tests PRIVATE irl_mlp)
 
-irl_add_test(speech_tests SOURCES lib/speech/speech_test.cpp)
+file(GLOB speech_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/speech/*_test.cpp)
+irl_add_test(speech_tests SOURCES ${speech_test_sources})
 target_link_libraries(speech_tests PRIVATE irl_speech)
 
 
