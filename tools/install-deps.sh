@@ -45,6 +45,9 @@ rest=(
   file
   # the speech bank's Festival voices (tools/make_speech_bank --families)
   festival festvox-kallpc16k festvox-kdlpc16k festvox-us-slt-hts
+  # the speech recognisers' acoustic adaptation (adapt: map, mllr) and its tests:
+  # sphinxtrain's bw, map_adapt, mllr_solve and mllr_transform, sphinxbase's sphinx_fe
+  sphinxtrain sphinxbase-utils
   # the cluster path: a real single-node Slurm for the tests (tools/slurm-local.sh)
   slurm-wlm munge
   # fuzzing (tools/fuzz.sh): clang and its libFuzzer and sanitizer runtimes (the
