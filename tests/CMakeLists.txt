@@ -63,7 +63,9 @@ file(GLOB plugin_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plug
 irl_add_test(plugin_tests SOURCES ${plugin_test_sources} plugins/contract.cpp)
 # The recogniser contract makes its gesture bank with the build's irl_make_gesture_bank;
 # gesture_gwr's own tests train on the gesture library's banks.
-target_link_libraries(plugin_tests PRIVATE irl_gesture $<TARGET_NAME_IF_EXISTS:irl_gesture_synth>)
+# speech_adaptation_test plants and damages the speech recognisers' saved adaptations.
+target_link_libraries(plugin_tests PRIVATE irl_gesture irl_speech
+                      $<TARGET_NAME_IF_EXISTS:irl_gesture_synth>)
 add_dependencies(plugin_tests irl_make_gesture_bank)
 
 # The support libraries' own tests (tests/lib mirrors plugins/lib).

@@ -9,8 +9,10 @@
 // model), nbest (10), silence_rms (30: quieter recordings get confidence 0), dither,
 // remove_noise, and the noise-suppression front end: denoise (speexdsp's preprocessor on
 // the samples before decoding), denoise_attenuation_db (15, in [1, 60]),
-// denoise_warmup (1 pass, in [0, 4]), denoise_agc (false); docs/speech.md; and
-// pocketsphinx's search settings, with narrower beams than pocketsphinx's own defaults.
+// denoise_warmup (1 pass, in [0, 4]), denoise_agc (false); docs/speech.md; pocketsphinx's
+// search settings, with narrower beams than pocketsphinx's own defaults; and adapt (none,
+// templates, map, mllr, map+templates: what it learns from the training recordings) with
+// adapt_dir (cache/speech, where that is kept; adaptation.h, docs/speech.md).
 #include "speech_recognizer.h"
 
 namespace irl::speech_docks {
@@ -37,12 +39,13 @@ static const Descriptor& describe_plugin() {
       .doc =
           "pocketsphinx 10-best with DOCKS phonetic matching to a sentence list (Twiefel et al. "
           "2014)",
-      .params = speech::speech_params(decoder_defaults()),
+      .params = speech::speech_params(decoder_defaults(), true),
       .create = [](const CreateArgs& args) -> std::unique_ptr<Plugin> {
         return std::make_unique<speech::SpeechRecognizer>(args, false);
       },
       .trains = false,
-      .inputs = {".wav"}};  // the sentence list and the model are all it knows
+      .trains_with = &speech::adapts,  // adapt: none learns nothing
+      .inputs = {".wav"}};             // a recording is one WAV file
   return d;
 }
 

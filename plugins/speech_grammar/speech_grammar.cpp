@@ -3,7 +3,9 @@
 // sentence decoded, the confidence the decoder's posterior of that hypothesis. The
 // alternative to DOCKS' open-vocabulary decoding with phonetic matching.
 //
-// Parameters: those of speech_docks (nbest is unused), the denoise front end included.
+// Parameters: those of speech_docks (nbest is unused), the denoise front end included;
+// adapt is none, map or mllr: the grammar's hypotheses are the sentences themselves, so the
+// phonetic templates of speech_docks have nothing to add (docs/speech.md, "Adaptation").
 #include "speech_recognizer.h"
 
 namespace irl::speech_grammar {
@@ -20,7 +22,8 @@ static const Descriptor& describe_plugin() {
         return std::make_unique<speech::SpeechRecognizer>(args, true);
       },
       .trains = false,
-      .inputs = {".wav"}};  // the sentence list and the model are all it knows
+      .trains_with = &speech::adapts,  // adapt: none learns nothing
+      .inputs = {".wav"}};             // a recording is one WAV file
   return d;
 }
 

@@ -10,14 +10,17 @@
 #include <fmt/format.h>
 
 #include "denoise.h"
+#include "heard_takes.h"
+#include "irl/file_io.h"
 #include "irl/hash.h"
+#include "program.h"
 #include "wav.h"
 
 namespace irl::speech {
 
 // Measured in docs/speech.md: on the noisy speech bank, with and without.
 constexpr bool kDenoiseByDefault = false;
-std::vector<ParamSpec> speech_params(const DecoderSettings& defaults) {
+std::vector<ParamSpec> speech_params(const DecoderSettings& defaults, bool templates) {
   return {
       text("sentences", "configs/speech/sentences.yaml", "the in-domain sentence list"),
       text("model_dir", defaults.model_dir.string(),
@@ -74,6 +77,15 @@ std::vector<ParamSpec> speech_params(const DecoderSettings& defaults) {
           .at_least(0)
           .at_most(4),
       boolean("denoise_agc", false, "denoise: speexdsp's automatic gain control as well"),
+      choice("adapt", adapt_choices(templates), "none",
+             templates ? "learn from the training recordings: the decoder's hypotheses of them as "
+                         "phonetic templates of their classes, the acoustic model adapted by "
+                         "sphinxtrain (MAP or MLLR), or both (docs/speech.md)"
+                       : "learn from the training recordings: the acoustic model adapted by "
+                         "sphinxtrain (MAP or MLLR; docs/speech.md)"),
+      text("adapt_dir", "cache/speech",
+           "where what adapt learned is saved and reused (\"\": never saved)")
+          .names_output(),
   };
 }
 
@@ -87,18 +99,24 @@ std::string jsgf_grammar(const std::vector<Sentence>& sentences) {
 }
 
 SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
-    : grammar_(grammar),
+    : name_(grammar ? "speech_grammar" : "speech_docks"),
+      params_(args.params),
+      grammar_(grammar),
       silence_rms_(args.params.get_real("silence_rms")),
-      denoise_(args.params.get_bool("denoise")) {
+      denoise_(args.params.get_bool("denoise")),
+      adapt_(parse_adapt(args.params.get_text("adapt"))),
+      adapt_dir_(args.params.get_text("adapt_dir")) {
   denoise_settings_.attenuation_db = args.params.get_real("denoise_attenuation_db");
   denoise_settings_.warmup = static_cast<int>(args.params.get_int("denoise_warmup"));
   denoise_settings_.agc = args.params.get_bool("denoise_agc");
   check(denoise_settings_);
+  if (grammar_ && adapt_.templates)
+    throw std::invalid_argument(
+        "speech_grammar: adapt: templates is speech_docks' (docs/speech.md)");
   const Environment& env = *args.environment;
-  std::vector<std::string> classes;
-  for (int a = 0; a < env.num_actions(); ++a) classes.emplace_back(env.action_name(a));
-  sentences_ = load_sentences(find_config_file(args.params.get_text("sentences")), classes);
-  DecoderSettings settings;
+  for (int a = 0; a < env.num_actions(); ++a) classes_.emplace_back(env.action_name(a));
+  sentences_ = load_sentences(find_config_file(args.params.get_text("sentences")), classes_);
+  DecoderSettings& settings = settings_;
   settings.model_dir = args.params.get_text("model_dir");
   settings.nbest = static_cast<int>(args.params.get_int("nbest"));
   settings.dither = args.params.get_bool("dither");
@@ -121,33 +139,179 @@ SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
 
   phonemizer_ = std::make_unique<Phonemizer>(settings.model_dir / "cmudict-en-us.dict");
   for (const auto& s : sentences_) sentence_phonemes_.push_back(phonemizer_->sequence(s.text));
-  if (grammar_) {
+  if (grammar_ || adapt_.acoustic) {
+    // A grammar, and acoustic adaptation's transcripts, can only hold dictionary words.
     for (const auto& s : sentences_)
       for (const auto& w : split_words(s.text))
         if (!phonemizer_->lookup(w))
           throw std::invalid_argument(fmt::format(
-              "speech_grammar: the word '{}' of \"{}\" is not in the decoder's dictionary, so "
-              "a grammar cannot contain it",
-              w, s.text));
-    const std::string g = jsgf_grammar(sentences_);
-    // One file per instance: several threads create recognisers at once.
-    static std::atomic<int> instances{0};
-    grammar_file_ = std::filesystem::temp_directory_path() /
-                    fmt::format("irl-grammar-{:016x}-{}-{}.jsgf", fnv1a(g), getpid(), instances++);
-
-    std::ofstream(grammar_file_) << g;
-    settings.grammar = grammar_file_;
+              "{}: the word '{}' of \"{}\" is not in the decoder's dictionary, so {} cannot "
+              "contain it",
+              name_, w, s.text, grammar_ ? "a grammar" : "a transcript for acoustic adaptation"));
   }
-  decoder_ = std::make_unique<Decoder>(settings);
-  if (grammar_) std::filesystem::remove(grammar_file_);
+  if (adapt_.acoustic)  // a missing program is said before anything runs
+    for (const char* program : {"sphinx_fe", "pocketsphinx_mdef_convert", "bw", "mllr_solve",
+                                "mllr_transform", "map_adapt"})
+      adaptation_program(program);
+  decoder_ = make_decoder(settings);
+}
+
+std::unique_ptr<Decoder> SpeechRecognizer::make_decoder(const DecoderSettings& base) const {
+  if (!grammar_) return std::make_unique<Decoder>(base);
+  DecoderSettings settings = base;
+  const std::string g = jsgf_grammar(sentences_);
+  // One file per decoder: several threads create recognisers at once.
+  static std::atomic<int> instances{0};
+  settings.grammar = std::filesystem::temp_directory_path() /
+                     fmt::format("irl-grammar-{:016x}-{}-{}.jsgf", fnv1a(g), getpid(), instances++);
+  std::ofstream(settings.grammar) << g;
+  struct Remove {
+    const std::filesystem::path& file;
+    ~Remove() { std::filesystem::remove(file); }
+  } remove{settings.grammar};
+  return std::make_unique<Decoder>(settings);
+}
+
+std::vector<std::int16_t> SpeechRecognizer::samples_heard(const std::filesystem::path& file,
+                                                          std::string* reason) const {
+  const std::vector<std::int16_t> samples = read_wav(file);
+  if (samples.empty()) {
+    *reason = "empty recording";
+    return {};
+  }
+  const double level = rms(samples);
+  if (level < silence_rms_) {
+    *reason = fmt::format("silent (RMS {:.1f})", level);
+    return {};
+  }
+  return denoise_ ? denoise(samples, denoise_settings_) : samples;
+}
+
+void SpeechRecognizer::train(std::span<const Recording> recordings) {
+  if (!adapt_.any()) return;
+  namespace fs = std::filesystem;
+  std::vector<Recording> takes;
+  for (const auto& r : recordings)
+    if (!r.test) takes.push_back(r);
+  if (takes.empty())
+    throw std::invalid_argument(fmt::format(
+        "{}: adapt: {} learns from the training recordings, and there are none (the bank's "
+        "train split is empty)",
+        name_, params_.get_text("adapt")));
+  const std::string name = adaptation_name(name_, params_, takes, classes_);
+  const fs::path folder = adapt_dir_.empty() ? fs::path() : adapt_dir_ / name;
+  std::error_code ec;
+  if (!folder.empty() && fs::exists(folder, ec)) {
+    std::string problem;
+    if (adaptation_intact(folder, &problem)) return use(folder, true);
+    // A damaged folder is never used: learn again and replace it.
+    fmt::print(stderr, "{}: unusable saved adaptation ({}); learning again\n", name_, problem);
+    fs::remove_all(folder, ec);
+  }
+  // Learnt beside its final place and renamed into it, so that a reader sees all or none.
+  const fs::path scratch = (adapt_dir_.empty() ? fs::temp_directory_path() : adapt_dir_) /
+                           ("." + name + "." + temp_suffix());
+  struct Remove {
+    const fs::path& dir;
+    ~Remove() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  } remove{scratch};
+  fs::create_directories(scratch / "model");
+  const std::vector<std::string> files = learn(takes, scratch / "model", scratch / "work");
+  seal_adaptation(scratch / "model", files);
+  if (folder.empty()) return use(scratch / "model", false);
+  fs::rename(scratch / "model", folder, ec);
+  // Another process may have saved the same adaptation meanwhile: it is the same.
+  if (ec && !fs::exists(folder)) throw std::runtime_error(folder.string() + ": " + ec.message());
+  use(folder, false);
+}
+
+std::vector<std::string> SpeechRecognizer::learn(std::span<const Recording> takes,
+                                                 const std::filesystem::path& model,
+                                                 const std::filesystem::path& work) {
+  std::vector<std::string> files;
+  std::vector<std::vector<std::int16_t>> heard(takes.size());
+  std::vector<std::string> reasons(takes.size());
+  for (std::size_t i = 0; i < takes.size(); ++i)
+    heard[i] = samples_heard(takes[i].file, &reasons[i]);
+  std::string transcripts;
+  if (adapt_.acoustic) {
+    // The transcript of a take: the sentence of its class that a decoder restricted to
+    // that class's sentences hears (the bank says the class, not the words).
+    DecoderSettings by_class = settings_;
+    for (std::size_t c = 0; c < classes_.size(); ++c) {
+      std::vector<Sentence> of_class;
+      for (const auto& s : sentences_)
+        if (s.label == static_cast<int>(c)) of_class.push_back(s);
+      if (!of_class.empty()) by_class.grammars.emplace_back(classes_[c], jsgf_grammar(of_class));
+    }
+    Decoder transcriber(by_class);
+    std::vector<AdaptationTake> adaptation;
+    for (std::size_t i = 0; i < takes.size(); ++i) {
+      const std::string& label = classes_[static_cast<std::size_t>(takes[i].label)];
+      std::string said;
+      if (!heard[i].empty()) {
+        const Hypotheses h = transcriber.decode_with(label, heard[i]);
+        if (!h.texts.empty()) said = fmt::format("{}", fmt::join(split_words(h.texts[0]), " "));
+      }
+      transcripts += fmt::format(
+          "{} {} {}\n", label, file_hash(takes[i].file),
+          said.empty() ? "(left out: " + (reasons[i].empty() ? "no hypothesis" : reasons[i]) + ")"
+                       : said);
+      if (!said.empty()) adaptation.push_back({heard[i], said});
+    }
+    write_file_atomically(model / "transcripts.txt", transcripts);
+    files.push_back("transcripts.txt");
+    AcousticAdaptation how;
+    how.method = *adapt_.acoustic;
+    how.model =
+        settings_.acoustic_model.empty() ? settings_.model_dir / "en-us" : settings_.acoustic_model;
+    how.dictionary = settings_.model_dir / "cmudict-en-us.dict";
+    how.dither = settings_.dither;
+    how.remove_noise = settings_.remove_noise;
+    adapt_acoustic_model(how, adaptation, work, model / "en-us");
+    for (const auto& f : adapted_files(how.method)) files.push_back("en-us/" + f);
+    DecoderSettings adapted = settings_;
+    adapted.acoustic_model = model / "en-us";
+    decoder_ = make_decoder(adapted);
+  }
+  if (adapt_.templates) {
+    // What the (adapted) decoder hears of each take.
+    std::vector<HeardTake> heard_takes;
+    for (std::size_t i = 0; i < takes.size(); ++i) {
+      HeardTake t;
+      t.label = takes[i].label;
+      t.recording = file_hash(takes[i].file);
+      if (!heard[i].empty()) t.texts = decoder_->decode(heard[i]).texts;
+      for (const auto& text : t.texts) t.phonemes.push_back(phonemizer_->sequence(text));
+      heard_takes.push_back(std::move(t));
+    }
+    write_file_atomically(model / "heard.txt", heard_takes_to_text(heard_takes, classes_));
+    files.push_back("heard.txt");
+  }
+  return files;
+}
+
+void SpeechRecognizer::use(const std::filesystem::path& model, bool load_model) {
+  if (adapt_.acoustic && load_model) {
+    DecoderSettings adapted = settings_;
+    adapted.acoustic_model = model / "en-us";
+    decoder_ = make_decoder(adapted);
+  }
+  if (adapt_.templates) {
+    const std::filesystem::path file = model / "heard.txt";
+    templates_ = make_templates(heard_takes_from_text(read_file(file), file.string(), classes_),
+                                settings_.nbest);
+  }
 }
 
 Recognition SpeechRecognizer::recognize(const std::filesystem::path& file) {
-  const std::vector<std::int16_t> samples = read_wav(file);
-  if (samples.empty()) return {{kNoLabel, 0.0}, "empty recording"};
-  const double level = rms(samples);
-  if (level < silence_rms_) return {{kNoLabel, 0.0}, fmt::format("silent (RMS {:.1f})", level)};
-  const Hypotheses h = decoder_->decode(denoise_ ? denoise(samples, denoise_settings_) : samples);
+  std::string reason;
+  const std::vector<std::int16_t> samples = samples_heard(file, &reason);
+  if (samples.empty()) return {{kNoLabel, 0.0}, reason};
+  const Hypotheses h = decoder_->decode(samples);
   if (h.texts.empty()) return {{kNoLabel, 0.0}, "no hypothesis"};
   std::vector<PhonemeSequence> heard;
   for (const auto& t : h.texts) heard.push_back(phonemizer_->sequence(t));
@@ -157,6 +321,13 @@ Recognition SpeechRecognizer::recognize(const std::filesystem::path& file) {
   if (grammar_) {
     return {{s.label, std::clamp(h.posterior, 0.0, 1.0)},
             fmt::format("\"{}\" (posterior {:.3f})", said, h.posterior)};
+  }
+  if (const TemplateMatch t = exact_template(heard, templates_); template_wins(m, t)) {
+    const Template& x = templates_[static_cast<std::size_t>(t.template_index)];
+    return {{x.label, t.confidence},
+            fmt::format("\"{}\" = template \"{}\" of {} (heard for it in {} of {} takes)",
+                        h.texts[static_cast<std::size_t>(t.hypothesis)], x.text,
+                        classes_[static_cast<std::size_t>(x.label)], x.takes, x.takes + x.others)};
   }
   return {{s.label, m.confidence}, fmt::format("\"{}\" ~ \"{}\" (L={})", said, s.text, m.distance)};
 }
