@@ -74,14 +74,16 @@
 
   // ---------------------------------------------------------------- connection
 
-  const token = new URLSearchParams(location.search).get("token");
   let socket = null;
   let retryDelay = 500;
 
+  // The page lives at /TOKEN/: the socket is its neighbour /TOKEN/ws, so the token
+  // travels in the address (there is no cookie: docs/live.md, Security).
   function socketUrl() {
-    const scheme = location.protocol === "https:" ? "wss:" : "ws:";
-    const query = token ? `?token=${encodeURIComponent(token)}` : "";
-    return `${scheme}//${location.host}/ws${query}`;
+    const url = new URL("ws", location.href);
+    url.protocol = location.protocol === "https:" ? "wss:" : "ws:";
+    url.hash = "";
+    return url.href;
   }
 
   function connect() {

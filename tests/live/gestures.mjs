@@ -88,7 +88,8 @@ await test.run(async (t) => {
       });
       p.on("response", (r) => {
         const url = new URL(r.url());
-        if (url.pathname.startsWith("/mediapipe/pose/")) served.set(url.pathname.slice(16), r.status());
+        const below = `/${irl.token}/mediapipe/pose/`;  // the page's files live below its token
+        if (url.pathname.startsWith(below)) served.set(url.pathname.slice(below.length), r.status());
       });
     },
   });

@@ -163,7 +163,7 @@ export class LiveTest {
     proc.url = url.href;
     proc.origin = url.origin;
     proc.port = Number(url.port);
-    proc.token = url.searchParams.get("token");
+    proc.token = url.pathname.split("/")[1];  // the page lives at /TOKEN/
     proc.session = path.resolve(this.tmp, sess[1]);
     this.log("irl live at", proc.url, "session", proc.session);
     return proc;

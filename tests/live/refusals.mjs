@@ -75,8 +75,10 @@ await test.run(async (t) => {
     ["/", {}], ["/index.html", {}], ["/live.js", {}], ["/live.css", {}],
     ["/?token=", {}], [`/?token=${wrong}`, {}], [`/?token=${token}x`, {}], [`/live.js?token=${wrong}`, {}],
     [`/?Token=${token}`, {}], [`/?token=${token.toUpperCase() === token ? token.toLowerCase() : token.toUpperCase()}`, {}],
-    ["/", { Cookie: `token=${wrong}` }], ["/", { Cookie: `irl_token=${wrong}` }],
-    ["/ws", upgrade], [`/ws?token=${wrong}`, upgrade], ["/ws", { ...upgrade, Cookie: `token=${wrong}` }],
+    [`/${wrong}/`, {}], [`/${wrong}/live.js`, {}], [`/${token}x/`, {}], [`/x/${token}/`, {}],
+    ["/", { Cookie: `token=${token}` }], ["/", { Cookie: `irl_token=${token}` }],
+    ["/ws", upgrade], [`/ws?token=${wrong}`, upgrade], [`/${wrong}/ws`, upgrade],
+    ["/ws", { ...upgrade, Cookie: `irl_token=${token}` }],
   ];
   for (const [target, headers] of refusedTargets) {
     const answer = await rawRequest(port, target, { headers });
@@ -89,13 +91,13 @@ await test.run(async (t) => {
   const early = stepLines(irl.session);
   check(early.length === 0, `the agent ran before any page with the token connected: ${early.length} step lines`);
 
-  // With the token: the page; the cookie it sets works alone.
-  const page0 = await rawRequest(port, `/?token=${token}`);
-  check(page0.status === 200 && page0.body.includes("live.js"), `GET /?token= answered ${page0.status}`);
-  const cookie = (page0.headers["set-cookie"] || "").split(";")[0];
-  check(cookie.includes(token), `the first load set no cookie with the token: ${page0.headers["set-cookie"]}`);
-  const byCookie = await rawRequest(port, "/live.js", { headers: { Cookie: cookie } });
-  check(byCookie.status === 200 && byCookie.body.includes("irlLive"), `GET /live.js with the cookie answered ${byCookie.status}`);
+  // With the token: the page at /TOKEN/, which sets no cookie; the query's form is sent there.
+  const page0 = await rawRequest(port, `/${token}/`);
+  check(page0.status === 200 && page0.body.includes("live.js"), `GET /TOKEN/ answered ${page0.status}`);
+  check(!page0.headers["set-cookie"], `the page set a cookie: ${page0.headers["set-cookie"]}`);
+  const byQuery = await rawRequest(port, `/?token=${token}`);
+  check(byQuery.status === 303 && byQuery.headers.location === `/${token}/`,
+        `GET /?token= answered ${byQuery.status} to ${byQuery.headers.location}`);
 
   // Path traversal, raw targets with the token: never a file outside web/.
   const outside = [
@@ -116,8 +118,9 @@ await test.run(async (t) => {
   ];
   for (const target of traversals) {
     const sep = target.includes("?") ? "&" : "?";
-    for (const [withToken, headers] of [[`${target}${sep}token=${token}`, {}], [target, { Cookie: cookie }]]) {
-      const answer = await rawRequest(port, withToken, { headers });
+    const inPath = target.startsWith("/") ? `/${token}${target}` : `/${token}/${target}`;
+    for (const withToken of [`${target}${sep}token=${token}`, inPath]) {
+      const answer = await rawRequest(port, withToken);
       for (const marker of outside) {
         check(!answer.body.includes(marker), `GET ${withToken} returned a file outside the UI folder (status ${answer.status})`);
       }

@@ -116,7 +116,7 @@ class WebServerTest : public ::testing::Test {
     return *server_;
   }
   std::uint16_t port() const { return server_->port(); }
-  std::string ws_target() const { return "/ws?token=" + kToken; }
+  std::string ws_target() const { return "/" + kToken + "/ws"; }
 
   fs::path root_, ui_;
   Events events_;
@@ -152,17 +152,38 @@ TEST_F(WebServerTest, WrongTokenIs401) {
   expect_refused(request(port(), "/index.html?token=" + kToken.substr(0, 31)));
   expect_refused(request(port(), "/index.html?token=" + kToken + "0"));
   expect_refused(request(port(), "/index.html?tok=" + kToken));
-  expect_refused(request(port(), "/index.html", "irl_token=ffffffffffffffffffffffffffffffff"));
+  expect_refused(request(port(), "/ffffffffffffffffffffffffffffffff/index.html"));
+  expect_refused(request(port(), "/" + kToken.substr(0, 31) + "/index.html"));
+  expect_refused(request(port(), "/" + kToken + "0/index.html"));
+  expect_refused(request(port(), "/x/" + kToken + "/index.html"));  // not the first segment
+  expect_refused(request(port(), "/index.html/" + kToken));
   expect_refused(request(port(), "/index.html", "other=" + kToken));
 }
 
-TEST_F(WebServerTest, TokenInQueryServesTheFileAndSetsTheCookie) {
+// There is no cookie: one holding the token would be sent to every port of the host, so
+// to any other local server the person opens. A cookie is no token, and none is set.
+TEST_F(WebServerTest, ACookieIsNoToken) {
   start();
-  const Reply r = request(port(), "/index.html?token=" + kToken);
+  expect_refused(request(port(), "/live.js", "a=b; irl_token=" + kToken + "; c=d"));
+  expect_refused(request(port(), "/index.html", "irl_token=" + kToken));
+  WsClient c(port(), "/ws", "irl_token=" + kToken);
+  EXPECT_FALSE(c.ok());
+  EXPECT_EQ(c.response_status(), 401u);
+  for (const std::string& target : {"/" + kToken + "/", "/" + kToken + "/live.js", "/live.js?token=" + kToken,
+                                   "/?token=" + kToken, "/" + kToken}) {
+    const Reply r = request(port(), target);
+    ASSERT_EQ(r.error, "") << target;
+    EXPECT_EQ(r.header("set-cookie"), "") << target;
+  }
+}
+
+TEST_F(WebServerTest, TokenInPathServesThePage) {
+  start();
+  const Reply r = request(port(), "/" + kToken + "/");
   ASSERT_EQ(r.error, "");
   EXPECT_EQ(r.status, 200u);
   EXPECT_EQ(r.body, "<!doctype html><title>irl live</title>");
-  EXPECT_EQ(r.header("set-cookie"), "irl_token=" + kToken + "; Path=/; HttpOnly; SameSite=Strict");
+  EXPECT_EQ(request(port(), "/" + kToken + "/index.html").body, r.body);
   EXPECT_EQ(r.header("cache-control"), "no-store");
   EXPECT_EQ(r.header("x-content-type-options"), "nosniff");
   const std::string csp = r.header("content-security-policy");
@@ -173,27 +194,45 @@ TEST_F(WebServerTest, TokenInQueryServesTheFileAndSetsTheCookie) {
   EXPECT_NE(csp.find("default-src 'none'"), std::string::npos) << csp;
 }
 
-TEST_F(WebServerTest, CookieAloneServes) {
+// The page's relative addresses carry the token in their path; a client that is no page
+// may give it in the query.
+TEST_F(WebServerTest, TokenInPathOrQueryServesAFile) {
   start();
-  const Reply r = request(port(), "/live.js", "a=b; irl_token=" + kToken + "; c=d");
-  ASSERT_EQ(r.error, "");
-  EXPECT_EQ(r.status, 200u);
-  EXPECT_EQ(r.body, "console.log('live');");
-  EXPECT_EQ(r.header("set-cookie"), "");
+  for (const std::string& target : {"/" + kToken + "/live.js", "/live.js?token=" + kToken}) {
+    const Reply r = request(port(), target);
+    ASSERT_EQ(r.error, "") << target;
+    EXPECT_EQ(r.status, 200u) << target;
+    EXPECT_EQ(r.body, "console.log('live');") << target;
+  }
+  EXPECT_EQ(request(port(), "/" + kToken + "/sub/icon.svg").body, "<svg/>");
+}
+
+// The page lives at /TOKEN/ (so that its relative addresses resolve below the token):
+// the address with the token in the query, or without the final slash, is sent there.
+TEST_F(WebServerTest, PageAddressesElsewhereAreRedirectedBelowTheToken) {
+  start();
+  for (const std::string& target : {"/?token=" + kToken, "/index.html?token=" + kToken, "/" + kToken,
+                                   "/" + kToken + "?token=" + kToken}) {
+    const Reply r = request(port(), target);
+    ASSERT_EQ(r.error, "") << target;
+    EXPECT_EQ(r.status, 303u) << target;
+    EXPECT_EQ(r.header("location"), "/" + kToken + "/") << target;
+    EXPECT_EQ(r.body.find("<!doctype"), std::string::npos) << target;
+  }
 }
 
 // The files are read at start: an edit shows once the server starts again.
 TEST_F(WebServerTest, RootServesIndexAndEditsShowAfterARestart) {
   start();
-  Reply r = request(port(), "/?token=" + kToken);
+  Reply r = request(port(), "/" + kToken + "/");
   EXPECT_EQ(r.status, 200u);
   EXPECT_EQ(r.body, "<!doctype html><title>irl live</title>");
   write_file(ui_ / "index.html", "edited");
-  r = request(port(), "/?token=" + kToken);
+  r = request(port(), "/" + kToken + "/");
   EXPECT_EQ(r.body, "<!doctype html><title>irl live</title>");
   server_.reset();
   start();
-  r = request(port(), "/?token=" + kToken);
+  r = request(port(), "/" + kToken + "/");
   EXPECT_EQ(r.body, "edited");
 }
 
@@ -213,7 +252,7 @@ TEST_F(WebServerTest, ContentTypes) {
       {"/data.json", "application/json"}, {"/module.wasm", "application/wasm"},
       {"/sub/icon.svg", "image/svg+xml"}, {"/blob.bin", "application/octet-stream"}};
   for (const auto& [path, type] : expected) {
-    const Reply r = request(port(), path + "?token=" + kToken);
+    const Reply r = request(port(), "/" + kToken + path);
     EXPECT_EQ(r.status, 200u) << path;
     EXPECT_EQ(r.header("content-type").substr(0, type.size()), type) << path;
   }
@@ -229,6 +268,7 @@ TEST_F(WebServerTest, PathTraversalAndUnlistedFilesAre404) {
         "/sub/../index.html"}) {
     SCOPED_TRACE(path);
     expect_not_found(request(port(), path + "?token=" + kToken));
+    expect_not_found(request(port(), "/" + kToken + path));
   }
   // Absolute-form targets are not in the list either.
   expect_not_found(request(port(), "http://127.0.0.1/etc/passwd?token=" + kToken));
@@ -270,7 +310,7 @@ TEST_F(WebServerTest, MediaPipePoseFilesAreServedByExactNameOnly) {
 TEST_F(WebServerTest, OnlyGetAndHead) {
   start();
   for (const std::string verb : {"POST", "PUT", "DELETE", "OPTIONS"}) {
-    const Reply r = request(port(), "/index.html?token=" + kToken, {}, verb);
+    const Reply r = request(port(), "/" + kToken + "/index.html", {}, verb);
     EXPECT_EQ(r.status, 405u) << verb;
     EXPECT_EQ(r.body.find("<!doctype"), std::string::npos);
   }
@@ -322,9 +362,9 @@ TEST_F(WebServerTest, MessagesReachTheHandlerWithClientAndFlag) {
   EXPECT_EQ(events_.messages[1].data, std::string("RIFF\0\x01", 6));
 }
 
-TEST_F(WebServerTest, CookieAloneUpgrades) {
+TEST_F(WebServerTest, TokenInQueryUpgradesToo) {
   start();
-  WsClient c(port(), "/ws", "irl_token=" + kToken);
+  WsClient c(port(), "/ws?token=" + kToken);
   ASSERT_TRUE(c.ok()) << c.error();
   EXPECT_TRUE(events_.wait([&] { return events_.opened.size() == 1; }));
 }
@@ -418,16 +458,15 @@ TEST_F(WebServerTest, MessagesOfManyChunksArriveWholeUpToTheLimit) {
   EXPECT_EQ(events_.messages.size(), 1u);
 }
 
-// Another local page (another port's origin) is refused the socket, with the token and
-// the cookie; the page's own origin, and a client that is no browser (no Origin), are not.
+// Another local page (another port's origin) is refused the socket, even with the token;
+// the page's own origin, and a client that is no browser (no Origin), are not.
 TEST_F(WebServerTest, UpgradeFromAnotherOriginIsRefused) {
   start();
   const std::string own = "http://127.0.0.1:" + std::to_string(port());
-  const std::string cookie = "irl_token=" + kToken;
   for (const std::string& origin : {std::string("http://127.0.0.1:1"), std::string("http://localhost:") +
                                         std::to_string(port()), std::string("null"),
                                     std::string("https://127.0.0.1:") + std::to_string(port())}) {
-    WsClient c(port(), ws_target(), cookie, origin);
+    WsClient c(port(), ws_target(), "", origin);
     EXPECT_FALSE(c.ok()) << origin;
     EXPECT_EQ(c.response_status(), 403u) << origin;
     EXPECT_NE(c.response_body().find("may not open this session"), std::string::npos) << c.response_body();
@@ -512,7 +551,7 @@ TEST_F(WebServerTest, ClientGoingAwayIsReported) {
 TEST_F(WebServerTest, PortZeroGivesARealPort) {
   start();
   EXPECT_NE(port(), 0);
-  EXPECT_EQ(request(port(), "/?token=" + kToken).status, 200u);
+  EXPECT_EQ(request(port(), "/" + kToken + "/").status, 200u);
 }
 
 TEST_F(WebServerTest, PortInUseThrowsNamingIt) {

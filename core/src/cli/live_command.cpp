@@ -317,7 +317,7 @@ int live_command(int argc, char** argv) {
                "[irl] warning: listening on {}: the page (and the agent) can be reached from "
                "other machines by anyone with the token\n",
                address);
-  fmt::print("irl live: open http://{}:{}/?token={}\n", url_host(address), server->port(),
+  fmt::print("irl live: open http://{}:{}/{}/\n", url_host(address), server->port(),
              server_options.token);
   fmt::print("irl live: session {}\n", options.dir.string());
   std::fflush(stdout);

@@ -53,7 +53,6 @@ constexpr auto kCloseGrace = 500ms;                    // for close handshakes a
 constexpr auto kStopBackstop = 3s;                     // then the io_context is stopped
 constexpr std::string_view kUnauthorized =
     "401: this page needs the session token printed by irl live";
-constexpr std::string_view kCookieName = "irl_token";
 
 bool token_equal(std::string_view given, std::string_view expected) {
   if (given.size() != expected.size()) return false;  // the length is no secret
@@ -119,24 +118,26 @@ bool query_has_token(std::string_view query, std::string_view token) {
   return found;
 }
 
-template <class Fields>
-bool cookie_has_token(const Fields& fields, std::string_view token) {
-  bool found = false;
-  for (auto it = fields.find(http::field::cookie); it != fields.end() && it->name() == http::field::cookie;
-       ++it) {
-    std::string_view header(it->value().data(), it->value().size());
-    while (!header.empty()) {
-      const auto semi = header.find(';');
-      std::string_view item = header.substr(0, semi);
-      header = semi == std::string_view::npos ? std::string_view{} : header.substr(semi + 1);
-      while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
-      while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
-      const auto eq = item.find('=');
-      if (eq == std::string_view::npos || item.substr(0, eq) != kCookieName) continue;
-      if (token_equal(item.substr(eq + 1), token)) found = true;
-    }
+/// A request's target once its token is checked: `/TOKEN/live.js` (the page's own
+/// addresses: the token is the path's first segment, so every relative address of the
+/// page carries it and no cookie is needed) or `/live.js?token=TOKEN` (a client that is no
+/// page) both ask for `/live.js`.
+struct Resource {
+  std::string_view path;  ///< below the token: "" for `/TOKEN`, "/" for `/TOKEN/`
+  bool in_path = false;   ///< the token was the path's first segment
+};
+
+std::optional<Resource> resource_of(std::string_view target, std::string_view token) {
+  const Target t = split_target(target);
+  if (t.path.size() > 1 && t.path.front() == '/') {
+    const std::string_view rest = t.path.substr(1);
+    const auto slash = rest.find('/');
+    const std::string_view first = rest.substr(0, slash);
+    if (token_equal(first, token))
+      return Resource{slash == std::string_view::npos ? std::string_view{} : rest.substr(slash), true};
   }
-  return found;
+  if (query_has_token(t.query, token)) return Resource{t.path, false};
+  return std::nullopt;
 }
 
 std::string content_type_for(const std::filesystem::path& file) {
@@ -273,7 +274,8 @@ struct WebServer::Impl {
   void shutdown_all();
   void client_gone(int id);
 
-  bool authorised(const http::request<http::string_body>& req, bool* via_query) const;
+  /// What the request asks for below its token; nullopt without the token.
+  std::optional<Resource> authorised(const http::request<http::string_body>& req) const;
   /// Why a WebSocket upgrade from a page of another origin is refused ("": it is not).
   std::string foreign_origin(const http::request<http::string_body>& req) const;
   http::response<http::string_body> respond(const http::request<http::string_body>& req) const;
@@ -503,16 +505,15 @@ class WebServer::Impl::HttpSession final : public Connection,
     http::request<http::string_body> req = parser_->release();
     parser_.reset();
     if (websocket::is_upgrade(req)) {
-      bool via_query = false;
-      const bool ok = impl_.authorised(req, &via_query);
-      if (const std::string refusal = ok ? impl_.foreign_origin(req) : ""; !refusal.empty()) {
+      const std::optional<Resource> asked = impl_.authorised(req);
+      if (const std::string refusal = asked ? impl_.foreign_origin(req) : ""; !refusal.empty()) {
         response_ = impl_.refuse(req, http::status::forbidden, refusal);
         http::async_write(stream_, response_, [self = shared_from_this()](beast::error_code wec, std::size_t) {
           self->on_write(wec);
         });
         return;
       }
-      if (ok && split_target(std::string_view(req.target().data(), req.target().size())).path == "/ws") {
+      if (asked && asked->path == "/ws") {
         moved_ = true;
         auto ws = std::make_shared<WsSession>(impl_, std::move(stream_));
         impl_.track(ws);
@@ -693,10 +694,8 @@ http::response<http::string_body> WebServer::Impl::refuse(const http::request<ht
   return res;
 }
 
-bool WebServer::Impl::authorised(const http::request<http::string_body>& req, bool* via_query) const {
-  const Target t = split_target(std::string_view(req.target().data(), req.target().size()));
-  *via_query = query_has_token(t.query, options.token);
-  return *via_query || cookie_has_token(req, options.token);
+std::optional<Resource> WebServer::Impl::authorised(const http::request<http::string_body>& req) const {
+  return resource_of(std::string_view(req.target().data(), req.target().size()), options.token);
 }
 
 void WebServer::Impl::add_common_headers(http::response<http::string_body>& res,
@@ -727,21 +726,27 @@ http::response<http::string_body> WebServer::Impl::respond(const http::request<h
     if (req.method() != http::verb::head) res.body() = std::move(body);
   };
 
-  bool via_query = false;
-  if (!authorised(req, &via_query)) {
+  const std::optional<Resource> asked = authorised(req);
+  if (!asked) {
     text(http::status::unauthorized, std::string(kUnauthorized));
     return res;
   }
-  if (via_query)
-    res.set(http::field::set_cookie,
-            std::string(kCookieName) + "=" + options.token + "; Path=/; HttpOnly; SameSite=Strict");
   if (req.method() != http::verb::get && req.method() != http::verb::head) {
     res.set(http::field::allow, "GET, HEAD");
     text(http::status::method_not_allowed, "405: only GET and HEAD");
     return res;
   }
-  const Target t = split_target(std::string_view(req.target().data(), req.target().size()));
-  std::optional<std::string> path = percent_decode(t.path, true);
+  // The page lives at /TOKEN/, so that its relative addresses (scripts, the worklet,
+  // MediaPipe's files, the socket) carry the token: /TOKEN and the query's /?token=
+  // (the address irl live printed before) are sent there.
+  const bool page = asked->path.empty() || asked->path == "/" || asked->path == "/index.html";
+  if (page && (!asked->in_path || asked->path.empty())) {
+    res.result(http::status::see_other);
+    res.set(http::field::location, "/" + options.token + "/");
+    res.content_length(0);
+    return res;
+  }
+  std::optional<std::string> path = percent_decode(asked->path, true);
   if (path && *path == "/") path = "/index.html";
   const auto it = path ? files.find(*path) : files.end();
   if (it == files.end()) {

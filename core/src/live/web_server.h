@@ -1,8 +1,9 @@
 // The live session's edge (docs/live.md, "Security" and "The WebSocket protocol"):
 // an HTTP and WebSocket server on Boost.Beast that serves the UI folder's files and
 // carries the page's messages. Every request and upgrade must carry the session
-// token (query `token=` or the cookie the first page load sets); without it the
-// answer is 401 and nothing else. Only the files found in the UI folder at start
+// token: the page lives at /TOKEN/ (so its relative addresses carry it; no cookie,
+// which a browser would send to every port of the host), and a client that is no page
+// may give it as the query's `token=`; without it the answer is 401 and nothing else. Only the files found in the UI folder at start
 // are served, by exact name. The server parses nothing of the protocol itself: it
 // bounds each message's size and hands text and binary messages to the handler,
 // which owns the protocol.
