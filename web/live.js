@@ -52,6 +52,7 @@
     fusedBar: $("fused-bar"), thetaMark: $("theta-mark"), fusedDetail: $("fused-detail"),
     curve: $("curve"), utterances: $("utterances"), uttEmpty: $("utt-empty"),
     theta: $("theta"), modalities: $("modalities"), fps: $("fps"),
+    taskEnvironment: $("task-environment"), taskText: $("task-text"), taskParams: $("task-params"),
   };
 
   const session = {
@@ -198,6 +199,24 @@
     for (const listener of irlLive.listeners) listener(message);
   }
 
+  // The task panel: the environment's description and its parameters (the rewards).
+  function showTask(task) {
+    if (!task || typeof task !== "object") return;
+    ui.taskEnvironment.textContent = String(task.environment ?? "");
+    ui.taskText.textContent = String(task.text ?? "");
+    const rows = (Array.isArray(task.params) ? task.params : []).map((p) => {
+      const row = document.createElement("div");
+      const dt = document.createElement("dt");
+      dt.textContent = String(p.name ?? "");
+      const dd = document.createElement("dd");
+      dd.textContent = String(p.value ?? "");
+      row.title = String(p.doc ?? "");
+      row.append(dt, dd);
+      return row;
+    });
+    ui.taskParams.replaceChildren(...rows);
+  }
+
   function remember(message) {
     irlLive.messages.push(message);
     if (irlLive.messages.length > MESSAGES_KEPT) {
@@ -221,6 +240,7 @@
       document.title = `irl live · ${m.experiment ?? ""}`;
       ui.theta.textContent = session.thetaMin ?? "–";
       ui.modalities.textContent = session.modalities.map((x) => `${x.name} (${x.source})`).join(", ") || "–";
+      showTask(m.task);
       buildClasses();
       buildPredictionCards();
       setTheta();
@@ -229,6 +249,16 @@
       const done = Number(m.episodes_done ?? session.curve.length) || 0;
       if (done) ui.episode.textContent = countOf(done, session.episodes);
       drawCurve();
+      // What the session holds (a reload, a resumed session, a second page): its
+      // recordings, still correctable, and where the agent is.
+      for (const r of Array.isArray(m.recordings) ? m.recordings : []) {
+        const kind = r.kind === "gesture" ? "gesture" : "utterance";
+        addRecording(r, kind, { restored: true });
+        if (r.corrected) handlers.corrected({ [kind]: r[kind], label: r.meant });
+      }
+      const last = [m.last_decision, m.last_step].filter((x) => x && typeof x === "object");
+      last.sort((a, b) => (a.episode - b.episode) || (a.step - b.step) || (a.type === "decision" ? -1 : 1));
+      for (const x of last) if (x.type === "decision" || x.type === "step") handlers[x.type](x);
       // A page that connects while the agent waits for advice.
       const open = m.ask ?? m.asking;
       if (open && typeof open === "object") {
@@ -849,11 +879,12 @@
 
   // One of the session's recordings, utterance or gesture (`kind`), with what was
   // recognised and a choice of what the person meant (a correction of the session's bank).
-  function addRecording(m, kind) {
+  // A restored one (from hello) takes no pending item of the list: it was not just sent.
+  function addRecording(m, kind, { restored = false } = {}) {
     const n = m[kind];
     const key = `${kind}:${n}`;
     const known = session.recordings.get(key);
-    const li = known?.li ?? (kind === "utterance" ? session.pendingUtterances.shift() : null) ??
+    const li = known?.li ?? (kind === "utterance" && !restored ? session.pendingUtterances.shift() : null) ??
       document.createElement("li");
     li.className = "utt";
     li.dataset.kind = kind;

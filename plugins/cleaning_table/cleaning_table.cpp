@@ -30,7 +30,16 @@ const Descriptor& describe_plugin() {
         return std::make_unique<CleaningTable>(
             p.get_text("initial_goblet"), p.get_real("reward_final"), p.get_real("reward_failed"),
             p.get_real("reward_step"));
-      }};
+      },
+      .task =
+          "The robot's hand cleans both sides of a table; a goblet stands on one of them. "
+          "The sponge is taken (grasp) and put back (place) at home, and wipes only a side "
+          "where the goblet does not stand, so the goblet is carried to a clean side (grasp, "
+          "go, place) with a free hand. The task is done when both sides are clean and the "
+          "hand is free at home. Wiping under the goblet or at home, grasping with a full "
+          "hand, placing the goblet at home or the sponge away from home, and abort fail and "
+          "end the episode. The clean table earns reward_final, a failure reward_failed, "
+          "every other step reward_step."};
   return d;
 }
 

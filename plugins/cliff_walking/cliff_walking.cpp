@@ -42,7 +42,12 @@ static const Descriptor& describe_plugin() {
               if (is_cliff(to)) return CellOutcome{kStart, cliff, fails, false};
               return CellOutcome{to, step, false, to == kGoal};
             });
-      }};
+      },
+      .task =
+          "The agent walks from the bottom-left corner of a 4 x 12 grid to the bottom-right "
+          "one, along a cliff that fills the bottom row between them. Every step earns "
+          "reward_step; stepping into the cliff earns reward_cliff and sends the agent back "
+          "to the start (with cliff_fails, it ends the episode as a failure)."};
   return d;
 }
 

@@ -32,7 +32,12 @@ static const Descriptor& describe_plugin() {
               to.row = std::max(0, to.row - kWind[from.col]);
               return CellOutcome{to, reward, false, to == kGoal};
             });
-      }};
+      },
+      .task =
+          "The agent crosses a 7 x 10 grid from (row 3, column 0) to the goal at (3, 7) "
+          "while an upward wind in the middle columns (1 or 2 cells a move) pushes it off "
+          "course. Every step, the one reaching the goal included, earns reward_step: the "
+          "shortest way, 15 steps, earns the most."};
   return d;
 }
 

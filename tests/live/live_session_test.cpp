@@ -334,9 +334,26 @@ TEST(SessionBank, SavesTheBytesSentAndWritesAManifestThatLoadsAsABank) {
   ASSERT_EQ(read.recordings.size(), 2u);
   EXPECT_EQ(read.recordings[0].label, 1);
   EXPECT_EQ(read.recordings[1].label, 5);
-  // A resumed session reads its bank back and numbers on.
+  // What a page that reloads is shown: every recording, heard and meant.
+  const auto shown = bank.recordings();
+  ASSERT_EQ(shown.size(), 2u);
+  EXPECT_EQ(shown[0].id, 1);
+  EXPECT_EQ(shown[0].heard.label, 0);
+  EXPECT_DOUBLE_EQ(shown[0].heard.confidence, 0.8);
+  EXPECT_EQ(shown[0].label, 1);
+  EXPECT_TRUE(shown[0].corrected);
+  EXPECT_EQ(shown[1].id, 2);
+  EXPECT_EQ(shown[1].heard.label, kNoLabel);
+  EXPECT_EQ(shown[1].label, 5);
+  // A resumed session reads its bank back and numbers on, and shows what it held.
   SessionBank again(dir, "person", kClasses);
   EXPECT_EQ(again.size(), 2);
+  const auto resumed = again.recordings();
+  ASSERT_EQ(resumed.size(), 2u);
+  EXPECT_EQ(resumed[0].heard.label, 0);
+  EXPECT_EQ(resumed[0].label, 1);
+  EXPECT_TRUE(resumed[0].corrected);
+  EXPECT_EQ(resumed[1].label, 5);
   EXPECT_EQ(again.add(a, file), 3);
 }
 
@@ -451,6 +468,49 @@ TEST(LiveSession, ADecisionSaysWhenNobodyAnswered) {
   EXPECT_EQ(decisions[0]["advice_note"], "nobody answered") << decisions[0].dump();
   EXPECT_EQ(decisions[1]["advised"], true) << decisions[1].dump();
   EXPECT_EQ(decisions[1]["advice_note"], "") << decisions[1].dump();
+}
+
+// A page that connects later, or reloads, is told where the agent is: hello holds the
+// last decision and step (at pace 50 every one is sent, so they are the last sent), and
+// the session's recordings (none with keys alone).
+TEST(LiveSession, HelloShowsALatePageTheLastDecisionAndStep) {
+  const auto dir = test::temp_dir("live_late_page");
+  const Experiment e = keys_experiment(dir, "{agents: 1, episodes: 2, max_steps: 3}",
+                                       "{ask: probability, advice_window: 0.05, fusion_window: 0.01, pace: 50}");
+  std::filesystem::create_directories(dir / "session");
+  std::mutex mutex;
+  std::vector<nlohmann::json> to_late_page, decisions, steps;
+  Outbox outbox;
+  outbox.text = [&](int client, std::string text) {
+    const auto m = nlohmann::json::parse(text);
+    std::lock_guard lock(mutex);
+    if (client == 7) to_late_page.push_back(m);
+    if (m.value("type", "") == "decision") decisions.push_back(m);
+    if (m.value("type", "") == "step") steps.push_back(m);
+  };
+  LiveSession session(e, e.points[0], {.dir = dir / "session", .name = "t", .wait_for_page = false},
+                      outbox);
+  session.run();
+  session.on_open(7);
+  std::lock_guard lock(mutex);
+  ASSERT_EQ(to_late_page.size(), 1u);
+  const nlohmann::json& hello = to_late_page[0];
+  EXPECT_EQ(hello["type"], "hello");
+  ASSERT_TRUE(hello.contains("last_decision")) << hello.dump();
+  ASSERT_TRUE(hello.contains("last_step")) << hello.dump();
+  ASSERT_FALSE(decisions.empty());
+  ASSERT_FALSE(steps.empty());
+  EXPECT_EQ(hello["last_decision"], decisions.back());
+  EXPECT_EQ(hello["last_step"], steps.back());
+  EXPECT_EQ(hello["last_step"]["episode"], 2);
+  EXPECT_EQ(hello["recordings"], nlohmann::json::array());
+  // And what the task is, in the environment's words, with its reward parameters.
+  EXPECT_EQ(hello["task"]["environment"], "cleaning_table");
+  EXPECT_NE(hello["task"]["text"].get<std::string>().find("goblet"), std::string::npos);
+  bool reward_final = false;
+  for (const auto& p : hello["task"]["params"])
+    if (p["name"] == "reward_final") reward_final = p["value"] == "1" && !p["doc"].get<std::string>().empty();
+  EXPECT_TRUE(reward_final) << hello["task"].dump();
 }
 
 // At full pace (pace 0) the pages are sent at most one step in 33 ms, but a decision

@@ -173,5 +173,26 @@ await test.run(async (t) => {
   check(latency.length >= 1, "no speech latency measured");
   console.log(`Live.Speech: end of utterance to decision: ${latency[0].ms.toFixed(1)} ms` +
               ` (recognised ${prediction.label} ${Number(prediction.confidence).toFixed(2)}, accepted ${fused.accepted})`);
+
+  // A reload shows what the session holds: the utterance with what was heard and what the
+  // person meant (still correctable), where the agent is, and the task.
+  await page.reload({ waitUntil: "load" });
+  await t.waitIn(page, () => window.irlLive && window.irlLive.hello && window.irlLive.connected, 15000,
+                 "the reloaded page to connect");
+  const restored = await t.waitIn(page, () => {
+    const s = document.querySelector(".utt select[data-utterance]");
+    const li = s && s.closest(".utt");
+    return s && { utterance: s.dataset.utterance, value: s.value, state: li.querySelector(".utt-state").textContent,
+                  empty: document.getElementById("utt-empty").hidden, stateText: document.getElementById("state").textContent,
+                  task: document.getElementById("task-text").textContent };
+  }, 5000, "the utterance listed again after the reload");
+  t.log(`after the reload: ${JSON.stringify(restored)}`);
+  check(restored.utterance === String(prediction.utterance) && restored.value === MEANT,
+        `after the reload the list shows utterance ${restored.utterance} meant ${restored.value}, not ${prediction.utterance} ${MEANT}`);
+  check(restored.state === (MEANT === prediction.label ? "confirmed" : `corrected to ${MEANT}`),
+        `after the reload the utterance says "${restored.state}"`);
+  check(restored.empty, "after the reload the list says it is empty");
+  check(restored.stateText !== "–" && restored.stateText.length > 0, `after the reload the state is "${restored.stateText}"`);
+  check(/goblet/.test(restored.task), `the task panel says "${restored.task}"`);
   await t.screenshot(page, "live-speech");
 });

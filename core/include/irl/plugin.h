@@ -40,7 +40,7 @@
 namespace irl {
 
 /// Raised whenever the layout of Descriptor or of a plugin interface changes.
-inline constexpr int kApiVersion = 6;
+inline constexpr int kApiVersion = 7;
 
 enum class Kind { environment, learner, trainer, recognizer, integration, affordance };
 
@@ -85,6 +85,10 @@ struct Descriptor {
   /// before anything runs: file name endings (".wav") and "/" for a folder (a depth
   /// recording). Empty: not declared, every file is tried.
   std::vector<std::string> inputs = {};
+  /// Environments: the task for a person who teaches it (the live page's task panel), in
+  /// a few sentences: the goal, what ends an episode, what earns reward. The reward
+  /// parameters' values are shown beside it. Empty: `doc` is shown.
+  std::string task = {};
 };
 
 /// The signature of the exported entry point.

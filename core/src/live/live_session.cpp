@@ -64,16 +64,20 @@ class LiveSession::Observer final : public StepObserver {
       s_.ask_.reset();
     }
     note_ = advice_note(decided, advice_, s_.classes_);
-    if (s_.show_step(decided.advice_offered))
-      s_.send(0, {{"type", "decision"},
-                {"episode", episode_},
-                {"step", step_},
-                {"state", s_.environment_->describe(decided.state)},
-                {"action", s_.classes_[static_cast<std::size_t>(decided.action)]},
-                {"advised", decided.advised},
-                {"asked", decided.advice_offered && advice_.asked},
-                {"advice_note", note_},
-                {"bypasses", decided.bypasses}});
+    json m = {{"type", "decision"},
+              {"episode", episode_},
+              {"step", step_},
+              {"state", s_.environment_->describe(decided.state)},
+              {"action", s_.classes_[static_cast<std::size_t>(decided.action)]},
+              {"advised", decided.advised},
+              {"asked", decided.advice_offered && advice_.asked},
+              {"advice_note", note_},
+              {"bypasses", decided.bypasses}};
+    if (s_.show_step(decided.advice_offered)) s_.send(0, m);
+    {
+      std::lock_guard lock(s_.view_mutex_);
+      s_.last_decision_message_ = std::move(m);
+    }
     s_.show(decided, false, ret_, episode_, step_, note_);
     s_.pace_step();
   }
@@ -87,6 +91,10 @@ class LiveSession::Observer final : public StepObserver {
               {"failed", step.next == kFailedState}};
     if (step.next != kFailedState) m["state"] = s_.environment_->describe(step.next);
     if (s_.show_step(step.terminal || step.advice_offered)) s_.send(0, m);
+    {
+      std::lock_guard lock(s_.view_mutex_);
+      s_.last_step_message_ = std::move(m);
+    }
     s_.show(step, true, ret_, episode_, step_, note_);
   }
 

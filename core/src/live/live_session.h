@@ -168,6 +168,9 @@ class LiveSession final {
   mutable std::mutex view_mutex_;
   TableView view_;
   std::vector<double> curve_;  ///< returns of the finished episodes (view_mutex_)
+  /// The last decision and step messages (view_mutex_), so that a page that connects
+  /// or reloads shows the state, the action and the episode the agent is at.
+  nlohmann::json last_decision_message_, last_step_message_;
   std::atomic<int> episodes_done_{0};
 };
 

@@ -27,8 +27,21 @@ json LiveSession::hello() const {
   json modalities = json::array();
   for (const auto& m : point_.feedback.modalities)
     modalities.push_back({{"name", m.name}, {"source", m.source}});
+  // The task, for the page's panel: the environment's own words and its parameters.
+  const Descriptor& env = point_.environment.descriptor();
+  json params = json::array();
+  for (const ParamSpec& spec : env.params) {
+    const auto& values = point_.environment.params.values();
+    const auto it = values.find(spec.name);
+    if (it != values.end())
+      params.push_back({{"name", spec.name}, {"value", to_text(it->second)}, {"doc", spec.doc}});
+  }
+  json task = {{"environment", env.name},
+               {"text", env.task.empty() ? env.doc : env.task},
+               {"params", std::move(params)}};
   json out = {{"type", "hello"},
               {"experiment", experiment_.name},
+              {"task", std::move(task)},
               {"point", point_.id},
               {"session", options_.name},
               {"actions", classes_},
@@ -49,8 +62,24 @@ json LiveSession::hello() const {
       out["ask"] = std::move(ask);
     }
   }
+  // What the session holds, so that a page that reloads or connects later shows it (and
+  // can still correct every recording): the recordings, the last decision and step.
+  json recordings = json::array();
+  for (const auto& [kind, bank] : {std::pair{"utterance", bank_.get()}, std::pair{"gesture", gesture_bank_.get()}}) {
+    if (!bank) continue;
+    for (const SessionBank::Recording& r : bank->recordings())
+      recordings.push_back({{"kind", kind},
+                            {kind, r.id},
+                            {"label", class_json(r.heard.label)},
+                            {"confidence", r.heard.confidence},
+                            {"meant", class_json(r.label)},
+                            {"corrected", r.corrected}});
+  }
+  out["recordings"] = std::move(recordings);
   std::lock_guard lock(view_mutex_);
   out["curve"] = curve_;
+  if (!last_decision_message_.is_null()) out["last_decision"] = last_decision_message_;
+  if (!last_step_message_.is_null()) out["last_step"] = last_step_message_;
   return out;
 }
 

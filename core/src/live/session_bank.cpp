@@ -129,6 +129,17 @@ bool SessionBank::correct(int utterance, int label) {
   return true;
 }
 
+std::vector<SessionBank::Recording> SessionBank::recordings() const {
+  std::lock_guard lock(mutex_);
+  std::vector<Recording> out;
+  out.reserve(entries_.size());
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    const Entry& e = entries_[i];
+    out.push_back({static_cast<int>(i) + 1, e.heard, e.label, e.corrected});
+  }
+  return out;
+}
+
 int SessionBank::size() const {
   std::lock_guard lock(mutex_);
   return static_cast<int>(entries_.size());

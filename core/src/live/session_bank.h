@@ -51,6 +51,17 @@ class SessionBank final {
   /// Utterances so far.
   int size() const;
 
+  /// One recording as the page shows it: what was heard, and what the person meant if
+  /// they corrected or confirmed it.
+  struct Recording {
+    int id = 0;  ///< from 1
+    Prediction heard;
+    int label = kNoLabel;  ///< what was meant
+    bool corrected = false;
+  };
+  /// Every recording so far, in order (for a page that connects or reloads).
+  std::vector<Recording> recordings() const;
+
  private:
   struct Entry {
     std::string path;
