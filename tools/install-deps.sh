@@ -28,8 +28,9 @@ quickstart=(
   # core libraries (GoogleTest and Google Benchmark: the configure step looks for them)
   libyaml-cpp-dev libeigen3-dev libopencv-dev libboost-dev libboost-filesystem-dev
   libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
-  # irl live: the web server's messages (Boost.Beast comes with libboost-dev)
-  nlohmann-json3-dev
+  # irl live: the web server's messages (Boost.Beast comes with libboost-dev), and
+  # HTTPS for a page reached from another machine (OpenSSL)
+  nlohmann-json3-dev libssl-dev
   # speech (recogniser plugins and the speech bank), and the recognisers'
   # noise-suppression front end (speexdsp's preprocessor)
   pocketsphinx pocketsphinx-en-us libpocketsphinx-dev libsphinxbase-dev

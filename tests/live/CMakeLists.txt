@@ -1,7 +1,7 @@
 # The live session: the web server in C++ (web_server_test.cpp) and the page in a
 # real headless Chromium (the Live* tests, node scripts driving Debian's chromium
 # through puppeteer-core from web/node_modules).
-irl_add_test(live_server_tests SOURCES web_server_test.cpp web_client.cpp)
+irl_add_test(live_server_tests SOURCES web_server_test.cpp web_client.cpp tls_certificate_test.cpp)
 target_link_libraries(live_server_tests PRIVATE irl_live_server)
 
 # The session itself: the fusion step, the page's messages, the log, the bank and the
@@ -40,6 +40,8 @@ if(NOT IRL_SANITIZE)
   add_test(NAME Live.OtherLocalPagesAreRefused
            COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/origin.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Frames COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/frames.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  # HTTPS on the machine's own non-loopback address (skipped, 77, where it has none).
+  add_test(NAME Live.HttpsOverTheNetwork COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/https.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Gestures COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/gestures.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR}
                                          $<TARGET_FILE:irl_make_gesture_bank>)
   set_tests_properties(Live.Gestures PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE RESOURCE_LOCK chromium FIXTURES_REQUIRED live_network)
@@ -47,8 +49,9 @@ if(NOT IRL_SANITIZE)
   # bank's, the resume test, Slurm's) headless Chromium's renderer was starved for over
   # 30 s in fresh-clone CI runs (puppeteer's "Runtime.callFunctionOn timed out" while
   # Live.Keyboard waited for the ask prompt), twice in two sessions.
+  set_tests_properties(Live.HttpsOverTheNetwork PROPERTIES SKIP_RETURN_CODE 77)
   set_tests_properties(Live.Keyboard Live.Speech Live.Refusals Live.TwoPages Live.Frames
-                       Live.OtherLocalPagesAreRefused PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE RESOURCE_LOCK chromium
+                       Live.OtherLocalPagesAreRefused Live.HttpsOverTheNetwork PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE RESOURCE_LOCK chromium
                                   FIXTURES_REQUIRED live_network)
 endif()
 

@@ -154,7 +154,7 @@ export class LiveTest {
       return proc.stdout[i];
     };
     const first = await bounded(nextLine(0), 30000, "irl live's first stdout line (its URL)");
-    const open = /^irl live: open (http:\/\/\S+)\s*$/.exec(first);
+    const open = /^irl live: open (https?:\/\/\S+)\s*$/.exec(first);
     check(open, `irl live's first line is not "irl live: open URL": ${first}`);
     const second = await bounded(nextLine(1), 10000, "irl live's second stdout line (its session)");
     const sess = /^irl live: session (.+?)\s*$/.exec(second);
@@ -169,7 +169,7 @@ export class LiveTest {
     return proc;
   }
 
-  async launchBrowser({ audioFile, protocolTimeout = 30000 } = {}) {
+  async launchBrowser({ audioFile, protocolTimeout = 30000, extraArgs = [] } = {}) {
     const puppeteer = this.puppeteer();
     const userDataDir = fs.mkdtempSync(path.join(this.tmp, "chromium-"));
     const args = [
@@ -183,6 +183,7 @@ export class LiveTest {
       "--use-fake-ui-for-media-stream", "--use-fake-device-for-media-stream",
     ];
     if (audioFile) args.push(`--use-file-for-fake-audio-capture=${audioFile}`);
+    args.push(...extraArgs);
     const browser = await bounded(puppeteer.launch({
       executablePath: process.env.IRL_CHROMIUM || "/usr/bin/chromium",
       headless: true,

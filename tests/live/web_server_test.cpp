@@ -362,6 +362,31 @@ TEST_F(WebServerTest, MessagesReachTheHandlerWithClientAndFlag) {
   EXPECT_EQ(events_.messages[1].data, std::string("RIFF\0\x01", 6));
 }
 
+// What on_open sends a page (its hello) is that page's first message, even when a
+// broadcast was posted just before (the agent's ask, sent from another thread while the
+// page connected): a hello after the ask told the page that nobody was asking.
+TEST_F(WebServerTest, WhatOnOpenSendsComesBeforeEveryBroadcast) {
+  WebServerHandler handler;
+  WebServer* server_ptr = nullptr;
+  handler.on_open = [&](int client) {
+    server_ptr->broadcast("broadcast");  // posted first
+    server_ptr->send(client, "hello");
+  };
+  WebServerOptions options;
+  options.token = kToken;
+  options.ui_dir = ui_;
+  WebServer server(options, handler);
+  server_ptr = &server;
+  server.start();
+  WsClient c(server.port(), ws_target());
+  ASSERT_TRUE(c.ok()) << c.error();
+  auto m = c.read();
+  ASSERT_EQ(m.error, "");
+  EXPECT_EQ(m.data, "hello");
+  m = c.read();
+  EXPECT_EQ(m.data, "broadcast");
+}
+
 TEST_F(WebServerTest, TokenInQueryUpgradesToo) {
   start();
   WsClient c(port(), "/ws?token=" + kToken);

@@ -19,10 +19,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "config/experiment.h"
+#include "irl/file_io.h"
 #include "config/instantiate.h"
 #include "live/depth_camera.h"
 #include "live/live_session.h"
 #include "live/signal_watch.h"
+#include "live/tls_certificate.h"
 #include "live/web_server.h"
 #include "config/stage_inputs.h"
 #include "cli/commands.h"
@@ -54,8 +56,32 @@ std::string url_host(const std::string& address) {
   return address.find(':') != std::string::npos ? "[" + address + "]" : address;
 }
 
+/// Whether a listen address is loopback only (127.0.0.0/8, ::1): then the page is served
+/// over HTTP (browsers count http://127.0.0.1 as a secure origin), otherwise over HTTPS.
+bool loopback(const std::string& address) {
+  return address.rfind("127.", 0) == 0 || address == "::1";
+}
+
+/// The TLS identity for a page served to other machines: --cert and --key, or a
+/// self-signed certificate made now for the listen address and the loopback names.
+std::optional<live::TlsCertificate> tls_identity(const Args& args, const std::string& address) {
+  const auto cert = args.flag("cert"), key = args.flag("key");
+  if (cert.has_value() != key.has_value())
+    throw InputError("--cert and --key go together: the certificate (PEM) and its private key");
+  try {
+    if (cert) return live::read_certificate(*cert, *key);
+    if (loopback(address)) return std::nullopt;
+    std::vector<std::string> hosts = {"localhost", "127.0.0.1", "::1"};
+    if (address != "0.0.0.0" && address != "::") hosts.insert(hosts.begin(), address);
+    return live::self_signed_certificate(hosts);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+}
+
 constexpr const char* kUsage =
-    "usage: irl live FILE [key.path=value ...] [--port N] [--bind ADDR] [--results DIR]\n"
+    "usage: irl live FILE [key.path=value ...] [--port N] [--bind ADDR] [--cert FILE --key FILE]\n"
+    "                [--results DIR]\n"
     "                [--resume SESSION] [--point ID] [--ui DIR] [--exit-when-done] [--headless]\n"
     "                [--sensor FILE|FOLDER | --depth-camera URI]\n"
     "\n"
@@ -65,7 +91,12 @@ constexpr const char* kUsage =
     "  --port N          port to listen on (default 8018; 0: any free port)\n"
     "  --bind ADDR       address to listen on: 127.0.0.1 (the default), localhost, an\n"
     "                    IPv6 address such as [::1]; anything but loopback is reachable\n"
-    "                    from other machines: a warning is printed\n"
+    "                    from other machines: a warning is printed, and the page is\n"
+    "                    served over HTTPS (browsers give the microphone and camera only\n"
+    "                    to secure pages) with a self-signed certificate made at start,\n"
+    "                    whose SHA-256 fingerprint is printed\n"
+    "  --cert FILE --key FILE  serve HTTPS with this certificate (PEM, a chain may\n"
+    "                    follow it) and private key (PEM, no passphrase), on any address\n"
     "  --results DIR     results root: the session goes to DIR/live/<date-time>/\n"
     "  --resume SESSION  continue the session in folder SESSION from its log\n"
     "  --point ID        the point (default the first)\n"
@@ -234,7 +265,7 @@ int live_command(int argc, char** argv) {
   const Args args =
       parse_args(argc, argv, 2,
                  {"plugin-path", "port", "bind", "results", "resume", "point", "ui", "sensor",
-                  "depth-camera"},
+                  "depth-camera", "cert", "key"},
                  {"exit-when-done", "headless"});
   if (args.positional.size() != 1) throw InputError(kUsage);
   const fs::path file = experiment_file(args, "live");
@@ -256,6 +287,7 @@ int live_command(int argc, char** argv) {
                                  point.id, point.environment.descriptor().name));
   const int port = int_flag(args, "port", 0, 65535, 8018, "a port (0: any free one)");
   const std::string address = listen_address(args.flag("bind").value_or("127.0.0.1"));
+  const std::optional<live::TlsCertificate> tls = tls_identity(args, address);
   const fs::path ui = args.flag("ui") ? fs::path(*args.flag("ui")) : default_ui_dir();
   if (!fs::exists(ui / "index.html"))
     throw InputError(fmt::format("--ui: {} holds no index.html (the page's folder)", ui.string()));
@@ -288,6 +320,10 @@ int live_command(int argc, char** argv) {
   server_options.port = static_cast<std::uint16_t>(port);
   server_options.token = live::random_token();
   server_options.ui_dir = ui;
+  if (tls) {
+    server_options.tls_certificate_pem = tls->certificate_pem;
+    server_options.tls_key_pem = tls->key_pem;
+  }
   std::unique_ptr<live::WebServer> server;
   try {
     server = std::make_unique<live::WebServer>(server_options, handler);
@@ -311,13 +347,21 @@ int live_command(int argc, char** argv) {
     throw;
   }
   if (sensor) session->play_sensor(std::move(sensor));
+  // The public half of a certificate made now, for a person who installs it on a tablet.
+  if (tls && !args.flag("cert")) write_file_atomically(options.dir / "certificate.pem", tls->certificate_pem);
   server->start();
-  if (address != "127.0.0.1" && address != "::1")
+  if (!loopback(address))
     fmt::print(stderr,
                "[irl] warning: listening on {}: the page (and the agent) can be reached from "
                "other machines by anyone with the token\n",
                address);
-  fmt::print("irl live: open http://{}:{}/{}/\n", url_host(address), server->port(),
+  if (tls && !args.flag("cert"))
+    fmt::print(stderr,
+               "[irl] HTTPS with a self-signed certificate made now (saved as certificate.pem "
+               "in the session folder), SHA-256 fingerprint {}: the browser warns about it; "
+               "accept it only if the fingerprint it shows is this one\n",
+               tls->sha256);
+  fmt::print("irl live: open {}://{}:{}/{}/\n", tls ? "https" : "http", url_host(address), server->port(),
              server_options.token);
   fmt::print("irl live: session {}\n", options.dir.string());
   std::fflush(stdout);

@@ -3,10 +3,12 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 # The HTTP and WebSocket server (Boost.Beast, header-only in Boost 1.74).
-add_library(irl_live_server STATIC web_server.cpp)
+# HTTPS for a page reached from another machine (tls_certificate.h): Debian's OpenSSL.
+find_package(OpenSSL 3 REQUIRED)
+add_library(irl_live_server STATIC web_server.cpp tls_certificate.cpp)
 target_include_directories(irl_live_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(irl_live_server PUBLIC Boost::boost Threads::Threads)
-# UNITY_BUILD OFF: one file, and inside a unity source GCC reports its Impl's fields of
+target_link_libraries(irl_live_server PUBLIC Boost::boost Threads::Threads OpenSSL::SSL OpenSSL::Crypto)
+# UNITY_BUILD OFF: two files, and inside a unity source GCC reports its Impl's fields of
 # anonymous-namespace types (-Wsubobject-linkage).
 set_target_properties(irl_live_server PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD OFF)
 irl_set_warnings(irl_live_server)

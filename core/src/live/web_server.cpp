@@ -14,10 +14,13 @@
 #include <atomic>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/asio/ssl.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/ssl.hpp>
 #include <boost/beast/websocket.hpp>
+#include <boost/beast/websocket/ssl.hpp>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -30,6 +33,7 @@
 #include <stdexcept>
 #include <system_error>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -215,9 +219,13 @@ struct ServedFile {
 /// The Origin a page of this server has when the request's Host is `host`: the page and
 /// its socket share scheme, host and port. A page of another local server (another
 /// port) has another; "" when the request names no host.
-std::string own_origin(std::string_view host) {
-  return host.empty() ? std::string() : "http://" + std::string(host);
+std::string own_origin(std::string_view host, bool secure) {
+  return host.empty() ? std::string() : (secure ? "https://" : "http://") + std::string(host);
 }
+
+using TlsStream = beast::ssl_stream<beast::tcp_stream>;
+template <class Stream>
+constexpr bool kTls = std::is_same_v<Stream, TlsStream>;
 
 struct Outgoing {
   std::shared_ptr<const std::string> data;
@@ -235,13 +243,33 @@ struct WebServer::Impl {
     virtual ~Connection() = default;
     virtual void shutdown(bool graceful) = 0;
   };
+  /// A page's WebSocket, whatever its stream.
+  class Client : public Connection {
+   public:
+    virtual void queue(const Outgoing& message) = 0;
+  };
+  template <class Stream>
   class HttpSession;
+  template <class Stream>
   class WsSession;
 
-  Impl(WebServerOptions o, WebServerHandler h) : options(std::move(o)), handler(std::move(h)) {}
+  Impl(WebServerOptions o, WebServerHandler h) : options(std::move(o)), handler(std::move(h)) {
+    if (options.tls_certificate_pem.empty() != options.tls_key_pem.empty())
+      throw std::runtime_error("irl live: HTTPS needs both a certificate and its key");
+    if (options.tls_certificate_pem.empty()) return;
+    tls.emplace(asio::ssl::context::tls_server);
+    tls->set_options(asio::ssl::context::default_workarounds | asio::ssl::context::no_sslv2 |
+                     asio::ssl::context::no_sslv3 | asio::ssl::context::no_tlsv1 |
+                     asio::ssl::context::no_tlsv1_1);
+    beast::error_code ec;
+    tls->use_certificate_chain(asio::buffer(options.tls_certificate_pem), ec);
+    if (!ec) tls->use_private_key(asio::buffer(options.tls_key_pem), asio::ssl::context::pem, ec);
+    if (ec) throw std::runtime_error("irl live: the TLS certificate or key is refused: " + ec.message());
+  }
 
   WebServerOptions options;
   WebServerHandler handler;
+  std::optional<asio::ssl::context> tls;  ///< set: HTTPS and WSS only
   std::map<std::string, ServedFile, std::less<>> files;
 
   // Declared before everything that does I/O, so that it is destroyed last.
@@ -263,7 +291,7 @@ struct WebServer::Impl {
   // Server-thread state.
   bool stopping = false;
   int next_id = 1;
-  std::map<int, std::shared_ptr<WsSession>> clients;
+  std::map<int, std::shared_ptr<Client>> clients;
   std::vector<std::weak_ptr<Connection>> connections;
 
   void list_ui_dir();
@@ -300,10 +328,11 @@ struct WebServer::Impl {
 
 // ---- WebSocket clients ----------------------------------------------------------------
 
-class WebServer::Impl::WsSession final : public Connection,
-                                         public std::enable_shared_from_this<WsSession> {
+template <class Stream>
+class WebServer::Impl::WsSession final : public Client,
+                                         public std::enable_shared_from_this<WsSession<Stream>> {
  public:
-  WsSession(Impl& impl, beast::tcp_stream&& stream) : impl_(impl), ws_(std::move(stream)) {}
+  WsSession(Impl& impl, Stream&& stream) : impl_(impl), ws_(std::move(stream)) {}
 
   void accept(http::request<http::string_body> req) {
     req_ = std::move(req);
@@ -314,10 +343,10 @@ class WebServer::Impl::WsSession final : public Connection,
     // Messages are read in chunks and counted here (on_read), so that one over the limit
     // gets its error before the close; Beast's own limit lies beyond it, a backstop.
     ws_.read_message_max(impl_.options.max_message_bytes + kReadChunk + 1);
-    ws_.async_accept(req_, [self = shared_from_this()](beast::error_code ec) { self->on_accept(ec); });
+    ws_.async_accept(req_, [self = this->shared_from_this()](beast::error_code ec) { self->on_accept(ec); });
   }
 
-  void queue(const Outgoing& message) {
+  void queue(const Outgoing& message) override {
     if (closing_ || too_big_ || id_ == 0) return;
     queue_.push_back(message);
     queued_bytes_ += message.data->size();
@@ -348,7 +377,7 @@ class WebServer::Impl::WsSession final : public Connection,
     }
     closing_ = true;
     ws_.async_close(websocket::close_code::going_away,
-                    [self = shared_from_this()](beast::error_code) { self->hard_close(); });
+                    [self = this->shared_from_this()](beast::error_code) { self->hard_close(); });
   }
 
  private:
@@ -358,13 +387,13 @@ class WebServer::Impl::WsSession final : public Connection,
       return;
     }
     id_ = impl_.next_id++;
-    impl_.clients.emplace(id_, shared_from_this());
+    impl_.clients.emplace(id_, this->shared_from_this());
     if (impl_.handler.on_open) impl_.call_handler([&] { impl_.handler.on_open(id_); }, "on_open");
     do_read();
   }
 
   void do_read() {
-    ws_.async_read_some(buffer_, kReadChunk, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    ws_.async_read_some(buffer_, kReadChunk, [self = this->shared_from_this()](beast::error_code ec, std::size_t) {
       self->on_read(ec);
     });
   }
@@ -394,7 +423,7 @@ class WebServer::Impl::WsSession final : public Connection,
     if (closing_) return;  // a close (the server's stop) is under way already
     closing_ = true;
     ws_.async_close(websocket::close_code::too_big,
-                    [self = shared_from_this()](beast::error_code) { self->gone(); });
+                    [self = this->shared_from_this()](beast::error_code) { self->gone(); });
   }
 
   void on_read(beast::error_code ec) {
@@ -426,7 +455,7 @@ class WebServer::Impl::WsSession final : public Connection,
     const Outgoing& front = queue_.front();
     ws_.binary(front.binary);
     ws_.async_write(asio::buffer(*front.data),
-                    [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_write(ec); });
+                    [self = this->shared_from_this()](beast::error_code ec, std::size_t) { self->on_write(ec); });
   }
 
   void on_write(beast::error_code ec) {
@@ -459,7 +488,7 @@ class WebServer::Impl::WsSession final : public Connection,
   }
 
   Impl& impl_;
-  websocket::stream<beast::tcp_stream> ws_;
+  websocket::stream<Stream> ws_;
   http::request<http::string_body> req_;
   beast::flat_buffer buffer_;
   std::deque<Outgoing> queue_;
@@ -473,18 +502,31 @@ class WebServer::Impl::WsSession final : public Connection,
 
 // ---- HTTP -----------------------------------------------------------------------------
 
+template <class Stream>
 class WebServer::Impl::HttpSession final : public Connection,
-                                           public std::enable_shared_from_this<HttpSession> {
+                                           public std::enable_shared_from_this<HttpSession<Stream>> {
  public:
-  HttpSession(Impl& impl, tcp::socket&& socket) : impl_(impl), stream_(std::move(socket)) {}
+  /// The socket, and for HTTPS the TLS context.
+  template <class... Args>
+  HttpSession(Impl& impl, Args&&... args) : impl_(impl), stream_(std::forward<Args>(args)...) {}
 
-  void run() { do_read(); }
+  void run() {
+    if constexpr (kTls<Stream>) {
+      beast::get_lowest_layer(stream_).expires_after(kHttpReadTimeout);
+      stream_.async_handshake(asio::ssl::stream_base::server, [self = this->shared_from_this()](beast::error_code ec) {
+        if (ec || self->impl_.stopping) return self->shutdown(false);  // not TLS, or refused
+        self->do_read();
+      });
+    } else {
+      do_read();
+    }
+  }
 
   void shutdown(bool) override {
     if (moved_) return;
     beast::error_code ignored;
-    stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
-    stream_.close();
+    beast::get_lowest_layer(stream_).socket().shutdown(tcp::socket::shutdown_both, ignored);
+    beast::get_lowest_layer(stream_).close();
   }
 
  private:
@@ -492,9 +534,9 @@ class WebServer::Impl::HttpSession final : public Connection,
     parser_.emplace();
     parser_->body_limit(kRequestBodyLimit);
     parser_->header_limit(kRequestHeaderLimit);
-    stream_.expires_after(kHttpReadTimeout);
+    beast::get_lowest_layer(stream_).expires_after(kHttpReadTimeout);
     http::async_read(stream_, buffer_, *parser_,
-                     [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
+                     [self = this->shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
   }
 
   void on_read(beast::error_code ec) {
@@ -508,21 +550,21 @@ class WebServer::Impl::HttpSession final : public Connection,
       const std::optional<Resource> asked = impl_.authorised(req);
       if (const std::string refusal = asked ? impl_.foreign_origin(req) : ""; !refusal.empty()) {
         response_ = impl_.refuse(req, http::status::forbidden, refusal);
-        http::async_write(stream_, response_, [self = shared_from_this()](beast::error_code wec, std::size_t) {
+        http::async_write(stream_, response_, [self = this->shared_from_this()](beast::error_code wec, std::size_t) {
           self->on_write(wec);
         });
         return;
       }
       if (asked && asked->path == "/ws") {
         moved_ = true;
-        auto ws = std::make_shared<WsSession>(impl_, std::move(stream_));
+        auto ws = std::make_shared<WsSession<Stream>>(impl_, std::move(stream_));
         impl_.track(ws);
         ws->accept(std::move(req));
         return;
       }
     }
     response_ = impl_.respond(req);
-    http::async_write(stream_, response_, [self = shared_from_this()](beast::error_code wec, std::size_t) {
+    http::async_write(stream_, response_, [self = this->shared_from_this()](beast::error_code wec, std::size_t) {
       self->on_write(wec);
     });
   }
@@ -537,7 +579,7 @@ class WebServer::Impl::HttpSession final : public Connection,
   }
 
   Impl& impl_;
-  beast::tcp_stream stream_;
+  Stream stream_;
   beast::flat_buffer buffer_;
   std::optional<http::request_parser<http::string_body>> parser_;
   http::response<http::string_body> response_;
@@ -630,9 +672,15 @@ void WebServer::Impl::do_accept() {
       });
       return;
     }
-    auto session = std::make_shared<HttpSession>(*this, std::move(socket));
-    track(session);
-    session->run();
+    if (tls) {
+      auto session = std::make_shared<HttpSession<TlsStream>>(*this, std::move(socket), *tls);
+      track(session);
+      session->run();
+    } else {
+      auto session = std::make_shared<HttpSession<beast::tcp_stream>>(*this, std::move(socket));
+      track(session);
+      session->run();
+    }
     do_accept();
   });
 }
@@ -663,7 +711,7 @@ void WebServer::Impl::shutdown_all() {
     close_timer.expires_after(kCloseGrace);
     close_timer.async_wait([this](beast::error_code ec) {
       if (ec) return;
-      std::vector<std::shared_ptr<WsSession>> left;
+      std::vector<std::shared_ptr<Client>> left;
       for (auto& [id, c] : clients) left.push_back(c);
       for (auto& c : left) c->shutdown(false);
     });
@@ -674,7 +722,7 @@ std::string WebServer::Impl::foreign_origin(const http::request<http::string_bod
   const auto origin = req[http::field::origin];
   if (origin.empty()) return "";  // not a browser's page (a browser always sends it)
   const auto host = req[http::field::host];
-  const std::string own = own_origin(std::string_view(host.data(), host.size()));
+  const std::string own = own_origin(std::string_view(host.data(), host.size()), tls.has_value());
   const std::string_view given(origin.data(), origin.size());
   if (!own.empty() && given == own) return "";
   return "403: a page of " + printable(given) + " may not open this session (only its own page, " +
@@ -706,7 +754,7 @@ void WebServer::Impl::add_common_headers(http::response<http::string_body>& res,
   const auto host_header = req[http::field::host];
   const std::string host = safe_host(std::string_view(host_header.data(), host_header.size()));
   std::string connect = "'self'";
-  if (!host.empty()) connect += " ws://" + host;
+  if (!host.empty()) connect += (tls ? " wss://" : " ws://") + host;
   res.set("Content-Security-Policy",
           "default-src 'none'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; connect-src " +
               connect +
@@ -763,6 +811,15 @@ http::response<http::string_body> WebServer::Impl::respond(const http::request<h
 void WebServer::Impl::post_message(std::optional<int> client, std::string message, bool binary) {
   if (!accepting_messages.load(std::memory_order_acquire)) return;
   Outgoing out{std::make_shared<const std::string>(std::move(message)), binary};
+  // A message for one page sent from the server's own thread (the handler's on_open: the
+  // page's hello) is queued at once, so that it is the page's first message: a
+  // broadcast posted meanwhile (the agent's next ask) is queued after it, not before.
+  if (client && server_thread.load() == std::this_thread::get_id()) {
+    if (stopping) return;
+    const auto it = clients.find(*client);
+    if (it != clients.end()) it->second->queue(out);
+    return;
+  }
   asio::post(ioc, [this, client, out = std::move(out)] {
     if (stopping) return;
     if (client) {

@@ -24,6 +24,9 @@ struct WebServerOptions {
   std::string token;       ///< required on every request
   std::filesystem::path ui_dir;
   std::size_t max_message_bytes = 2u << 20;  ///< larger WebSocket messages close the client
+  /// Both set (PEM): HTTPS and WSS only, with this certificate (chain) and key
+  /// (tls_certificate.h); the page's own origin is then https://HOST:PORT.
+  std::string tls_certificate_pem, tls_key_pem;
 };
 
 /// What the server tells its owner. Called on the server's thread: keep it short.
@@ -55,7 +58,8 @@ class WebServer final {
   /// that falls behind by more than a few megabytes has its oldest binary messages
   /// dropped first (frames), never text.
   void broadcast(std::string message, bool binary = false);
-  /// Queues a message for one page (thread-safe; ignored if it has gone).
+  /// Queues a message for one page (thread-safe; ignored if it has gone). Sent from the
+  /// handler's on_open, it is that page's first message, before any broadcast.
   void send(int client, std::string message, bool binary = false);
 
  private:
