@@ -2,9 +2,14 @@
 
 #include <pocketsphinx.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
+#include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -92,12 +97,22 @@ Decoder::Decoder(const DecoderSettings& settings) : settings_(settings) {
                                 (settings.acoustic_model.empty() ? dir.string() : hmm) +
                                 (grammar.empty() ? "" : " with the grammar " + grammar));
   }
-  for (const auto& [name, jsgf] : settings.grammars)
-    if (ps_set_jsgf_string(decoder_, name.c_str(), jsgf.c_str()) < 0) {
+  // Each named grammar through a file: Debian's ps_set_jsgf_string keeps the parsed
+  // grammar (LeakSanitizer: 7 KB for a grammar of two sentences), ps_set_jsgf_file frees it.
+  static std::atomic<int> files{0};
+  for (const auto& [name, jsgf] : settings.grammars) {
+    const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                       fmt::format("irl-search-{}-{}.jsgf", getpid(), files++);
+    std::ofstream(file) << jsgf;
+    const int set = ps_set_jsgf_file(decoder_, name.c_str(), file.c_str());
+    std::error_code ignored;
+    std::filesystem::remove(file, ignored);
+    if (set < 0) {
       ps_free(decoder_);
       cmd_ln_free_r(config_);
       throw std::invalid_argument("pocketsphinx cannot use the grammar '" + name + "':\n" + jsgf);
     }
+  }
 }
 
 Decoder::~Decoder() {
