@@ -230,6 +230,9 @@
       session.actions = Array.isArray(m.actions) ? m.actions.map(String) : [];
       session.modalities = Array.isArray(m.modalities) ? m.modalities : [];
       session.thetaMin = typeof m.theta_min === "number" ? m.theta_min : null;
+      // Frames of 20 ms: live.vad_end seconds of quiet end an utterance.
+      if (typeof m.vad_end === "number" && m.vad_end > 0) VAD.hangoverFrames = Math.max(1, Math.round(m.vad_end / 0.02));
+      irlLive.vadEndFrames = VAD.hangoverFrames;
       session.episodes = m.episodes ?? null;
       session.maxSteps = m.max_steps ?? null;
       session.curve = curveFrom(m.curve);
@@ -951,7 +954,7 @@
 
   const VAD = {
     onFrames: 3,          // 60 ms above threshold starts an utterance
-    hangoverFrames: 35,   // 700 ms below it ends one
+    hangoverFrames: 35,   // 700 ms below it ends one (live.vad_end, from hello)
     marginDb: 14,         // above the noise floor
     minThresholdDb: -48,
     minSpeechSeconds: 0.25,

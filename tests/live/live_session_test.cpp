@@ -504,6 +504,7 @@ TEST(LiveSession, HelloShowsALatePageTheLastDecisionAndStep) {
   EXPECT_EQ(hello["last_step"], steps.back());
   EXPECT_EQ(hello["last_step"]["episode"], 2);
   EXPECT_EQ(hello["recordings"], nlohmann::json::array());
+  EXPECT_DOUBLE_EQ(hello["vad_end"].get<double>(), 0.7);  // live.vad_end's default
   // And what the task is, in the environment's words, with its reward parameters.
   EXPECT_EQ(hello["task"]["environment"], "cleaning_table");
   EXPECT_NE(hello["task"]["text"].get<std::string>().find("goblet"), std::string::npos);

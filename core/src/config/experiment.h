@@ -69,6 +69,7 @@ struct LiveSettings {
   double fusion_window = 1;    ///< seconds the fusion waits for a modality in progress
   double pace = 2;             ///< steps per second at start; 0: as fast as possible
   bool paused = false;         ///< start paused
+  double vad_end = 0.7;        ///< seconds of quiet that end an utterance (voice activity)
 };
 
 /// One point of the experiment: a condition and one value per sweep axis, resolved.

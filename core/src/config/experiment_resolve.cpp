@@ -68,6 +68,10 @@ const std::vector<ParamSpec>& live_specs() {
           .at_least(0)
           .at_most(50),
       boolean("paused", false, "start paused"),
+      real("vad_end", 0.7,
+           "seconds of quiet that end an utterance in the page's voice-activity mode")
+          .at_least(0.2)
+          .at_most(3),
   };
   return specs;
 }
@@ -288,9 +292,10 @@ Point resolve_point(const RawPoint& raw, const std::string& default_name, const 
   if (point.feedback.delivery == "live" || tree.find("live") != nullptr) {
     const Params live = check_section(tree, "live", live_specs(), problems, resolved);
     if (live.has("ask") && live.has("advice_window") && live.has("fusion_window") &&
-        live.has("pace") && live.has("paused")) {
+        live.has("pace") && live.has("paused") && live.has("vad_end")) {
       point.live = {live.get_text("ask") == "always", live.get_real("advice_window"),
-                    live.get_real("fusion_window"), live.get_real("pace"), live.get_bool("paused")};
+                    live.get_real("fusion_window"), live.get_real("pace"), live.get_bool("paused"),
+                    live.get_real("vad_end")};
       if (point.live.pace > 0 && point.live.pace < 0.5) {
         const ConfigNode* pace = tree.find("live") ? tree.find("live")->find("pace") : nullptr;
         problems.push_back({pace != nullptr ? pace->origin() : tree.origin(), "live.pace",

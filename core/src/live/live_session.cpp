@@ -343,10 +343,10 @@ void LiveSession::write_metadata(double seconds) const {
   r.seconds = seconds;
   r.feedback_metadata = fmt::format(
       "live:\n  session: {}\n  episodes_done: {}\n  ask: {}\n  advice_window: {}\n"
-      "  fusion_window: {}\n",
+      "  fusion_window: {}\n  vad_end: {}\n",
       yaml_quote(options_.name), episodes_done_.load(),
       point_.live.ask_always ? "always" : "probability", point_.live.advice_window,
-      point_.live.fusion_window);
+      point_.live.fusion_window, point_.live.vad_end);
   write_file_atomically(options_.dir / "metadata.yaml", metadata_yaml(experiment_, point_, r));
 }
 

@@ -47,6 +47,7 @@ json LiveSession::hello() const {
               {"actions", classes_},
               {"modalities", std::move(modalities)},
               {"theta_min", point_.feedback.theta_min},
+              {"vad_end", point_.live.vad_end},
               {"episodes", point_.run.episodes},
               {"max_steps", point_.run.max_steps},
               {"episodes_done", episodes_done_.load()}};
