@@ -40,6 +40,9 @@ if(NOT IRL_SANITIZE)
   add_test(NAME Live.OtherLocalPagesAreRefused
            COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/origin.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Frames COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/frames.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  # The accessibility audit (axe-core, Lighthouse's engine) and the keyboard's reach.
+  add_test(NAME Live.Accessibility COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/accessibility.mjs $<TARGET_FILE:irl>
+                                           ${PROJECT_SOURCE_DIR} $<TARGET_FILE:irl_make_gesture_bank>)
   # HTTPS on the machine's own non-loopback address (skipped, 77, where it has none).
   add_test(NAME Live.HttpsOverTheNetwork COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/https.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Gestures COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/gestures.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR}
@@ -51,7 +54,7 @@ if(NOT IRL_SANITIZE)
   # Live.Keyboard waited for the ask prompt), twice in two sessions.
   set_tests_properties(Live.HttpsOverTheNetwork PROPERTIES SKIP_RETURN_CODE 77)
   set_tests_properties(Live.Keyboard Live.Speech Live.Refusals Live.TwoPages Live.Frames
-                       Live.OtherLocalPagesAreRefused Live.HttpsOverTheNetwork PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE RESOURCE_LOCK chromium
+                       Live.OtherLocalPagesAreRefused Live.HttpsOverTheNetwork Live.Accessibility PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE RESOURCE_LOCK chromium
                                   FIXTURES_REQUIRED live_network)
 endif()
 
