@@ -14,11 +14,12 @@ function(irl_add_test name)
     IRL_FAULTY_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/faulty_plugins")
   add_dependencies(${name} irl irl_plugins irl_faulty_plugins)
   target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
-  # The test code itself at -O1 (the host and plugins under test keep the build's -O3 or
-  # -O2) and googletest, fmt and the standard headers precompiled: together they about
-  # halve the time to build the tests, most of the README's test command on a fresh
-  # machine (docs/development.md, "Test build time").
-  target_compile_options(${name} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
+  # The test code itself unoptimised (the host and plugins under test keep the build's
+  # -O3 or -O2) and googletest, fmt and the standard headers precompiled: building the
+  # tests is most of the README's test command on a fresh machine, and their code is
+  # mostly assertions, whose optimisation costs more than it saves (docs/development.md,
+  # "Test build time").
+  target_compile_options(${name} PRIVATE -O0)
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <fmt/format.h> <filesystem> <map>
                             <memory> <string> <vector>)
   irl_set_warnings(${name})
@@ -98,6 +99,7 @@ function(irl_add_fuzz_replay name)
   # Not in a unity source: GCC then warns that the weak LLVMFuzzerInitialize's address
   # "will never be NULL" (-Waddress), which is what replay_main.cpp tests.
   set_target_properties(${name}_replay PROPERTIES UNITY_BUILD OFF)
+  target_compile_options(${name}_replay PRIVATE -O0)  # as the tests' own code
   irl_set_warnings(${name}_replay)
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${name})
@@ -194,11 +196,15 @@ irl_isolate_tests()
 
 add_subdirectory(live)
 
-# Benchmarks (not tests): Google Benchmark executables, run by hand.
+# Benchmarks (not tests): Google Benchmark executables, run by hand, built by
+# `cmake --build --preset release --target benchmarks` (and by the asan preset, so that
+# CI compiles them), not by the test command.
+add_custom_target(benchmarks)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   function(irl_add_bench name source)
-    add_executable(${name} ${source} test_support.cpp)
+    add_executable(${name} EXCLUDE_FROM_ALL ${source} test_support.cpp)
+    add_dependencies(benchmarks ${name})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name} PRIVATE irl_host ${ARGN} benchmark::benchmark GTest::gtest)
     target_compile_definitions(${name} PRIVATE IRL_EXE="$<TARGET_FILE:irl>"
