@@ -2,7 +2,7 @@ include(GoogleTest)
 
 # irl_add_test(NAME SOURCES ...): every test target is made the same way.
 function(irl_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "LOCK" "SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   # Not in unity builds (the asan preset's): test files of one suite each have their
   # own file-local fixtures and helpers of the same names (kBase, experiment(), Case).
@@ -14,17 +14,23 @@ function(irl_add_test name)
     IRL_FAULTY_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/faulty_plugins")
   add_dependencies(${name} irl irl_plugins irl_faulty_plugins)
   target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
-  # The test code itself unoptimised (the host and plugins under test keep the build's
-  # -O3 or -O2) and googletest, fmt and the standard headers precompiled: building the
-  # tests is most of the README's test command on a fresh machine, and their code is
-  # mostly assertions, whose optimisation costs more than it saves (docs/development.md,
+  # The test code itself at -Og (the host and plugins under test keep the build's -O3 or
+  # -O2) and googletest, fmt and the standard headers precompiled: building the tests is
+  # most of the README's test command on a fresh machine, and their code is mostly
+  # assertions, whose optimisation costs more than it saves. -Og, not -O0: at -O0 with
+  # the precompiled header GCC 12 refuses Eigen's _mm_prefetch (docs/development.md,
   # "Test build time").
-  target_compile_options(${name} PRIVATE -O0)
+  target_compile_options(${name} PRIVATE -Og)
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <fmt/format.h> <filesystem> <map>
                             <memory> <string> <vector>)
   irl_set_warnings(${name})
+  # LOCK: a resource its tests hold while they run (tests/live/CMakeLists.txt, chromium).
+  set(lock)
+  if(ARG_LOCK)
+    set(lock RESOURCE_LOCK ${ARG_LOCK})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
-                       PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "IRL_PLUGIN_PATH=unset:")
+                       PROPERTIES TIMEOUT 300 ENVIRONMENT_MODIFICATION "IRL_PLUGIN_PATH=unset:" ${lock})
 endfunction()
 
 # The tests of the calling folder run without the user's IRL_PLUGIN_PATH: plugins of
@@ -99,7 +105,7 @@ function(irl_add_fuzz_replay name)
   # Not in a unity source: GCC then warns that the weak LLVMFuzzerInitialize's address
   # "will never be NULL" (-Waddress), which is what replay_main.cpp tests.
   set_target_properties(${name}_replay PROPERTIES UNITY_BUILD OFF)
-  target_compile_options(${name}_replay PRIVATE -O0)  # as the tests' own code
+  target_compile_options(${name}_replay PRIVATE -Og)  # as the tests' own code
   irl_set_warnings(${name}_replay)
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${name})
@@ -163,6 +169,10 @@ irl_add_script_test(ClaimsMap.TinyGridGivesHeatmapsTablesAndTheReadmeBlock 300
 
 irl_add_script_test(Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures 600
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+# The suite's longest test: started first on a fresh clone (COST), and never beside a
+# browser test (the chromium lock: tests/live/CMakeLists.txt).
+set_tests_properties(Paper.ReducedPaperYamlRunsEndToEndWithReportAndFigures PROPERTIES
+                     COST 60 RESOURCE_LOCK chromium)
 
 irl_add_script_test(Sweep.KilledWithSigkillAndResumedEqualsAnUninterruptedRun 180
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/resume_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})

@@ -11,7 +11,8 @@ target_link_libraries(live_session_tests PRIVATE irl_live)
 
 add_test(NAME Live.KilledAndResumedLearnsAsAnUninterruptedRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Live.KilledAndResumedLearnsAsAnUninterruptedRun PROPERTIES TIMEOUT 180)
+set_tests_properties(Live.KilledAndResumedLearnsAsAnUninterruptedRun PROPERTIES TIMEOUT 180
+                     RESOURCE_LOCK chromium COST 20)
 
 # The page in a real browser: node scripts (tests/live/*.mjs, helper.mjs shared) start
 # `irl live --port 0`, drive Debian's headless chromium through puppeteer-core from
@@ -47,15 +48,21 @@ if(NOT IRL_SANITIZE)
   add_test(NAME Live.HttpsOverTheNetwork COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/https.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Gestures COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/gestures.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR}
                                          $<TARGET_FILE:irl_make_gesture_bank>)
+  # Live.Gestures alone (RUN_SERIAL): MediaPipe on software WebGL takes 1.4 of the 2
+  # cores by itself.
   set_tests_properties(Live.Gestures PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE RESOURCE_LOCK chromium FIXTURES_REQUIRED live_network)
-  # Each alone (RUN_SERIAL), as Live.Gestures is: beside the CPU-heavy tests (the depth
-  # bank's, the resume test, Slurm's) headless Chromium's renderer was starved for over
-  # 30 s in fresh-clone CI runs (puppeteer's "Runtime.callFunctionOn timed out" while
-  # Live.Keyboard waited for the ask prompt), twice in two sessions.
+  # The others one at a time (the chromium lock) beside the suite's short tests, never
+  # beside its CPU-heavy ones, which take the same lock (the depth bank's, the resume
+  # tests, the reduced paper run; Slurm's runs alone): beside those headless Chromium's
+  # renderer was starved for over 30 s in fresh-clone CI runs (puppeteer's
+  # "Runtime.callFunctionOn timed out" while Live.Keyboard waited for the ask prompt).
+  # COST: on a fresh clone, with no measured times yet, ctest starts the tests of
+  # highest cost first, so the browser tests start early, while short tests remain to
+  # fill the other core (after a run, ctest's measured times take over).
   set_tests_properties(Live.HttpsOverTheNetwork PROPERTIES SKIP_RETURN_CODE 77)
   set_tests_properties(Live.Keyboard Live.Speech Live.Refusals Live.TwoPages Live.Frames
-                       Live.OtherLocalPagesAreRefused Live.HttpsOverTheNetwork Live.Accessibility PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE RESOURCE_LOCK chromium
-                                  FIXTURES_REQUIRED live_network)
+                       Live.OtherLocalPagesAreRefused Live.HttpsOverTheNetwork Live.Accessibility
+                       PROPERTIES TIMEOUT 90 RESOURCE_LOCK chromium COST 10 FIXTURES_REQUIRED live_network)
 endif()
 
 # The camera modality: skeleton frames, the segmenter, bank recordings played as the camera.
@@ -63,7 +70,7 @@ irl_add_test(live_gesture_tests SOURCES live_gestures_test.cpp)
 target_link_libraries(live_gesture_tests PRIVATE irl_live irl_gesture_synth)
 target_compile_definitions(live_gesture_tests PRIVATE IRL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The depth camera: depth recordings through the streaming tracker, OpenNI2's Dummy device.
-irl_add_test(live_depth_tests SOURCES live_depth_test.cpp)
+irl_add_test(live_depth_tests SOURCES live_depth_test.cpp LOCK chromium)  # CPU-heavy: never beside a browser
 target_link_libraries(live_depth_tests PRIVATE irl_live irl_gesture_synth)
 target_compile_definitions(live_depth_tests PRIVATE IRL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 get_property(have_openni2 GLOBAL PROPERTY IRL_HAVE_OPENNI2)
