@@ -87,11 +87,18 @@ target_link_libraries(speech_tests PRIVATE irl_speech)
 # The gesture library's tests.
 file(GLOB gesture_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/gesture/*_test.cpp)
 irl_add_test(gesture_tests SOURCES ${gesture_test_sources})
-target_link_libraries(gesture_tests PRIVATE irl_gesture $<TARGET_NAME_IF_EXISTS:irl_gesture_synth>)
+# depth_test writes PNGs of its own kinds (8-bit, colour) with OpenCV, which the library no longer links.
+target_link_libraries(gesture_tests PRIVATE irl_gesture opencv_imgcodecs $<TARGET_NAME_IF_EXISTS:irl_gesture_synth>)
 
 file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 irl_add_test(cli_tests SOURCES ${cli_test_sources})
-target_link_libraries(cli_tests PRIVATE opencv_videoio opencv_imgcodecs ${IRL_YAML_CPP})
+target_link_libraries(cli_tests PRIVATE ${IRL_YAML_CPP})
+# The commands' tests that open what they wrote with OpenCV's video and image codecs, in
+# an executable of their own: Debian's codecs bring over 200 libraries, 0.25 s of loading
+# that every test process of the executable paid (cli_tests has some 150).
+file(GLOB cli_media_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/media/*_test.cpp)
+irl_add_test(cli_media_tests SOURCES ${cli_media_test_sources})
+target_link_libraries(cli_media_tests PRIVATE opencv_videoio opencv_imgcodecs ${IRL_YAML_CPP})
 
 
 # The fuzz targets' inputs replayed by ctest: the files that once crashed a target

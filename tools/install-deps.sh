@@ -26,7 +26,7 @@ quickstart=(
   # build
   build-essential cmake ninja-build pkg-config git
   # core libraries (GoogleTest and Google Benchmark: the configure step looks for them)
-  libyaml-cpp-dev libeigen3-dev libopencv-dev libboost-dev libboost-filesystem-dev
+  libyaml-cpp-dev libeigen3-dev libopencv-dev libpng-dev libboost-dev libboost-filesystem-dev
   libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   # irl live: the web server's messages (Boost.Beast comes with libboost-dev), and
   # HTTPS for a page reached from another machine (OpenSSL)

@@ -11,12 +11,13 @@ endif()
 set(src ${PROJECT_SOURCE_DIR}/plugins/lib)
 add_library(irl_fuzz_readers STATIC
   ${src}/speech/wav.cpp
-  ${src}/gesture/skeleton.cpp ${src}/gesture/depth.cpp ${src}/gesture/gwr.cpp
+  ${src}/gesture/skeleton.cpp ${src}/gesture/depth.cpp ${src}/gesture/depth_png.cpp ${src}/gesture/gwr.cpp
   ${src}/gesture/gwr_file.cpp
   ${src}/mlp/mlp.cpp ${src}/mlp/network_file.cpp)
 target_include_directories(irl_fuzz_readers PUBLIC ${src}/speech ${src}/gesture ${src}/mlp)
+find_package(PNG REQUIRED)
 target_link_libraries(irl_fuzz_readers PUBLIC irl_host Eigen3::Eigen fmt::fmt opencv_core
-                                              opencv_imgcodecs ${IRL_YAML_CPP})
+                                              PNG::PNG ${IRL_YAML_CPP})
 irl_set_warnings(irl_fuzz_readers)
 
 add_custom_target(irl_fuzz)

@@ -1,14 +1,14 @@
 // The depth recording reader (plugins/lib/gesture/depth.h) on arbitrary intrinsics.yaml
 // files beside two fixed valid frames: every problem must be std::invalid_argument, and
 // accepted intrinsics are finite, with positive focal lengths and the principal point
-// inside the image. (The PNG bytes themselves are OpenCV's and libpng's to check.)
+// inside the image. (The PNG bytes themselves are libpng's to check.)
 #include <cmath>
 #include <cstdlib>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "depth.h"
+#include "depth_png.h"
 #include "fuzz_support.h"
 
 namespace {
@@ -21,7 +21,7 @@ const std::filesystem::path& folder() {
     std::filesystem::create_directories(d);
     cv::Mat frame(kHeight, kWidth, CV_16UC1, cv::Scalar(1500));
     for (int i = 0; i < 2; ++i)
-      if (!cv::imwrite((d / ("frame_0000" + std::to_string(i) + ".png")).string(), frame))
+      if (!irl::gesture::write_depth_png(d / ("frame_0000" + std::to_string(i) + ".png"), frame))
         std::abort();
     return d;
   }();

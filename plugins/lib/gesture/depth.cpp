@@ -15,8 +15,7 @@
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
-#include <opencv2/imgcodecs.hpp>
-
+#include "depth_png.h"
 #include "irl/file_io.h"
 
 namespace irl::gesture {
@@ -117,21 +116,6 @@ std::size_t count_frames(const fs::path& folder) {
   return expected;
 }
 
-const char* depth_name(int depth) {
-  switch (depth) {
-    case CV_8U:
-      return "8-bit";
-    case CV_8S:
-      return "8-bit signed";
-    case CV_16S:
-      return "16-bit signed";
-    case CV_32F:
-      return "32-bit float";
-    default:
-      return "non-16-bit";
-  }
-}
-
 }  // namespace
 
 DepthRecording read_depth_recording(const fs::path& folder) {
@@ -153,19 +137,15 @@ DepthRecording read_depth_recording(const fs::path& folder) {
   for (std::size_t i = 0; i < count; ++i) {
     const fs::path file = folder / frame_name(i);
     const std::string where = fmt::format("{} (frame {})", file.string(), i);
-    cv::Mat image;
-    try {
-      image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-    } catch (const cv::Exception& e) {
-      fail(fmt::format("{}: cannot read the PNG: {}", where, e.what()));
-    }
-    if (image.empty()) fail(fmt::format("{}: cannot read as a PNG image", where));
-    if (image.depth() != CV_16U || image.channels() != 1)
+    DepthPng png = read_depth_png(file);
+    if (!png.png) fail(fmt::format("{}: cannot read as a PNG image", where));
+    if (!png.read) fail(fmt::format("{}: cannot read the PNG: {}", where, png.error));
+    if (png.image.empty())
       fail(
-          fmt::format("{}: {} image with {} channel{}; depth frames are one-channel 16-bit PNGs in "
+          fmt::format("{}: {}-bit image with {} channel{}; depth frames are one-channel 16-bit PNGs in "
                       "millimetres",
-                      where, image.depth() == CV_16U ? "16-bit" : depth_name(image.depth()),
-                      image.channels(), image.channels() == 1 ? "" : "s"));
+                      where, png.bit_depth, png.channels, png.channels == 1 ? "" : "s"));
+    const cv::Mat& image = png.image;
     if (i > 0 && image.size() != recording.frames[0].size())
       fail(fmt::format("{}: {}x{} pixels, but {} is {}x{}", where, image.cols, image.rows,
                        frame_name(0), recording.frames[0].cols, recording.frames[0].rows));
@@ -191,7 +171,7 @@ void write_depth_recording(const fs::path& folder, const DepthRecording& recordi
     if (frame.type() != CV_16UC1)
       throw std::invalid_argument(
           fmt::format("{} (frame {}): not a CV_16UC1 depth image", file.string(), i));
-    if (!cv::imwrite(file.string(), frame))
+    if (!write_depth_png(file, frame))
       throw std::runtime_error(fmt::format("{}: cannot write", file.string()));
   }
   const Intrinsics& k = recording.intrinsics;
