@@ -1,5 +1,17 @@
 include(GoogleTest)
 
+# What every test executable shares, compiled once: the test helpers (test_support.h)
+# and the precompiled header of googletest, fmt and the standard headers (each test
+# executable reuses it: one precompiled header instead of one per executable).
+add_library(irl_test_support STATIC test_support.cpp)
+target_link_libraries(irl_test_support PUBLIC irl_host GTest::gtest)
+target_include_directories(irl_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(irl_test_support PRIVATE IRL_EXE="$<TARGET_FILE:irl>")
+target_compile_options(irl_test_support PRIVATE -Og)
+target_precompile_headers(irl_test_support PRIVATE <gtest/gtest.h> <fmt/format.h> <filesystem> <map>
+                          <memory> <string> <vector>)
+irl_set_warnings(irl_test_support)
+
 # irl_add_test(NAME SOURCES ...): every test target is made the same way.
 function(irl_add_test name)
   cmake_parse_arguments(ARG "" "LOCK" "SOURCES" ${ARGN})
@@ -7,22 +19,19 @@ function(irl_add_test name)
   # Not in unity builds (the asan preset's): test files of one suite each have their
   # own file-local fixtures and helpers of the same names (kBase, experiment(), Case).
   set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
-  target_link_libraries(${name} PRIVATE irl_host GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE irl_test_support irl_host GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     IRL_EXE="$<TARGET_FILE:irl>"
     IRL_FAULTY_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/faulty_plugins")
   add_dependencies(${name} irl irl_plugins irl_faulty_plugins)
-  target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
   # The test code itself at -Og (the host and plugins under test keep the build's -O3 or
-  # -O2) and googletest, fmt and the standard headers precompiled: building the tests is
-  # most of the README's test command on a fresh machine, and their code is mostly
-  # assertions, whose optimisation costs more than it saves. -Og, not -O0: at -O0 with
-  # the precompiled header GCC 12 refuses Eigen's _mm_prefetch (docs/development.md,
-  # "Test build time").
+  # -O2), with irl_test_support's precompiled header: building the tests is most of the
+  # README's test command on a fresh machine, and their code is mostly assertions, whose
+  # optimisation costs more than it saves. -Og, not -O0: at -O0 with the precompiled
+  # header GCC 12 refuses Eigen's _mm_prefetch (docs/development.md, "Test command time").
   target_compile_options(${name} PRIVATE -Og)
-  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <fmt/format.h> <filesystem> <map>
-                            <memory> <string> <vector>)
+  target_precompile_headers(${name} REUSE_FROM irl_test_support)
   irl_set_warnings(${name})
   # LOCK: a resource its tests hold while they run (tests/live/CMakeLists.txt, chromium).
   set(lock)

@@ -215,6 +215,11 @@ def replicate_curve(root, members, window):
     return mean_ci(np.array([c[0] for c in curves]), axis=0) + (agents,)
 
 
+# libyaml's loader where python3-yaml has it (Debian's does): the pure-Python one took
+# most of a report's time (257 metadata files, 2.4 of its 3 s on the reduced paper run).
+BASE_LOADER = getattr(yaml, "CBaseLoader", yaml.BaseLoader)
+
+
 def read_yaml(path):
     """The file (config.yaml, metadata.yaml) as nested dicts and lists of strings, as
     written (no number or boolean conversion); {} if it is missing or not a mapping.
@@ -225,7 +230,7 @@ def read_yaml(path):
     except OSError:
         return {}
     try:
-        value = yaml.load(text, Loader=yaml.BaseLoader)
+        value = yaml.load(text, Loader=BASE_LOADER)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"{path}:{mark.line + 1}" if mark is not None else path

@@ -89,7 +89,11 @@ done
 for b in trainers agent_trainer learners affordances protocol protocol_recognisers protocol_comparisons; do
   [[ $(holder $b | wc -l) -eq 1 ]] || { echo "block $b is in $(holder $b | wc -l) files, not one"; exit 1; }
 done
-"$src/tools/report" results --readme "${pages[@]}" > /dev/null
+# The blocks are written and checked without drawing the figures again (--no-figures:
+# the same tables, and a report that links no figure).
+"$src/tools/report" results --no-figures --readme "${pages[@]}" > /dev/null
+if grep -q '\.png)' results/report.md; then echo "--no-figures: the report links a figure"; exit 1; fi
+grep -q '^| `irl_theta_0_25` ' results/report.md || { echo "--no-figures: the report has no table"; exit 1; }
 grep -q '| thresholds | `irl_theta_0_25` − `rl` |' <<< "$(block comparisons 3)" ||
   { echo "readme: the comparisons block was not written"; block comparisons 3; exit 1; }
 grep -q '^| `sarsa_lambda` | -\?[0-9.]* \[' <<< "$(block learners 5)" ||
@@ -102,22 +106,22 @@ grep -q '^| 0.3 | -\?[0-9.]* \[' <<< "$(block affordances 3)" ||
   { echo "docs: the affordances block was not written"; block affordances 3; exit 1; }
 grep -q '^| thresholds_teacher | RL | -\?[0-9.]* \[' <<< "$(block protocol 3)" ||
   { echo "docs: the protocol block was not written"; block protocol 3; exit 1; }
-"$src/tools/report" results --check-readme "${pages[@]}" > check.log
+"$src/tools/report" results --no-figures --check-readme "${pages[@]}" > check.log
 grep -q "report: $(holder learners): its result blocks match the results" check.log ||
   { echo "the check does not name the docs page it checked"; cat check.log; exit 1; }
 cp -r docs docs.written
 sed -i '/^<!-- report:paper/,/^<!-- \/report:paper/ s/| thresholds | RL | -/| thresholds | RL | 9/' readme.md
 cp readme.md changed.md
-if "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
+if "$src/tools/report" results --no-figures --check-readme "${pages[@]}" > check.log 2>&1; then
   echo "the check passed a changed README"; exit 1
 fi
 grep -q '^-| thresholds | RL | 9' check.log || { echo "no diff line in the check's output"; cat check.log; exit 1; }
 cmp -s readme.md changed.md || { echo "--check-readme changed the file"; exit 1; }
 # A changed number in a block of a docs page fails too, naming that page.
-"$src/tools/report" results --readme "${pages[@]}" > /dev/null
+"$src/tools/report" results --no-figures --readme "${pages[@]}" > /dev/null
 trainers=$(holder trainers)
 sed -i '/^<!-- report:trainers/,/^<!-- \/report:trainers/ s/^| `rl` | -/| `rl` | 9/' "$trainers"
-if "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
+if "$src/tools/report" results --no-figures --check-readme "${pages[@]}" > check.log 2>&1; then
   echo "the check passed a changed docs page"; exit 1
 fi
 grep -q "^--- $trainers (committed)" check.log && grep -q '^-| `rl` | 9' check.log ||
@@ -126,13 +130,13 @@ rm -r docs && cp -r docs.written docs
 # One file without blocks is an error; among several it is skipped (docs/method.md has
 # none), but not when none of them has any.
 printf '# no blocks here\n' > none.md
-if "$src/tools/report" results --check-readme none.md 2> none.log; then
+if "$src/tools/report" results --no-figures --check-readme none.md 2> none.log; then
   echo "a file without blocks passed the check alone"; exit 1
 fi
 grep -q "none.md: no '<!-- report:NAME -->' blocks" none.log || { echo "unclear error:"; cat none.log; exit 1; }
-"$src/tools/report" results --check-readme none.md "${pages[@]}" > /dev/null ||
+"$src/tools/report" results --no-figures --check-readme none.md "${pages[@]}" > /dev/null ||
   { echo "a file without blocks among several failed the check"; exit 1; }
-if "$src/tools/report" results --check-readme none.md docs/method.md 2> none.log; then
+if "$src/tools/report" results --no-figures --check-readme none.md docs/method.md 2> none.log; then
   echo "files none of which has blocks passed the check"; exit 1
 fi
 grep -q "none of none.md, docs/method.md holds" none.log || { echo "unclear error:"; cat none.log; exit 1; }
@@ -144,26 +148,26 @@ sed -i '/^<!-- report:provenance/,/^<!-- \/report:provenance/ s/ on [^`]* by / o
 grep -q "Another OS 99" readme.md || { echo "the provenance block was not rewritten"; grep -A2 'report:provenance' readme.md; exit 1; }
 cp readme.md elsewhere.md
 sed -i '/^<!-- report:paper/,/^<!-- \/report:paper/ s/^\(| thresholds | IRL, θ_min = 0.25 | \)-\?[0-9.]*/\1-9.999/' readme.md
-"$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1 ||
+"$src/tools/report" results --no-figures --check-readme "${pages[@]}" > check.log 2>&1 ||
   { echo "a moved speech-dependent number failed the check elsewhere"; cat check.log; exit 1; }
 grep -q "made elsewhere" check.log && grep -q " 1 of the rows that hear the speech bank moved" check.log ||
   { echo "the check elsewhere does not say what moved"; cat check.log; exit 1; }
 cp elsewhere.md readme.md
 affordances=$(holder affordances)
 sed -i '/^<!-- report:affordances/,/^<!-- \/report:affordances/ s/^\(| 0.3 | [^|]* | \)-\?[0-9.]*/\1-9.999/' "$affordances"
-"$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1 ||
+"$src/tools/report" results --no-figures --check-readme "${pages[@]}" > check.log 2>&1 ||
   { echo "a moved speech-dependent number of a docs page failed the check elsewhere"; cat check.log; exit 1; }
 grep -q "report: $affordances: its tables were made elsewhere" check.log ||
   { echo "the docs page was not checked as made elsewhere"; cat check.log; exit 1; }
 sed -i '/^<!-- report:trainers/,/^<!-- \/report:trainers/ s/^| `rl` | -/| `rl` | 9/' "$trainers"
-if "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
+if "$src/tools/report" results --no-figures --check-readme "${pages[@]}" > check.log 2>&1; then
   echo "the check elsewhere passed a changed trainers row"; exit 1
 fi
 grep -q "$trainers:[0-9]*: block 'trainers': a cell that does not depend on the speech bank differs" check.log ||
   { echo "the check elsewhere does not name the trainers row"; cat check.log; exit 1; }
 rm -r docs && cp -r docs.written docs
 sed -i '/^<!-- report:paper/,/^<!-- \/report:paper/ s/| thresholds | RL | -/| thresholds | RL | 9/' readme.md
-if "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1; then
+if "$src/tools/report" results --no-figures --check-readme "${pages[@]}" > check.log 2>&1; then
   echo "the check elsewhere passed a changed RL row"; exit 1
 fi
 grep -q "block 'paper': a cell that does not depend on the speech bank differs" check.log ||
@@ -171,14 +175,14 @@ grep -q "block 'paper': a cell that does not depend on the speech bank differs" 
 cp elsewhere.md readme.md
 sed -i '/^<!-- report:comparisons/,/^<!-- \/report:comparisons/ s/^\(| modalities | `multimodal` − `speech` |.*\)| [^|]* |$/\1| `zzz` |/' readme.md
 if ! cmp -s readme.md elsewhere.md; then
-  "$src/tools/report" results --check-readme "${pages[@]}" > check.log 2>&1 ||
+  "$src/tools/report" results --no-figures --check-readme "${pages[@]}" > check.log 2>&1 ||
     { echo "the check elsewhere failed a moved verdict of a comparison that hears the speech bank"; cat check.log; exit 1; }
   grep -q "the verdict of .* moved: \`zzz\` -> " check.log ||
     { echo "the check elsewhere does not list the moved verdict"; cat check.log; exit 1; }
 fi
 cp elsewhere.md readme.md
 # rl_vs_irl's block needs that experiment: a clear error naming the file and line.
-if "$src/tools/report" results/thresholds --check-readme "${pages[@]}" 2> missing.log; then
+if "$src/tools/report" results/thresholds --no-figures --check-readme "${pages[@]}" 2> missing.log; then
   echo "a results root without the paper passed the check"; exit 1
 fi
 grep -q "readme.md:[0-9]*: block 'paper' needs the experiment 'modalities'" missing.log ||
