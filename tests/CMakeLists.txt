@@ -19,8 +19,7 @@ function(irl_add_test name)
   # Not in unity builds (the asan preset's): test files of one suite each have their
   # own file-local fixtures and helpers of the same names (kBase, experiment(), Case).
   set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
-  target_link_libraries(${name} PRIVATE irl_test_support irl_host GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE irl_test_support GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     IRL_EXE="$<TARGET_FILE:irl>"
     IRL_FAULTY_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/faulty_plugins")
@@ -229,12 +228,9 @@ add_custom_target(benchmarks)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   function(irl_add_bench name source)
-    add_executable(${name} EXCLUDE_FROM_ALL ${source} test_support.cpp)
+    add_executable(${name} EXCLUDE_FROM_ALL ${source})
     add_dependencies(benchmarks ${name})
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${name} PRIVATE irl_host ${ARGN} benchmark::benchmark GTest::gtest)
-    target_compile_definitions(${name} PRIVATE IRL_EXE="$<TARGET_FILE:irl>"
-                                               IRL_FAULTY_PLUGIN_DIR="")
+    target_link_libraries(${name} PRIVATE irl_test_support ${ARGN} benchmark::benchmark)
     add_dependencies(${name} irl_plugins)
     irl_set_warnings(${name})
   endfunction()

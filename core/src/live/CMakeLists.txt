@@ -11,10 +11,11 @@ target_link_libraries(irl_live_server PUBLIC Boost::boost Threads::Threads OpenS
 # UNITY_BUILD OFF: two files, and inside a unity source GCC reports its Impl's fields of
 # anonymous-namespace types (-Wsubobject-linkage).
 set_target_properties(irl_live_server PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD OFF)
-# The server at -O1 in every optimised build: Beast's composed operations, instantiated for plain
-# and TLS streams, made web_server.cpp the build's slowest file (94 s at -O3, 70 s at -O1
-# on one idle core); the server moves a few frames a second, not the agent's steps.
 irl_set_warnings(irl_live_server)
+# The server at -O1 in every optimised build: Beast's composed operations, instantiated
+# for plain and TLS streams, made web_server.cpp the build's slowest file (94 s at -O3,
+# 70 s at -O1 on one idle core); the server moves a few frames a second, not the agent's
+# steps.
 set_source_files_properties(web_server.cpp PROPERTIES COMPILE_OPTIONS $<$<NOT:$<CONFIG:Debug>>:-O1>)
 
 # The depth camera (depth_camera.h) through OpenNI2, when pkg-config finds Debian's
