@@ -18,6 +18,7 @@ add_library(irl_core SHARED
   src/api/optimal_policy.cpp
   src/api/params.cpp
   src/api/q_table_file.cpp
+  src/api/view.cpp
   src/api/wav.cpp
   src/registry/registry.cpp
   src/config/comparison.cpp
@@ -86,8 +87,7 @@ add_library(irl_drawing SHARED
   src/cli/replay_command.cpp
   src/cli/replay_media.cpp
   src/cli/replay_session.cpp
-  src/cli/table_captions.cpp
-  src/cli/table_renderer.cpp)
+  src/cli/frames.cpp)
 target_link_libraries(irl_drawing PRIVATE irl_cli_support irl_host irl_live irl_live_server
                                           opencv_imgproc opencv_imgcodecs opencv_videoio)
 set_target_properties(irl_drawing PROPERTIES INSTALL_RPATH "$ORIGIN")

@@ -22,8 +22,9 @@ function(irl_add_test name)
   target_link_libraries(${name} PRIVATE irl_test_support GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     IRL_EXE="$<TARGET_FILE:irl>"
-    IRL_FAULTY_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/faulty_plugins")
-  add_dependencies(${name} irl irl_plugins irl_faulty_plugins)
+    IRL_FAULTY_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/faulty_plugins"
+    IRL_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/test_plugins")
+  add_dependencies(${name} irl irl_plugins irl_faulty_plugins irl_test_plugins)
   # The test code itself at -Og (the host and plugins under test keep the build's -O3 or
   # -O2), with irl_test_support's precompiled header: building the tests is most of the
   # README's test command on a fresh machine, and their code is mostly assertions, whose
@@ -63,6 +64,20 @@ foreach(copy a b)
                  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/faulty_plugins/duplicate)
   target_compile_definitions(irl_fault_duplicate_${copy} PRIVATE DUPLICATE_VERSION="0.0.${copy}")
   add_dependencies(irl_faulty_plugins irl_fault_duplicate_${copy})
+endforeach()
+
+# Plugins that only the tests use (--plugin-path IRL_TEST_PLUGIN_DIR), each in a folder
+# of its own holding NAME.cpp: none is among the built plugins the contract tests
+# enumerate, and none is installed.
+add_custom_target(irl_test_plugins)
+file(GLOB test_plugin_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_plugins/*)
+foreach(dir ${test_plugin_dirs})
+  get_filename_component(plugin ${dir} NAME)
+  irl_add_plugin(${plugin} SOURCES ${dir}/${plugin}.cpp
+                 OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+  set_target_properties(irl_${plugin} PROPERTIES EXCLUDE_FROM_ALL ON)
+  add_dependencies(irl_test_plugins irl_${plugin})
 endforeach()
 
 # Every test file of a folder is found by its name (*_test.cpp): adding a test, or a

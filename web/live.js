@@ -513,6 +513,8 @@
       button.addEventListener("click", () => advise(label));
       ui.classes.append(button);
     });
+    // The hints name the environment's last key (the cleaning table's 7).
+    for (const el of document.querySelectorAll(".last-key")) el.textContent = String(session.actions.length);
   }
 
   function advise(label) {
@@ -923,7 +925,7 @@
       if (!select.value) return;
       sendJson({ type: "correct", [kind]: n, label: select.value });
       state.textContent = "…";
-      select.blur();  // keys 1-7 and space advise again
+      select.blur();  // the class keys and space advise again
     });
     li.replaceChildren(id, heard, select, state);
     if (!li.parentNode) ui.utterances.prepend(li);

@@ -1,4 +1,5 @@
 #include "cleaning_table.h"
+#include "table_view.h"
 
 #include <deque>
 #include <stdexcept>
@@ -39,7 +40,10 @@ const Descriptor& describe_plugin() {
           "hand is free at home. Wiping under the goblet or at home, grasping with a full "
           "hand, placing the goblet at home or the sponge away from home, and abort fail and "
           "end the episode. The clean table earns reward_final, a failure reward_failed, "
-          "every other step reward_step."};
+          "every other step reward_step.",
+      .view = [](const Environment& env) -> std::unique_ptr<View> {
+        return std::make_unique<TableView>(static_cast<const CleaningTable&>(env));
+      }};
   return d;
 }
 

@@ -6,6 +6,7 @@
 // contextual affordances can learn to avoid it. The shortest path takes 13 steps.
 //
 // Parameters: cliff_fails (false), reward_step (-1), reward_cliff (-100).
+#include "grid_view.h"
 #include "grid_world.h"
 
 namespace irl::cliff_walking {
@@ -47,7 +48,11 @@ static const Descriptor& describe_plugin() {
           "The agent walks from the bottom-left corner of a 4 x 12 grid to the bottom-right "
           "one, along a cliff that fills the bottom row between them. Every step earns "
           "reward_step; stepping into the cliff earns reward_cliff and sends the agent back "
-          "to the start (with cliff_fails, it ends the episode as a failure)."};
+          "to the start (with cliff_fails, it ends the episode as a failure).",
+      .view = [](const Environment& env) -> std::unique_ptr<View> {
+        return std::make_unique<grid_world::GridView>(
+            static_cast<const grid_world::GridWorld&>(env), grid_world::Look{is_cliff, {}});
+      }};
   return d;
 }
 

@@ -4,6 +4,7 @@
 // at the edges; -1 per step until the goal. The shortest path takes 15 steps.
 //
 // Parameters: reward_step (-1). Rows are numbered from the top (row 0).
+#include "grid_view.h"
 #include "grid_world.h"
 
 namespace irl::windy_gridworld {
@@ -37,7 +38,12 @@ static const Descriptor& describe_plugin() {
           "The agent crosses a 7 x 10 grid from (row 3, column 0) to the goal at (3, 7) "
           "while an upward wind in the middle columns (1 or 2 cells a move) pushes it off "
           "course. Every step, the one reaching the goal included, earns reward_step: the "
-          "shortest way, 15 steps, earns the most."};
+          "shortest way, 15 steps, earns the most.",
+      .view = [](const Environment& env) -> std::unique_ptr<View> {
+        return std::make_unique<grid_world::GridView>(
+            static_cast<const grid_world::GridWorld&>(env),
+            grid_world::Look{{}, std::vector<int>(std::begin(kWind), std::end(kWind))});
+      }};
   return d;
 }
 

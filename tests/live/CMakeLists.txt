@@ -35,6 +35,8 @@ if(NOT IRL_SANITIZE)
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(Live.BindTakesLocalhostAndIPv6 PROPERTIES TIMEOUT 60 FIXTURES_REQUIRED live_network)
   add_test(NAME Live.Keyboard COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/keyboard.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  add_test(NAME Live.KeyboardOnCliffWalking COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/keyboard.mjs $<TARGET_FILE:irl>
+                                               ${PROJECT_SOURCE_DIR} experiments/live_cliff.yaml)
   add_test(NAME Live.Speech COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/speech.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Refusals COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/refusals.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.TwoPages COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/twopages.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
@@ -60,7 +62,7 @@ if(NOT IRL_SANITIZE)
   # highest cost first, so the browser tests start early, while short tests remain to
   # fill the other core (after a run, ctest's measured times take over).
   set_tests_properties(Live.HttpsOverTheNetwork PROPERTIES SKIP_RETURN_CODE 77)
-  set_tests_properties(Live.Keyboard Live.Speech Live.Refusals Live.TwoPages Live.Frames
+  set_tests_properties(Live.Keyboard Live.KeyboardOnCliffWalking Live.Speech Live.Refusals Live.TwoPages Live.Frames
                        Live.OtherLocalPagesAreRefused Live.HttpsOverTheNetwork Live.Accessibility
                        PROPERTIES TIMEOUT 90 RESOURCE_LOCK chromium COST 10 FIXTURES_REQUIRED live_network)
 endif()

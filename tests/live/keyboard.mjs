@@ -1,14 +1,18 @@
 // Live.Keyboard: the agent asks on every decision (live.ask=always); the test presses
-// a class key (1-7) while it asks. Whenever the fused advice is accepted, the executed
+// a class key (1-7) while it asks. An experiment file after the two usual arguments
+// takes the place of experiments/live.yaml (Live.KeyboardOnCliffWalking: another
+// environment, drawn by its own view). Whenever the fused advice is accepted, the executed
 // action is the advised class (unless the affordance model bypassed it), in the page's
 // `decision` and in the session's log.jsonl. Prints key-press-to-decision latency,
 // measured in the page (performance.now at keydown to the `decision` message).
 import { LiveTest, actionName, check, readLog, summary, until } from "./helper.mjs";
 
-const test = new LiveTest("Keyboard");
+const experiment = process.argv[4] || "experiments/live.yaml";
+const test = new LiveTest(experiment === "experiments/live.yaml" ? "Keyboard" : "KeyboardOnCliffWalking");
 
 await test.run(async (t) => {
   const irl = await t.startIrl({
+    experiment,
     // A window long enough that a page slowed by a loaded machine still answers in it
     // (a key pressed after the window ends answers the next question); the agent never
     // waits that long when the keys come.
@@ -17,16 +21,20 @@ await test.run(async (t) => {
   const browser = await t.launchBrowser();
   const page = await t.openPage(browser, irl);
   const hello = await page.evaluate(() => window.irlLive.hello);
-  check(Array.isArray(hello.actions) && hello.actions.length === 7, `hello.actions: ${JSON.stringify(hello.actions)}`);
+  check(Array.isArray(hello.actions) && hello.actions.length >= 2, `hello.actions: ${JSON.stringify(hello.actions)}`);
   check(hello.paused === false, `hello.paused is ${hello.paused}`);
   const keys = (hello.modalities || []).find((m) => m.source === "keys");
   check(keys, `no modality of source keys in hello.modalities: ${JSON.stringify(hello.modalities)}`);
   const buttons = await page.$$eval("#classes .class-btn", (els) => els.map((e) => e.dataset.label));
   check(JSON.stringify(buttons) === JSON.stringify(hello.actions), `class buttons ${buttons} are not hello.actions`);
+  const lastKeys = await page.$$eval(".last-key", (els) => els.map((e) => e.textContent));
+  check(lastKeys.length > 0 && lastKeys.every((k) => k === String(hello.actions.length)),
+        `the key hints name ${lastKeys}, the environment has ${hello.actions.length} actions`);
 
   // The cleaning table's first moves from its start (hand free at home, goblet left):
-  // a plausible person's advice; any class must do.
-  const plan = [1, 4, 3, 2, 6, 3, 7];
+  // a plausible person's advice; any class must do. In an environment of fewer
+  // actions, the same keys wrapped round its actions.
+  const plan = [1, 4, 3, 2, 6, 3, 7].map((k) => ((k - 1) % hello.actions.length) + 1);
   const rounds = [];
   for (let i = 0; i < plan.length; i += 1) {
     // Asked on every decision with a long window: each question waits for its key.
@@ -119,8 +127,15 @@ await test.run(async (t) => {
   check(shown === actionName(hello, last.action) || shown === String(last.action),
         `the page shows action ${shown}, the last decision was ${last.action}`);
 
+  // The environment's view reached the page as a decoded frame of the host's size.
+  const image = await t.waitIn(page, () => {
+    const img = document.querySelector("#frame");
+    return img.complete && img.naturalWidth > 0 && { w: img.naturalWidth, h: img.naturalHeight };
+  }, 5000, "a decoded view of the environment in the page");
+  check(image.w === 800 && image.h === 560, `the view is ${image.w} x ${image.h}, not 800 x 560`);
+
   const latencies = await page.evaluate(() => window.irlLive.latencies.filter((l) => l.kind === "key"));
   check(latencies.length >= rounds.length, `${latencies.length} key latencies for ${rounds.length} rounds`);
   console.log(`Live.Keyboard: key press to decision: ${summary(latencies.map((l) => l.ms))}`);
-  await t.screenshot(page, "live-keyboard");
+  await t.screenshot(page, experiment === "experiments/live.yaml" ? "live-keyboard" : "live-cliff");
 });

@@ -6,10 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <set>
 
 #include "irl/action_set.h"
 #include "irl/environment.h"
+#include "irl/view.h"
 #include "registry/registry.h"
 #include "test_support.h"
 
@@ -120,6 +123,56 @@ TEST_P(EnvironmentContract, EncodingsAreFiniteAndTellStatesApart) {
     env.encode(s, code);
     for (float v : code) EXPECT_TRUE(std::isfinite(v)) << "state " << env.describe(s);
     EXPECT_TRUE(codes.insert(code).second) << "state " << env.describe(s) << " encoded as another";
+  }
+}
+
+/// A canvas of `width` x `height` over `pixels`, filled with a colour no view draws.
+Canvas sentinel_canvas(std::vector<std::uint8_t>& pixels, int width, int height) {
+  pixels.assign(static_cast<std::size_t>(width * height * 3), 0);
+  for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<std::uint8_t>(1 + i % 3);
+  return {pixels.data(), width, height, static_cast<std::size_t>(width * 3)};
+}
+
+/// Pixels still of the sentinel colour.
+long undrawn(const std::vector<std::uint8_t>& pixels) {
+  long n = 0;
+  for (std::size_t i = 0; i + 2 < pixels.size(); i += 3)
+    n += pixels[i] == 1 && pixels[i + 1] == 2 && pixels[i + 2] == 3;
+  return n;
+}
+
+// The view (irl/view.h), where the environment has one: every state an episode visits
+// drawn as a still fills the whole canvas, at the host's scene size and at a smaller
+// one, and no two states look the same; every step from those states is drawn at its
+// middle and end, failed steps and every verdict included.
+TEST_P(EnvironmentContract, AViewDrawsEveryStateDistinctlyAndEveryStep) {
+  const Descriptor& d = *test::built_plugins().find(Kind::environment, GetParam())->descriptor;
+  if (d.view == nullptr) GTEST_SKIP() << GetParam() << " has no view";
+  const Environment& env = *env_;
+  const std::unique_ptr<View> view = d.view(env);
+  ASSERT_NE(view, nullptr);
+  std::vector<std::uint8_t> pixels;
+  std::map<std::vector<std::uint8_t>, int> seen;
+  for (const int s : episode_states(env)) {
+    for (const auto& [w, h] : {std::pair{kSceneWidth, kSceneHeight}, std::pair{320, 180}}) {
+      const Canvas canvas = sentinel_canvas(pixels, w, h);
+      view->draw({s, s, -1, 1, Verdict::none}, canvas);
+      EXPECT_EQ(undrawn(pixels), 0) << env.describe(s) << " at " << w << " x " << h;
+    }
+    const auto [other, fresh] = seen.emplace(pixels, s);
+    EXPECT_TRUE(fresh) << env.describe(s) << " looks like " << env.describe(other->second);
+    for (int a = 0; a < env.num_actions(); ++a) {
+      const Outcome o = env.step(s, a);
+      for (const double t : {0.5, 1.0}) {
+        const Verdict verdict = t < 1                 ? Verdict::none
+                                : o.failed()          ? Verdict::failed
+                                : env.is_final(o.next) ? Verdict::final
+                                                       : Verdict::truncated;
+        const Canvas canvas = sentinel_canvas(pixels, kSceneWidth, kSceneHeight);
+        view->draw({s, o.next, a, t, verdict}, canvas);
+        EXPECT_EQ(undrawn(pixels), 0) << env.describe(s) << " / " << env.action_name(a) << " at " << t;
+      }
+    }
   }
 }
 

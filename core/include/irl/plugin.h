@@ -40,7 +40,7 @@
 namespace irl {
 
 /// Raised whenever the layout of Descriptor or of a plugin interface changes.
-inline constexpr int kApiVersion = 7;
+inline constexpr int kApiVersion = 8;
 
 enum class Kind { environment, learner, trainer, recognizer, integration, affordance };
 
@@ -48,6 +48,7 @@ enum class Kind { environment, learner, trainer, recognizer, integration, afford
 std::string_view kind_name(Kind kind);
 
 class Environment;
+class View;
 
 /// Base of every plugin object; the host owns instances through this.
 class IRL_API Plugin {
@@ -89,6 +90,10 @@ struct Descriptor {
   /// a few sentences: the goal, what ends an episode, what earns reward. The reward
   /// parameters' values are shown beside it. Empty: `doc` is shown.
   std::string task = {};
+  /// Environments, optional: the view that draws the states of an environment this
+  /// descriptor's factory made (irl/view.h), for irl replay and irl live. nullptr:
+  /// the environment has no view, and the commands that draw refuse it by name.
+  std::unique_ptr<View> (*view)(const Environment& env) = nullptr;
 };
 
 /// The signature of the exported entry point.

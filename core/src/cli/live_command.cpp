@@ -31,8 +31,7 @@
 #include "depth.h"
 #include "depth_skeleton.h"
 #include "skeleton.h"
-#include "cli/replay_media.h"
-#include "cli/table_renderer.h"
+#include "cli/frames.h"
 
 namespace irl::cli {
 
@@ -186,11 +185,11 @@ fs::path new_session_dir(const fs::path& root) {
   }
 }
 
-/// Draws the table view as JPEG frames for the pages (cleaning table only).
+/// Draws the environment's view as JPEG frames for the pages.
 class FrameSender final {
  public:
-  FrameSender(const live::LiveSession& session, live::WebServer& server)
-      : session_(session), server_(server), thread_([this] { loop(); }) {}
+  FrameSender(const live::LiveSession& session, const View& view, live::WebServer& server)
+      : session_(session), view_(view), server_(server), thread_([this] { loop(); }) {}
   ~FrameSender() {
     {
       std::lock_guard lock(mutex_);
@@ -215,7 +214,7 @@ class FrameSender final {
     for (;;) {
       tick = std::max(tick + period, std::chrono::steady_clock::now() - period);
       if (wake_.wait_until(lock, tick, [&] { return stop_; })) break;
-      const live::TableView v = session_.view();
+      const live::ShownStep v = session_.view();
       if (v.action < 0) continue;
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - v.since).count();
@@ -224,12 +223,10 @@ class FrameSender final {
       if (v.version == shown && settled) continue;
       settled = t >= 1.0 || !v.executed;
       shown = v.version;
-      const std::span<const float> from(v.from), to(v.to.empty() ? v.from : v.to);
-      StepMotion motion{decode_table(from), decode_table(to), table_action(env, v.action),
-                        v.failed, t};
       const Verdict verdict = v.failed && t >= 1 ? Verdict::failed
                               : v.final && t >= 1 ? Verdict::final
                                                   : Verdict::none;
+      const Motion motion{v.from, v.to, v.action, t, verdict};
       CaptionText caption{
           fmt::format("episode {}   step {}", v.episode, v.step),
           std::string(env.action_name(v.action)) + (v.executed ? "" : "  (about to be taken)"),
@@ -240,7 +237,7 @@ class FrameSender final {
           ""};
       lock.unlock();
       std::vector<unsigned char> jpeg;
-      cv::imencode(".jpg", draw_frame(motion, verdict, caption), jpeg,
+      cv::imencode(".jpg", draw_frame(view_, motion, caption), jpeg,
                    {cv::IMWRITE_JPEG_QUALITY, 80});
       server_.broadcast(std::string(jpeg.begin(), jpeg.end()), true);
       ++frames_;
@@ -249,6 +246,7 @@ class FrameSender final {
   }
 
   const live::LiveSession& session_;
+  const View& view_;
   live::WebServer& server_;
   std::mutex mutex_;
   std::condition_variable wake_;
@@ -281,10 +279,8 @@ int live_command(int argc, char** argv) {
         "{}: point '{}' has feedback.delivery '{}'; irl live needs 'live' (and modalities "
         "with a source: keys, microphone or camera); see experiments/live.yaml",
         file.string(), point.id, point.feedback.delivery));
-  if (!drawable(*instantiate<Environment>(point.environment, nullptr, point.seed)))
-    throw InputError(fmt::format("irl live draws the cleaning_table environment only; point "
-                                 "'{}' uses '{}'",
-                                 point.id, point.environment.descriptor().name));
+  view_of(point.environment, *instantiate<Environment>(point.environment, nullptr, point.seed),
+          "irl live");
   const int port = int_flag(args, "port", 0, 65535, 8018, "a port (0: any free one)");
   const std::string address = listen_address(args.flag("bind").value_or("127.0.0.1"));
   const std::optional<live::TlsCertificate> tls = tls_identity(args, address);
@@ -378,7 +374,9 @@ int live_command(int argc, char** argv) {
       quit.notify_all();
       session->stop();
     });
-    FrameSender frames(*session, *server);
+    const std::unique_ptr<View> view =
+        view_of(point.environment, session->environment(), "irl live");
+    FrameSender frames(*session, *view, *server);
     session->run();
     fmt::print(stderr, "[irl] live: {} episodes in {}\n", session->episodes_done(),
                options.dir.string());

@@ -17,6 +17,7 @@
 #include "results/results.h"
 #include "run/runner.h"
 #include "cli/commands.h"
+#include "cli/frames.h"
 #include "cli/replay_media.h"
 
 namespace irl::cli {
@@ -85,11 +86,8 @@ int replay_command(int argc, char** argv) {
 
   // Checked on an instance of its own before the point's models are made, as they
   // may take time and write caches.
-  if (!drawable(*instantiate<Environment>(point.environment, nullptr, point.seed)))
-    throw InputError(fmt::format(
-        "irl replay draws the cleaning_table environment only; point '{}' uses '{}' (its "
-        "states cannot be drawn as a table)",
-        point.id, point.environment.descriptor().name));
+  view_of(point.environment, *instantiate<Environment>(point.environment, nullptr, point.seed),
+          "irl replay");
   const auto start = std::chrono::steady_clock::now();
   // As irl run prepares it: recorded feedback's predictions come from the same cache.
   PredictionOptions options;
@@ -110,9 +108,11 @@ int replay_command(int argc, char** argv) {
   ReplayFiles files;
   ReplayEpisode replay;
   double train_seconds = 0;
+  const std::unique_ptr<View> view = view_of(point.environment, *setup.environment, "irl replay");
   try {
     replay = train_and_record(point, setup, agent, episode);
     replay.experiment = experiment.name;
+    replay.view = view.get();
     train_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     files = write_replay(replay, tmp, fps);
     rename_into_place(tmp, dir);

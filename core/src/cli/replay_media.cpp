@@ -1,17 +1,13 @@
-// Turns a recorded episode into frames: the scene of each step is computed from the
-// environment's own state encoding (Environment::encode), never from the plugin's
-// internals, so that the picture shows what the agent's state said.
+// Turns a recorded episode into frames: the environment's view draws each step's
+// scene as a motion between the recorded states, cli/frames.h the captions.
 #include "cli/replay_media.h"
-
-#include <array>
-#include <string_view>
 
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "results/results.h"
-#include "cli/table_renderer.h"
+#include "cli/frames.h"
 #include "util/text_file.h"
 
 namespace irl::cli {
@@ -19,10 +15,6 @@ namespace irl::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr std::array<std::string_view, 7> kActionNames = {"go_left", "go_right", "go_home", "grasp",
-                                                          "place",   "wipe",     "abort"};
-
 
 Verdict end_verdict(const ReplayEpisode& e) {
   if (e.record.failure) return Verdict::failed;
@@ -106,28 +98,9 @@ cv::Mat strip_of(const std::vector<cv::Mat>& tiles, const std::string& heading, 
 
 }  // namespace
 
-TableScene scene_of(const Environment& env, int state) {
-  std::array<float, 13> code{};
-  env.encode(state, code);
-  return decode_table(code);
-}
-
-TableAction table_action(const Environment& env, int action) {
-  for (std::size_t i = 0; i < kActionNames.size(); ++i)
-    if (env.action_name(action) == kActionNames[i]) return static_cast<TableAction>(i);
-  return TableAction::abort;  // unreachable for a drawable environment
-}
-
-bool drawable(const Environment& env) {
-  if (env.encoding_size() != 13 || env.num_actions() != static_cast<int>(kActionNames.size()))
-    return false;
-  for (int a = 0; a < env.num_actions(); ++a)
-    if (env.action_name(a) != kActionNames[static_cast<std::size_t>(a)]) return false;
-  return true;
-}
-
 ReplayFiles write_replay(const ReplayEpisode& e, const fs::path& dir, int fps) {
   const Environment& env = *e.environment;
+  const View& view = *e.view;
   const int n = static_cast<int>(e.steps.size());
   auto title = [&](int step) {
     return fmt::format("{} | {} | agent {} | episode {} of {} | step {} of {}", e.experiment,
@@ -138,10 +111,10 @@ ReplayFiles write_replay(const ReplayEpisode& e, const fs::path& dir, int fps) {
   std::vector<cv::Mat> tiles;
 
   const int initial = e.steps.front().state;
-  StepMotion still{scene_of(env, initial), scene_of(env, initial), TableAction::go_home, false, 1};
+  const Motion still{initial, initial, -1, 1, Verdict::none};
   CaptionText caption{title(0), "start", false, "", 0, "return +0.00", env.describe(initial)};
-  video.write(draw_frame(still, Verdict::none, caption), kStartFrames);
-  tiles.push_back(draw_tile(still, Verdict::none, "start", "return +0.00", false));
+  video.write(draw_frame(view, still, caption), kStartFrames);
+  tiles.push_back(draw_tile(view, still, "start", "return +0.00", false));
 
   const Verdict end = end_verdict(e);
   double ret = 0;
@@ -150,8 +123,7 @@ ReplayFiles write_replay(const ReplayEpisode& e, const fs::path& dir, int fps) {
     const StepRecord& s = e.steps[static_cast<std::size_t>(k)];
     const bool failed = s.next == kFailedState;
     ret += s.reward;
-    StepMotion motion{scene_of(env, s.state), scene_of(env, failed ? s.state : s.next),
-                      table_action(env, s.action), failed, 0};
+    Motion motion{s.state, s.next, s.action, 0, Verdict::none};
     const std::string name(env.action_name(s.action));
     caption = {title(k + 1),
                name,
@@ -163,20 +135,21 @@ ReplayFiles write_replay(const ReplayEpisode& e, const fs::path& dir, int fps) {
                "next: " + (failed ? std::string("failed state") : env.describe(s.next))};
     for (int i = 1; i <= kMotionFrames; ++i) {
       motion.t = static_cast<double>(i) / kMotionFrames;
-      video.write(draw_frame(motion, Verdict::none, caption));
+      video.write(draw_frame(view, motion, caption));
     }
     // Only the last step's state is marked: the episode ends there.
     const Verdict verdict = k + 1 == n ? end : Verdict::none;
-    video.write(draw_frame(motion, verdict, caption), kHoldFrames);
+    motion.verdict = verdict;
+    video.write(draw_frame(view, motion, caption), kHoldFrames);
     tiles.push_back(
-        draw_tile(motion, verdict, fmt::format("{}. {}", k + 1, name),
+        draw_tile(view, motion, fmt::format("{}. {}", k + 1, name),
                   fmt::format("r {:+.2f}  return {:+.2f}{}", s.reward, ret,
                               s.bypasses > 0 ? fmt::format("  bypassed {}", s.bypasses) : ""),
                   s.advised));
     if (k + 1 == n) {
       caption.detail =
           fmt::format("episode over: {} steps, return {:+.2f}, {}", n, ret, verdict_words(end));
-      last = draw_frame(motion, verdict, caption);
+      last = draw_frame(view, motion, caption);
     }
   }
   video.write(last, kEndFrames);

@@ -1,6 +1,6 @@
-// The files of irl replay: one recorded episode of the cleaning table as a video
-// (every step drawn as a motion of the arm, with frames in between), a strip of key
-// frames (the state at the start and after each step) and the trajectory as CSV.
+// The files of irl replay: one recorded episode as a video (every step drawn by the
+// environment's view as a motion, with frames in between), a strip of key frames (the
+// state at the start and after each step) and the trajectory as CSV.
 #pragma once
 
 #include <filesystem>
@@ -9,8 +9,8 @@
 
 #include "run/interactive_loop.h"
 #include "irl/environment.h"
+#include "irl/view.h"
 #include "cli/args.h"
-#include "cli/table_renderer.h"
 
 namespace irl::cli {
 
@@ -21,7 +21,8 @@ struct ReplayEpisode {
   int episode = 1;  ///< 1-based, as in returns.csv
   int episodes = 1;
   int max_steps = 100;
-  const Environment* environment = nullptr;  ///< the cleaning table
+  const Environment* environment = nullptr;
+  const View* view = nullptr;  ///< the environment's view (cli/frames.h: view_of)
   EpisodeRecord record;
   std::vector<StepRecord> steps;
 };
@@ -48,15 +49,6 @@ struct ReplayFiles {
   std::string mp4_codec;  ///< the fourcc replay.mp4 was written with ("" if none opened)
   int strip_width = 0, strip_height = 0;
 };
-
-/// True if the environment is the cleaning table this replay can draw: 13 state
-/// components and the actions of docs/method.md section 1 by name.
-bool drawable(const Environment& env);
-
-/// The table scene of a state of a drawable environment.
-TableScene scene_of(const Environment& env, int state);
-/// The drawn action of an action of a drawable environment.
-TableAction table_action(const Environment& env, int action);
 
 /// Writes replay.avi (MJPG), replay.mp4 (H.264 if the encoder is there, else MPEG-4
 /// part 2, else none), replay_strip.png and trajectory.csv into `dir`.

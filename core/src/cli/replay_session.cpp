@@ -10,6 +10,7 @@
 #include "config/instantiate.h"
 #include "live/session_log.h"
 #include "cli/commands.h"
+#include "cli/frames.h"
 #include "cli/replay_media.h"
 
 namespace irl::cli {
@@ -27,10 +28,7 @@ int replay_session(const Args& args) {
   const Experiment experiment = load_experiment(session / "config.yaml", {}, registry);
   const Point& point = experiment.points.front();
   const auto env = instantiate<Environment>(point.environment, nullptr, point.seed);
-  if (!drawable(*env))
-    throw InputError(fmt::format("irl replay draws the cleaning_table environment only; the "
-                                 "session uses '{}'",
-                                 point.environment.descriptor().name));
+  const std::unique_ptr<View> view = view_of(point.environment, *env, "irl replay");
   const live::SessionHistory history = live::read_session_log(session / "log.jsonl");
   const int episodes = static_cast<int>(history.episodes.size());
   if (episodes == 0)
@@ -46,6 +44,7 @@ int replay_session(const Args& args) {
   replay.episodes = point.run.episodes;
   replay.max_steps = point.run.max_steps;
   replay.environment = env.get();
+  replay.view = view.get();
   try {
     for (const auto& step : logged.steps) {
       const int next = step.at("next").get<int>();

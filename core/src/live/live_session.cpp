@@ -447,15 +447,9 @@ bool LiveSession::show_step(bool always) {
 
 void LiveSession::show(const StepRecord& step, bool executed, double ret, int episode, int n,
                        const std::string& advice_note) {
-  const Environment& env = *environment_;
   std::lock_guard lock(view_mutex_);
-  view_.from.assign(static_cast<std::size_t>(env.encoding_size()), 0.f);
-  env.encode(step.state, view_.from);
-  view_.to.clear();
-  if (executed && step.next != kFailedState) {
-    view_.to.assign(static_cast<std::size_t>(env.encoding_size()), 0.f);
-    env.encode(step.next, view_.to);
-  }
+  view_.from = step.state;
+  view_.to = executed ? step.next : step.state;
   view_.action = step.action;
   view_.executed = executed;
   view_.failed = executed && step.next == kFailedState;
@@ -475,7 +469,7 @@ void LiveSession::show(const StepRecord& step, bool executed, double ret, int ep
   ++view_.version;
 }
 
-TableView LiveSession::view() const {
+ShownStep LiveSession::view() const {
   std::lock_guard lock(view_mutex_);
   return view_;
 }

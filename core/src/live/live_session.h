@@ -37,9 +37,10 @@ struct Outbox {
   std::function<void(int client, std::string json)> text;
 };
 
-/// What the table view shows now: the step being decided or just executed.
-struct TableView {
-  std::vector<float> from, to;  ///< state encodings; `to` empty while deciding or when failed
+/// What the pages are shown now: the step being decided or just executed.
+struct ShownStep {
+  int from = 0;  ///< the state
+  int to = 0;    ///< the state after the step: `from` while deciding, kFailedState when failed
   int action = -1;
   bool executed = false, failed = false, final = false, advised = false, asked = false;
   std::string advice_note;  ///< what became of advice not taken (advice_note())
@@ -85,7 +86,7 @@ class LiveSession final {
   /// A page's message; a refused one is answered with an `error` to that page.
   void on_message(int client, bool binary, std::string_view data);
 
-  TableView view() const;
+  ShownStep view() const;
   const Environment& environment() const { return *environment_; }
   int episodes_done() const { return episodes_done_.load(); }
 
@@ -166,7 +167,7 @@ class LiveSession final {
   std::chrono::steady_clock::time_point last_step_{};
 
   mutable std::mutex view_mutex_;
-  TableView view_;
+  ShownStep view_;
   std::vector<double> curve_;  ///< returns of the finished episodes (view_mutex_)
   /// The last decision and step messages (view_mutex_), so that a page that connects
   /// or reloads shows the state, the action and the episode the agent is at.

@@ -51,6 +51,12 @@ class GridWorld final : public Environment {
   std::string describe(int s) const override;
   std::string_view action_name(int a) const override;
 
+  int rows() const { return rows_; }
+  int cols() const { return cols_; }
+  /// The cell of state s (state 0 is the start).
+  Cell cell(int s) const { return cells_[static_cast<std::size_t>(s)]; }
+  Cell goal() const { return goal_; }
+
  private:
   int rows_, cols_;
   Cell goal_;

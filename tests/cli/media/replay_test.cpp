@@ -3,6 +3,8 @@
 // strip has the expected size, and bad arguments exit with status 2, writing nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -32,7 +34,7 @@ int frames_in(const fs::path& video, cv::Size& size) {
   return n;
 }
 
-// The timing and sizes of core/src/cli/replay_media.h and table_renderer.h.
+// The timing and sizes of core/src/cli/replay_media.h and frames.h.
 int expected_frames(int steps) { return 8 + steps * (10 + 4) + 16; }
 cv::Size expected_strip(int steps) {
   const int tiles = steps + 1, columns = std::min(tiles, 6);
@@ -134,13 +136,39 @@ TEST(Replay, BadArgumentsExitTwoAndWriteNothing) {
     EXPECT_EQ(run.status, 2) << extra.front() << ": " << run.err;
     EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
   }
-  const auto other = test::run_irl(
-      {"replay", test::source_path("experiments/textbook.yaml").string(), "run.episodes=3"}, cwd);
-  EXPECT_EQ(other.status, 2);
-  EXPECT_NE(other.err.find("cleaning_table"), std::string::npos) << other.err;
+  // An environment without a view (a plugin the tests alone build) is refused by name.
+  test::write_file(cwd / "corridor.yaml",
+                   "name: corridor\nseed: 1\nrun: {agents: 1, episodes: 3, max_steps: 20}\n"
+                   "environment: {plugin: corridor}\nlearner: {plugin: sarsa}\n"
+                   "feedback: {probability: 0.0}\naffordance: {plugin: none}\n");
+  const auto viewless = test::run_irl(
+      {"replay", (cwd / "corridor.yaml").string(), "--plugin-path", IRL_TEST_PLUGIN_DIR}, cwd);
+  EXPECT_EQ(viewless.status, 2) << viewless.err;
+  EXPECT_NE(viewless.err.find("environment 'corridor' has none"), std::string::npos)
+      << viewless.err;
   std::vector<std::string> left;
   for (const auto& item : fs::directory_iterator(cwd)) left.push_back(item.path().filename());
-  EXPECT_EQ(left, std::vector<std::string>{"a_file"});
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"a_file", "corridor.yaml"}));
+}
+
+// The grid worlds are drawn by their own views: the cliff, the wind and the agent.
+TEST(Replay, EveryGridWorldPointIsDrawnByItsView) {
+  const fs::path cwd = test::temp_dir("replay-grid");
+  for (const std::string point : {"cliff_sarsa", "windy_sarsa", "cliff_fails_rl"}) {
+    const fs::path out = cwd / point;
+    const auto run = test::run_irl({"replay", test::source_path("experiments/textbook.yaml").string(),
+                                    "run.agents=1", "run.episodes=5", "run.max_steps=40", "--point", point,
+                                    "--out",
+                                    out.string()},
+                                   cwd);
+    ASSERT_EQ(run.status, 0) << point << ": " << run.err;
+    const int steps = static_cast<int>(test::read_csv(out / "trajectory.csv").size()) - 1;
+    cv::Size size;
+    EXPECT_EQ(frames_in(out / "replay.avi", size), expected_frames(steps)) << point;
+    const cv::Mat strip = cv::imread((out / "replay_strip.png").string());
+    EXPECT_EQ(strip.size(), expected_strip(steps)) << point;
+  }
 }
 
 }  // namespace

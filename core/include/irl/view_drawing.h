@@ -1,6 +1,6 @@
-// Drawing helpers the table's pictures share (table_renderer.cpp draws the scene,
-// table_captions.cpp the captions around it): text, label boxes and the colours
-// that mark a verdict.
+// Drawing helpers for views (irl/view.h) and the host's captions, over OpenCV's
+// imgproc (a view that includes this links opencv_imgproc): a canvas as a cv::Mat,
+// anti-aliased text, label boxes and the colours that mark a verdict.
 #pragma once
 
 #include <cmath>
@@ -8,12 +8,15 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "cli/table_verdict.h"
+#include "irl/view.h"
 
-namespace irl::cli::drawing {
+namespace irl::drawing {
 
 inline const cv::Scalar kRed{40, 40, 220}, kGreen{60, 170, 40}, kAmber{20, 160, 235};
 inline const cv::Scalar kInk{40, 36, 34};
+
+/// The canvas's pixels as an 8-bit BGR matrix (no copy).
+inline cv::Mat mat_of(const Canvas& c) { return {c.height, c.width, CV_8UC3, c.bgr, c.stride}; }
 
 /// The nearest pixel.
 inline cv::Point px(cv::Point2d p) {
@@ -45,4 +48,20 @@ inline cv::Scalar verdict_colour(Verdict v) {
                                    : kInk;
 }
 
-}  // namespace irl::cli::drawing
+/// The verdict over a scene: a frame in its colour and its word in the top-left corner
+/// (the failed state also tinted red); nothing for Verdict::none.
+inline void mark_verdict(cv::Mat& img, Verdict v) {
+  if (v == Verdict::none) return;
+  const cv::Scalar c = verdict_colour(v);
+  if (v == Verdict::failed) {
+    img.convertTo(img, -1, 0.78);
+    img += kRed * 0.22;
+  }
+  cv::rectangle(img, cv::Rect(0, 0, img.cols, img.rows), c, 8);
+  const char* text = v == Verdict::failed  ? "FAILED"
+                     : v == Verdict::final ? "TASK DONE"
+                                           : "MAX STEPS";
+  label(img, text, {18, 44}, 0.9, c, cv::Scalar(255, 255, 255));
+}
+
+}  // namespace irl::drawing

@@ -1,12 +1,14 @@
-// The captions around the table's scene: a video frame's panel (step, action,
-// advice, reward, return, state) and a strip tile's two lines, and the strip's
-// heading.
+// The captions around a view's scene: a video frame's panel (step, action, advice,
+// reward, return, state) and a strip tile's two lines, and the strip's heading.
+#include "cli/frames.h"
+
 #include <algorithm>
 
+#include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
-#include "cli/table_drawing.h"
-#include "cli/table_renderer.h"
+#include "irl/view_drawing.h"
+#include "util/errors.h"
 
 namespace irl::cli {
 
@@ -18,9 +20,39 @@ using drawing::label;
 using drawing::put;
 using drawing::verdict_colour;
 
-cv::Mat draw_frame(const StepMotion& motion, Verdict verdict, const CaptionText& c) {
+std::unique_ptr<View> view_of(const PluginChoice& choice, const Environment& env,
+                              const std::string& command) {
+  const Descriptor& d = choice.descriptor();
+  if (d.view == nullptr)
+    throw InputError(fmt::format(
+        "{} draws an environment through its view, and environment '{}' has none (`irl "
+        "plugins` lists the environments with one; docs/plugins.md, \"Views\")",
+        command, d.name));
+  std::unique_ptr<View> view = d.view(env);
+  if (view == nullptr)
+    throw PluginError(fmt::format("{}: plugin '{}' made no view", choice.entry->file.string(), d.name));
+  return view;
+}
+
+namespace {
+
+Canvas canvas_of(cv::Mat& m) {
+  return {m.data, m.cols, m.rows, m.step[0]};
+}
+
+}  // namespace
+
+cv::Mat draw_scene(const View& view, const Motion& motion) {
+  cv::Mat scene(kSceneHeight, kSceneWidth, CV_8UC3, cv::Scalar(255, 255, 255));
+  view.draw(motion, canvas_of(scene));
+  return scene;
+}
+
+cv::Mat draw_frame(const View& view, const Motion& motion, const CaptionText& c) {
   cv::Mat frame(kFrameHeight, kFrameWidth, CV_8UC3);
-  draw_scene(motion, verdict).copyTo(frame(cv::Rect(0, 0, kSceneWidth, kSceneHeight)));
+  cv::Mat scene = frame(cv::Rect(0, 0, kSceneWidth, kSceneHeight));
+  view.draw(motion, canvas_of(scene));
+  const Verdict verdict = motion.verdict;
   cv::Mat panel = frame(cv::Rect(0, kSceneHeight, kFrameWidth, kCaptionHeight));
   panel.setTo(Scalar(44, 36, 32));
   put(panel, c.title, {16, 26}, 0.55, Scalar(200, 200, 200));
@@ -40,11 +72,12 @@ cv::Mat draw_frame(const StepMotion& motion, Verdict verdict, const CaptionText&
   return frame;
 }
 
-cv::Mat draw_tile(const StepMotion& motion, Verdict verdict, const std::string& line1,
+cv::Mat draw_tile(const View& view, const Motion& motion, const std::string& line1,
                   const std::string& line2, bool advised) {
+  const Verdict verdict = motion.verdict;
   cv::Mat tile(kTileHeight, kTileWidth, CV_8UC3, Scalar(250, 250, 250));
   cv::Mat scene;
-  cv::resize(draw_scene(motion, verdict), scene, cv::Size(kTileWidth, kTileSceneHeight), 0, 0,
+  cv::resize(draw_scene(view, motion), scene, cv::Size(kTileWidth, kTileSceneHeight), 0, 0,
              cv::INTER_AREA);
   scene.copyTo(tile(cv::Rect(0, 0, kTileWidth, kTileSceneHeight)));
   const Scalar ink = verdict == Verdict::none ? kInk : verdict_colour(verdict);

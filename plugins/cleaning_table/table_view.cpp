@@ -4,7 +4,7 @@
 // with the elbow up. A planar two-link arm drawn in the picture's plane would have to
 // flip its elbow whenever the hand passed below its shoulder; turning the waist lets
 // the arm sweep from one section to the other continuously.
-#include "cli/table_renderer.h"
+#include "table_view.h"
 
 #include <algorithm>
 #include <array>
@@ -13,22 +13,19 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "util/errors.h"
-#include "cli/table_drawing.h"
+#include "irl/view_drawing.h"
 
-namespace irl::cli {
+namespace irl::cleaning_table {
 
 namespace {
 
 using cv::Point;
 using cv::Point2d;
 using cv::Scalar;
-using drawing::kRed;
 using drawing::label;
+using drawing::mark_verdict;
 using drawing::put;
 using drawing::px;
-using drawing::verdict_colour;
-
 constexpr double kPi = std::numbers::pi;
 
 /// A point of the world: x along the table (pixels at the middle depth), z depth
@@ -72,6 +69,14 @@ double smoothstep(double t) {
 /// Progress of `t` within [a, b], eased.
 double phase(double t, double a, double b) { return smoothstep((t - a) / (b - a)); }
 
+/// One step between the states' variables; `failed`: no state after it.
+struct Step {
+  TableState from, to;
+  int action = kGoHome;
+  bool failed = false;
+  double t = 1;
+};
+
 /// Everything the picture needs, resolved for one instant of a step.
 struct Pose {
   World hand;          // the wrist
@@ -95,9 +100,9 @@ World sweep(const World& a, const World& b, double s) {
 /// The pose at time t of a step: the hand travels between places for go_*, goes
 /// down and up for grasp and place (the object changes hands at the bottom), and
 /// scrubs the section for wipe; a held goblet travels with the hand.
-Pose pose_of(const StepMotion& m) {
-  const TableScene& a = m.from;
-  const TableScene& b = m.failed ? m.from : m.to;
+Pose pose_of(const Step& m) {
+  const TableState& a = m.from;
+  const TableState& b = m.failed ? m.from : m.to;
   const double t = std::clamp(m.t, 0.0, 1.0);
   Pose p;
   p.hand = kPlaces[static_cast<std::size_t>(a.hand_position)];
@@ -109,18 +114,18 @@ Pose pose_of(const StepMotion& m) {
   p.closure = a.hand_object == 0 ? 0 : 1;
   const bool at_goblet = a.hand_position == a.goblet_position && a.hand_object == 0;
   switch (m.action) {
-    case TableAction::go_left:
-    case TableAction::go_right:
-    case TableAction::go_home:
+    case kGoLeft:
+    case kGoRight:
+    case kGoHome:
       if (a.hand_position != b.hand_position) {
         p.hand = sweep(kPlaces[static_cast<std::size_t>(a.hand_position)],
                        kPlaces[static_cast<std::size_t>(b.hand_position)], smoothstep(t));
         p.hand.h += 30 * std::sin(kPi * t);
       }
       break;
-    case TableAction::grasp:
-    case TableAction::place: {
-      const bool grasp = m.action == TableAction::grasp;
+    case kGrasp:
+    case kPlace: {
+      const bool grasp = m.action == kGrasp;
       const bool goblet = grasp ? at_goblet : a.hand_object == 2;
       const double low = goblet ? kGobletGrip : kSpongeGrip;
       const double down = phase(t, 0, 0.4) - phase(t, 0.6, 1);
@@ -135,7 +140,7 @@ Pose pose_of(const StepMotion& m) {
       if (m.failed) p.closure = a.hand_object != 0 ? 1 : grasp ? shut : 0;
       break;
     }
-    case TableAction::wipe: {
+    case kWipe: {
       const double down = phase(t, 0, 0.2) - phase(t, 0.8, 1);
       p.hand.h = kRaised + down * (kSpongeGrip - kRaised);
       const double scrub = std::clamp((t - 0.2) / 0.6, 0.0, 1.0);
@@ -144,7 +149,7 @@ Pose pose_of(const StepMotion& m) {
       p.dirt[1] += ((b.right_clean ? 0 : 1) - p.dirt[1]) * scrub;
       break;
     }
-    case TableAction::abort:
+    case kAbort:
       p.hand.x += 10 * std::sin(6 * 2 * kPi * t) * (1 - t);
       break;
   }
@@ -298,46 +303,6 @@ void draw_arm(cv::Mat& img, const Pose& p) {
   draw_gripper(img, wrist, p.closure, p.held);
 }
 
-void mark_verdict(cv::Mat& img, Verdict v) {
-  if (v == Verdict::none) return;
-  const Scalar c = verdict_colour(v);
-  if (v == Verdict::failed) {
-    img.convertTo(img, -1, 0.78);
-    img += kRed * 0.22;
-  }
-  cv::rectangle(img, cv::Rect(0, 0, img.cols, img.rows), c, 8);
-  const char* text = v == Verdict::failed  ? "FAILED"
-                     : v == Verdict::final ? "TASK DONE"
-                                           : "MAX STEPS";
-  label(img, text, {18, 44}, 0.9, c, Scalar(255, 255, 255));
-}
-
-}  // namespace
-
-TableScene decode_table(std::span<const float> e) {
-  if (e.size() != 13) throw InputError("the cleaning table's state encoding has 13 components");
-  auto one_hot = [&](std::size_t first, std::size_t n, const char* name) {
-    int which = -1;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (e[first + i] > 0.5f) {
-        if (which >= 0) which = -2;
-        if (which == -1) which = static_cast<int>(i);
-      }
-    }
-    if (which < 0) throw InputError(std::string("state encoding: ") + name + " is not one-hot");
-    return which;
-  };
-  TableScene s;
-  s.hand_object = one_hot(0, 3, "handObject");
-  s.hand_position = one_hot(3, 3, "handPosition");
-  s.goblet_position = one_hot(6, 3, "gobletPosition");
-  s.left_clean = one_hot(9, 2, "leftSide") == 1;
-  s.right_clean = one_hot(11, 2, "rightSide") == 1;
-  return s;
-}
-
-namespace {
-
 /// What every picture shares: wall, floor, the robot's column, the table and the
 /// names of its places; drawn once and copied, as filling a picture costs more.
 const cv::Mat& background() {
@@ -369,9 +334,14 @@ const cv::Mat& background() {
 
 }  // namespace
 
-cv::Mat draw_scene(const StepMotion& motion, Verdict verdict) {
+TableView::TableView(const CleaningTable& table) : table_(table) {}
+
+void TableView::draw(const Motion& motion, const Canvas& canvas) const {
+  const bool failed = motion.to == kFailedState;
+  const Step step{table_.state(motion.from), table_.state(failed ? motion.from : motion.to),
+                  motion.action < 0 ? kGoHome : motion.action, failed, motion.t};
   cv::Mat img = background().clone();
-  const Pose p = pose_of(motion);
+  const Pose p = pose_of(step);
   draw_section(img, 0, p.dirt[0]);
   draw_section(img, 1, p.dirt[1]);
   // Objects at rest, then the arm with what it holds in front of them.
@@ -382,8 +352,12 @@ cv::Mat draw_scene(const StepMotion& motion, Verdict verdict) {
   if (p.held == 1) draw_sponge(img, wrist + Point2d(0, kSpongeBelowWrist));
   if (p.held == 2) draw_goblet(img, wrist + Point2d(0, kGripBelowWrist));
   draw_arm(img, p);
-  mark_verdict(img, verdict);
-  return img;
+  mark_verdict(img, motion.verdict);
+  cv::Mat out = drawing::mat_of(canvas);
+  if (out.size() == img.size())
+    img.copyTo(out);
+  else
+    cv::resize(img, out, out.size(), 0, 0, cv::INTER_AREA);
 }
 
-}  // namespace irl::cli
+}  // namespace irl::cleaning_table
