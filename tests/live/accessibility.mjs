@@ -3,11 +3,14 @@
 // engine of Lighthouse's accessibility category, with the WCAG 2.0 and 2.1 A and AA
 // rules, run on the page of experiments/live_gestures.yaml (keys, voice and the gesture
 // card) as it first shows and while the agent asks: every violation fails the test,
-// named with its elements. Then Tab, from the top of the page, focuses every visible control
-// (buttons, selects, the pace slider) before it comes round again.
+// named with its elements. The layout holds still: every card, heading, control and
+// counter keeps its place and size while the agent asks, after the answer and when it
+// asks again, and no text is cut off by its box. Then Tab, from the top of the page,
+// focuses every visible control (buttons, selects, the pace slider) before it comes
+// round again.
 import fs from "node:fs";
 import path from "node:path";
-import { LiveTest, bounded, check, runCommand } from "./helper.mjs";
+import { LiveTest, bounded, check, cutOff, runCommand } from "./helper.mjs";
 
 const test = new LiveTest("Accessibility");
 const bankTool = process.argv[4];
@@ -34,6 +37,29 @@ async function audit(t, page, when) {
   check(result.violations.length === 0,
         `the page ${when} fails the audit:\n${result.violations.map((v) =>
           `  ${v.id} (${v.impact}): ${v.help}\n    ${v.nodes.join("\n    ")}`).join("\n")}`);
+}
+
+/// Where the page's boxes are: every visible card, heading, control and counter. In the
+/// page, so that a MutationObserver can take them the moment a state begins.
+function pageBoxes() {
+  const out = {};
+  const all = document.querySelectorAll(".card, h2, button, select, input, .counters div, #frame");
+  all.forEach((e, i) => {
+    if (e.offsetParent === null) return;
+    const r = e.getBoundingClientRect();
+    out[`${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ""} ${e.dataset.label || e.className || ""} (${i})`] =
+      [r.x, r.y, r.width, r.height].map(Math.round).join(",");
+  });
+  return out;
+}
+
+function boxes(page) {
+  return page.evaluate(pageBoxes);
+}
+
+function moved(before, after) {
+  const keys = new Set([...Object.keys(before), ...Object.keys(after)]);
+  return [...keys].filter((k) => before[k] !== after[k]).map((k) => `${k}: ${before[k]} -> ${after[k]}`);
 }
 
 /// Every visible, enabled control, and those Tab reaches from the top of the page.
@@ -73,6 +99,31 @@ await test.run(async (t) => {
   // The agent asks on every decision and waits a minute for the answer.
   await t.waitIn(page, () => document.querySelector("#ask").dataset.asking === "true", 20000, "the ask prompt");
   await audit(t, page, "while the agent asks");
+
+  // The layout while it asks, once the answer is in, and when it asks again.
+  const asking = await boxes(page);
+  const cut = await cutOff(page);
+  check(cut.length === 0, `text cut off: ${cut.join("; ")}`);
+  // The boxes are taken the moment the prompt turns off and on again.
+  await page.evaluate(`window.pageBoxes = ${pageBoxes.toString()};`);
+  await page.evaluate(() => {
+    const el = document.querySelector("#ask");
+    window.layoutSeen = [];
+    new MutationObserver(() => window.layoutSeen.push({ asking: el.dataset.asking, boxes: window.pageBoxes() }))
+      .observe(el, { attributes: true, attributeFilter: ["data-asking"] });
+  });
+  await page.keyboard.press("1");
+  const seen = await t.waitIn(page, () => {
+    const s = window.layoutSeen;
+    const off = s.findIndex((x) => x.asking === "false");
+    const on = s.findIndex((x, i) => i > off && x.asking === "true");
+    return off >= 0 && on > off && [s[off].boxes, s[on].boxes];
+  }, 20000, "the answered ask and the next one");
+  const [answered, again] = seen;
+  const moves = [...moved(asking, answered), ...moved(asking, again)];
+  check(moves.length === 0, `the layout moved:\n  ${moves.join("\n  ")}`);
+  check((await cutOff(page)).length === 0, `text cut off after the answer: ${(await cutOff(page)).join("; ")}`);
+  t.log(`the layout held still (${Object.keys(asking).length} boxes) and nothing is cut off`);
 
   const missed = await tabOrder(page);
   check(missed.length === 0, `Tab never reaches: ${missed.join(", ")}`);

@@ -12,7 +12,7 @@
 import fs from "node:fs";
 import path from "node:path";
 import { createRequire } from "node:module";
-import { LiveTest, check, readLog, runCommand, sleep, until } from "./helper.mjs";
+import { check, cutOff, LiveTest, readLog, runCommand, sleep, until } from "./helper.mjs";
 
 const test = new LiveTest("Gestures", { watchdogMs: 230000 });
 const bankTool = process.argv[4];
@@ -156,6 +156,8 @@ await test.run(async (t) => {
     if (round.fused.accepted) check(round.decision.advised, "accepted advice did not advise the decision");
   }
   await t.screenshot(page, "gestures-injected");
+  const cut = await cutOff(page);
+  check(cut.length === 0, `text cut off: ${cut.join("; ")}`);
   // The person says what gesture 2 meant (as for utterances): the bank's class changes,
   // what was recognised stays.
   await t.waitIn(page, () => document.querySelector('.utt select[data-gesture="2"]'), 5000, "gesture 2 in the list");

@@ -345,3 +345,20 @@ export function summary(ms) {
   const median = sorted[Math.floor(sorted.length / 2)];
   return `n=${ms.length} median ${median.toFixed(1)} ms, min ${sorted[0].toFixed(1)} ms, max ${sorted[sorted.length - 1].toFixed(1)} ms`;
 }
+
+/// Leaf text that its box cuts off (clipped or ellipsised), or that overflows its card.
+export function cutOff(page) {
+  return page.evaluate(() => {
+    const cut = [];
+    for (const e of document.querySelectorAll("body *")) {
+      if (e.offsetParent === null || e.children.length > 0 || !e.textContent.trim()) continue;
+      const style = getComputedStyle(e);
+      const clips = style.overflowX !== "visible" || style.textOverflow === "ellipsis";
+      const card = e.closest(".card");
+      const r = e.getBoundingClientRect(), c = card?.getBoundingClientRect();
+      if ((clips && e.scrollWidth > e.clientWidth + 1) || (c && (r.right > c.right + 1 || r.left < c.left - 1)))
+        cut.push(`${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ""} "${e.textContent.trim().slice(0, 40)}"`);
+    }
+    return cut;
+  });
+}

@@ -8,7 +8,7 @@
 // latency.
 import fs from "node:fs";
 import path from "node:path";
-import { LiveTest, actionName, check, readLog, runCommand, sha256, sleep, until } from "./helper.mjs";
+import { actionName, check, cutOff, LiveTest, readLog, runCommand, sha256, sleep, until } from "./helper.mjs";
 
 const test = new LiveTest("Speech");
 // "go left" in espeak-ng's en-us voice is heard as "oh you" by pocketsphinx (speech_docks);
@@ -195,4 +195,6 @@ await test.run(async (t) => {
   check(restored.stateText !== "–" && restored.stateText.length > 0, `after the reload the state is "${restored.stateText}"`);
   check(/goblet/.test(restored.task), `the task panel says "${restored.task}"`);
   await t.screenshot(page, "live-speech");
+  const cut = await cutOff(page);
+  check(cut.length === 0, `text cut off: ${cut.join("; ")}`);
 });

@@ -61,7 +61,7 @@ const std::array kCommands = {
         --episode E                the episode, 1-based as in returns.csv (default the last)
         --out DIR --fps F          results/<name>/replay/<point>/agent<N>_episode<E>/ by
                                    default: replay.avi, replay.mp4, replay_strip.png,
-                                   trajectory.csv (cleaning_table only)
+                                   trajectory.csv (an environment with a view)
         --cache DIR                recorded feedback's prediction cache, as for run
   replay --session DIR             draw episode E (--episode, default the last) of a live
                                    session from its log, into DIR/replay/episode<E>/
