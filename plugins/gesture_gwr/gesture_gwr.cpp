@@ -6,14 +6,19 @@
 // frames, the recording's label the mode of the last 5, the confidence N / 5.
 //
 // Trained on train_per_class recordings of each class (4, as in the paper; 0: all),
-// picked round-robin over the training subjects. The trained networks are saved under
+// picked round-robin over the training subjects. Training recordings of none (motion
+// that is no command, the manifest's class `none`) are learned as one more class,
+// train_none of them (0: all; the class of none holds several kinds of motion) picked
+// the same way: its predictions vote for no advice class, so that a recording
+// mostly like them gets no label or a confidence of a vote or two (1/5, 2/5). The trained networks are saved under
 // model_dir, named by a hash of the training recordings and the parameters, and
 // loaded from there the next time (a file that fails its checksum is retrained).
 //
-// Parameters: train_per_class, model_dir, epochs, layer1_activity, layer2_activity
+// Parameters: train_per_class, train_none, model_dir, epochs, layer1_activity, layer2_activity
 // (the insertion thresholds a_T), window, stride, vote, velocity_weight, smoothing.
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -56,18 +61,21 @@ class GestureGwr final : public Recognizer {
   GestureGwr(const CreateArgs& args)
       : classes_(args.environment != nullptr ? args.environment->num_actions() : 7),
         per_class_(static_cast<int>(args.params.get_int("train_per_class"))),
+        none_(static_cast<int>(args.params.get_int("train_none"))),
         model_dir_(args.params.get_text("model_dir")),
         seed_(args.seed) {
     options_.epochs = static_cast<int>(args.params.get_int("epochs"));
     options_.window = static_cast<int>(args.params.get_int("window"));
     options_.stride = static_cast<int>(args.params.get_int("stride"));
     options_.vote = static_cast<int>(args.params.get_int("vote"));
+    options_.novelty_activity = args.params.get_real("novelty_activity");
     options_.layer1.activity_threshold = args.params.get_real("layer1_activity");
     options_.layer2.activity_threshold = args.params.get_real("layer2_activity");
     options_.layer1.max_nodes = options_.layer2.max_nodes = 2000;
     features_.velocity_weight = args.params.get_real("velocity_weight");
     features_.smoothing_frames = static_cast<int>(args.params.get_int("smoothing"));
     // Everything that shapes the networks names their file.
+    // (train_none is not in it: which recordings of none it picks are hashed with them.)
     key_ = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", per_class_, options_.epochs,
                        options_.window, options_.stride, options_.layer1.activity_threshold,
                        options_.layer2.activity_threshold, features_.velocity_weight,
@@ -76,6 +84,10 @@ class GestureGwr final : public Recognizer {
 
   void train(std::span<const Recording> recordings) override {
     const auto chosen = choose(recordings);
+    labels_ = classes_ + (std::any_of(chosen.begin(), chosen.end(),
+                                      [](const Recording* r) { return r->label == kNoLabel; })
+                              ? 1
+                              : 0);
     Fnv1a h;
     h.update(key_);
     for (const Recording* r : chosen) {
@@ -95,7 +107,7 @@ class GestureGwr final : public Recognizer {
         std::ifstream in(file, std::ios::binary);
         std::stringstream text;
         text << in.rdbuf();
-        classifier_ = GestureClassifier::from_text(text.str(), file.string(), classes_, options_);
+        classifier_ = GestureClassifier::from_text(text.str(), file.string(), labels_, options_);
         return;
       } catch (const std::invalid_argument& e) {
         // A damaged file (bad checksum, truncated) is never used: retrain and replace it.
@@ -106,9 +118,9 @@ class GestureGwr final : public Recognizer {
     std::vector<int> labels;
     for (const Recording* r : chosen) {
       features.push_back(features_of(r->file));
-      labels.push_back(r->label);
+      labels.push_back(r->label == kNoLabel ? classes_ : r->label);
     }
-    GestureClassifier c(classes_, options_);
+    GestureClassifier c(labels_, options_);
     Rng rng(derive_seed(seed_, data_hash));
     c.train(features, labels, rng);
     if (!file.empty()) write_file_atomically(file, c.to_text());
@@ -119,7 +131,10 @@ class GestureGwr final : public Recognizer {
     if (!classifier_)
       throw std::logic_error("gesture_gwr: recognize before train (the host trains first)");
     const MotionFeatures f = features_of(file);
-    const auto predictions = classifier_->predictions(f);
+    auto predictions = classifier_->predictions(f);
+    // The class of none votes for no advice class: it only lowers the mode's share.
+    for (int& label : predictions)
+      if (label >= classes_) label = kNoLabel;
     const Prediction p = vote_on(predictions, options_.vote);
     std::string detail = "predictions:";
     for (int label : predictions) detail += " " + std::to_string(label);
@@ -140,26 +155,28 @@ class GestureGwr final : public Recognizer {
   /// (each subject's takes in order), so that a few recordings span several trainers.
   std::vector<const Recording*> choose(std::span<const Recording> recordings) const {
     std::vector<const Recording*> chosen;
-    for (int c = 0; c < classes_; ++c) {
+    for (int c = 0; c <= classes_; ++c) {
+      const int label = c < classes_ ? c : kNoLabel;  // the last: recordings of none
       std::map<std::string, std::vector<const Recording*>> by_subject;
       for (const auto& r : recordings)
-        if (r.label == c && !r.test) by_subject[r.speaker].push_back(&r);
+        if (r.label == label && !r.test) by_subject[r.speaker].push_back(&r);
       for (auto& [s, list] : by_subject)
         std::sort(list.begin(), list.end(), [](const Recording* a, const Recording* b) {
           return a->take != b->take ? a->take < b->take : a->file < b->file;
         });
+      const int limit = label == kNoLabel ? none_ : per_class_;
       int taken = 0;
       for (std::size_t round = 0;; ++round) {
         bool any = false;
         for (auto& [s, list] : by_subject)
-          if (round < list.size() && (per_class_ == 0 || taken < per_class_)) {
+          if (round < list.size() && (limit == 0 || taken < limit)) {
             chosen.push_back(list[round]);
             ++taken;
             any = true;
           }
         if (!any) break;
       }
-      if (taken == 0)
+      if (taken == 0 && label != kNoLabel)
         throw std::invalid_argument(fmt::format(
             "gesture_gwr: no training recordings of class {} (the bank's train split must hold "
             "every class)",
@@ -169,7 +186,9 @@ class GestureGwr final : public Recognizer {
   }
 
   int classes_;
+  int labels_ = 0;  ///< the networks' labels: the classes, and none if trained on it
   int per_class_;
+  int none_;  ///< training recordings of none (0: all)
   std::string model_dir_;
   std::uint64_t seed_;
   ClassifierOptions options_;
@@ -191,6 +210,11 @@ static const Descriptor& describe_plugin() {
           "(Parisi et al. 2014); skeleton CSV or depth folder",
       .params = {integer("train_per_class", 4,
                          "training recordings per class (4 as in the paper; 0: all)")
+                     .at_least(0)
+                     .at_most(100000),
+                 integer("train_none", 0,
+                         "training recordings of none (motion that is no command) learned as "
+                         "one more class, round-robin over the subjects (0: all)")
                      .at_least(0)
                      .at_most(100000),
                  text("model_dir", "cache/gestures",
@@ -215,6 +239,11 @@ static const Descriptor& describe_plugin() {
                  integer("vote", 5, "predictions whose mode is the label; confidence N / vote")
                      .at_least(1)
                      .at_most(100),
+                 real("novelty_activity", 0.0,
+                      "a prediction window matched with an activity exp(-distance) below this "
+                      "predicts no label: motion unlike anything learned (0: never)")
+                     .at_least(0)
+                     .at_most(1),
                  real("velocity_weight", 0.2,
                       "scale of the velocity features (body widths per second)")
                      .at_least(0),

@@ -93,6 +93,8 @@ class SimulatedRecognizer final : public Recognizer {
   }
 
   Recognition recognize_recording(const Recording& recording) override {
+    // A recording of none (no advice): the dials are for advice classes; it says no.
+    if (recording.label == kNoLabel) return {{kNoLabel, 0.0}, "simulated: no advice, no label"};
     if (recording.label < 0 || static_cast<std::size_t>(recording.label) >= dials_.accuracy.size())
       throw std::invalid_argument(fmt::format("{}: class {} is no class of the environment",
                                               recording.file.string(), recording.label));

@@ -125,22 +125,38 @@ TEST(GestureSegmenter, CutsAGestureFromRestToRestResampledTo30Fps) {
   EXPECT_NEAR(static_cast<double>(s.frames()), 95, 1);  // 10 s to 13.13 s at 30 fps
 }
 
-TEST(GestureSegmenter, TruncatesAtTenSecondsAndWaitsForRest) {
+// Motion that never returns to rest is no advice by the time limit alone: abandoned
+// at 10 s (the fusion stops waiting), and nothing begins again before the hand rests.
+TEST(GestureSegmenter, MotionThatNeverReturnsToRestIsAbandonedAtTenSeconds) {
   GestureSegmenter s;
   double t = 0;
   const auto still = [](double) { return Eigen::Vector3d::Zero(); };
   feed(s, t, 1.0, 30, still);
   auto events = feed(s, t, 12.0, 30, [](double) { return Eigen::Vector3d(0, 0.5, -0.3); });
   ASSERT_EQ(events.size(), 2u);
-  EXPECT_EQ(events[1].event, GestureSegmenter::Event::truncated);
-  EXPECT_EQ(events[1].recording.frames.size(), 300u);
-  EXPECT_NE(events[1].why.find("longer than 10 s"), std::string::npos);
+  EXPECT_EQ(events[1].event, GestureSegmenter::Event::abandoned);
+  EXPECT_TRUE(events[1].recording.frames.empty());
+  EXPECT_NE(events[1].why.find("without a return to rest"), std::string::npos) << events[1].why;
   // No second gesture from the held hand; after rest the next one is seen.
   events = feed(s, t, 1.0, 30, still);
   EXPECT_TRUE(events.empty());
   events = feed(s, t, 1.0, 30, [](double) { return Eigen::Vector3d(0, 0.5, -0.3); });
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].event, GestureSegmenter::Event::began);
+}
+
+// A gesture the person marks with the hold button is cut at 10 s and recognised.
+TEST(GestureSegmenter, AHeldGestureIsTruncatedAtTenSeconds) {
+  GestureSegmenter s;
+  double t = 0;
+  const auto still = [](double) { return Eigen::Vector3d::Zero(); };
+  feed(s, t, 1.0, 30, still);
+  EXPECT_EQ(s.hold(true).event, GestureSegmenter::Event::began);
+  const auto events = feed(s, t, 12.0, 30, [](double) { return Eigen::Vector3d(0, 0.5, -0.3); });
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].event, GestureSegmenter::Event::truncated);
+  EXPECT_EQ(events[0].recording.frames.size(), 300u);
+  EXPECT_NE(events[0].why.find("longer than 10 s"), std::string::npos) << events[0].why;
 }
 
 // The hold button: the gesture is what happens between press and release, whatever the

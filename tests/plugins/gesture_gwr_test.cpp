@@ -222,6 +222,132 @@ TEST_F(GestureRecognizer, ADamagedNetworkFileIsRetrainedNotUsed) {
   EXPECT_EQ(after.st_ino, before.st_ino) << "the saved networks were rewritten, not reused";
 }
 
+/// Writes a small bank with motion of none (the bank tool's default motions) at dir/bank.
+fs::path none_bank(const fs::path& dir, int subjects, int train_subjects, int takes,
+                   int none_takes) {
+  synth::BankOptions o;
+  o.out = dir / "bank";
+  o.subjects = subjects;
+  o.train_subjects = train_subjects;
+  o.takes = takes;
+  o.none_takes = none_takes;
+  o.threads = 2;
+  synth::write_bank(o);
+  return o.out / "manifest.csv";
+}
+
+/// Of a bank's test recordings, the share of none that `gwr` rejects at theta_min 0.25
+/// (no label, or a confidence not above it) and the share of advice it keeps.
+std::pair<double, double> rejected_and_kept(Recognizer& gwr, const Bank& bank) {
+  int none = 0, rejected = 0, advice = 0, kept = 0;
+  for (const auto& r : bank.recordings) {
+    if (!r.test) continue;
+    const Prediction p = gwr.recognize(r.file).prediction;
+    const bool passes = p.label != kNoLabel && p.confidence > 0.25;
+    if (r.label == kNoLabel) {
+      ++none;
+      rejected += !passes;
+    } else {
+      ++advice;
+      kept += passes;
+    }
+  }
+  return {none ? static_cast<double>(rejected) / none : 0.0,
+          advice ? static_cast<double>(kept) / advice : 0.0};
+}
+
+// Saying no: trained with motion of none (the bank tool's idle, talk, scratch and cross),
+// the recogniser rejects far more of the unseen subjects' motion of none than when
+// trained on the commands alone, and keeps most of their commands; it never answers
+// with the class of none itself (only advice classes or no label). The novelty rule
+// (novelty_activity) rejects much of it without any recording of none.
+TEST(GestureRecognizerSaysNo, MotionOfNoneLearnedIsRejectedAndCommandsKept) {
+  const fs::path dir = test::temp_dir("gesture_gwr_none");
+  none_bank(dir, 5, 2, 2, 2);
+  const auto env = test::make_plugin<Environment>(Kind::environment, "cleaning_table");
+  std::vector<std::string> classes;
+  for (int a = 0; a < env->num_actions(); ++a) classes.emplace_back(env->action_name(a));
+  const Bank bank = read_bank(dir / "bank" / "manifest.csv", classes);
+  std::vector<Recording> commands;
+  for (const auto& r : bank.recordings)
+    if (r.label != kNoLabel) commands.push_back(r);
+  auto plain = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr", {"model_dir="}, env.get());
+  plain->train(commands);
+  auto taught = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr", {"model_dir="}, env.get());
+  taught->train(bank.recordings);
+  const auto [rejected_plain, kept_plain] = rejected_and_kept(*plain, bank);
+  const auto [rejected, kept] = rejected_and_kept(*taught, bank);
+  std::cout << "[ none ] rejected at theta_min 0.25: " << rejected << " trained with none, "
+            << rejected_plain << " without; commands kept " << kept << " and " << kept_plain
+            << "\n";
+  for (const auto& r : bank.recordings)
+    if (r.test) {
+      const Prediction p = taught->recognize(r.file).prediction;
+      EXPECT_TRUE(p.label == kNoLabel || (p.label >= 0 && p.label < 7)) << p.label;
+    }
+  // Measured 0.875 against 0 (21 of 24 against none), every command kept: the floors
+  // leave room for banks drawn with other maths libraries.
+  EXPECT_GE(rejected, 0.6);
+  EXPECT_GE(rejected, rejected_plain + 0.5);
+  EXPECT_GE(kept, 0.85);
+  // Without recordings of none, the novelty rule alone: windows unlike anything
+  // learned predict no label.
+  auto novel = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr",
+                                             {"model_dir=", "novelty_activity=0.6"}, env.get());
+  novel->train(commands);
+  const auto [rejected_novel, kept_novel] = rejected_and_kept(*novel, bank);
+  std::cout << "[ none ] the novelty rule at 0.6 without none: rejected " << rejected_novel
+            << ", commands kept " << kept_novel << "\n";
+  // Measured 0.79 (19 of 24) rejected and 0.93 of the commands kept.
+  EXPECT_GE(rejected_novel, rejected_plain + 0.4);
+  EXPECT_GE(kept_novel, 0.75);
+}
+
+// irl recognizer eval on a bank with motion of none says how many of it theta_min 0.25
+// rejects and how many commands it keeps; its predictions name the class none, and the
+// confusion matrix a simulated recogniser reads has rows of advice classes only.
+TEST(GestureRecognizerSaysNo, RecognizerEvalReportsTheRejectionOfNone) {
+  const fs::path dir = test::temp_dir("gesture_gwr_eval_none");
+  none_bank(dir, 3, 1, 1, 1);
+  test::write_file(dir / "eval.yaml", "recognizer: {plugin: gesture_gwr, model_dir: \"\"}\nbank: " +
+                                          (dir / "bank" / "manifest.csv").string() + "\n");
+  const auto run = test::run_irl({"recognizer", "eval", (dir / "eval.yaml").string(), "--out",
+                                  (dir / "out").string(), "--cache", (dir / "cache").string(),
+                                  "--quiet"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("saying no at theta_min 0.25: "));
+  EXPECT_THAT(run.out, HasSubstr(" of 8 recordings of none rejected"));
+  EXPECT_THAT(run.out, HasSubstr(" of 14 advice recordings kept"));
+  EXPECT_THAT(test::read_file(dir / "out" / "predictions.csv"), HasSubstr(",none,"));
+  EXPECT_THAT(test::read_file(dir / "out" / "confusion.csv"),
+              ::testing::Not(HasSubstr("\nnone,")));
+}
+
+// A bank with motion of none feeds irl run as any bank does, by speaker and by teacher:
+// the recogniser trains on its recordings of none, the trainer advises only with advice
+// recordings.
+TEST(GestureRecognizerSaysNo, ABankWithMotionOfNoneRunsByEverySplit) {
+  const fs::path dir = test::temp_dir("gesture_gwr_run_none");
+  none_bank(dir, 3, 1, 2, 2);
+  test::write_file(dir / "run.yaml",
+                   "name: none_run\nseed: 1\nrun: {agents: 2, episodes: 4, max_steps: 30}\n"
+                   "environment: {plugin: cleaning_table}\nlearner: {plugin: sarsa}\n"
+                   "trainer: {plugin: oracle}\naffordance: {plugin: none}\n"
+                   "feedback:\n  probability: 0.5\n  theta_min: 0.25\n  delivery: recorded\n"
+                   "  integration: {plugin: unimodal}\n  modalities:\n    gestures:\n"
+                   "      recognizer: {plugin: gesture_gwr, model_dir: \"\"}\n      bank: " +
+                       (dir / "bank" / "manifest.csv").string() + "\n");
+  for (const std::vector<std::string>& split :
+       {std::vector<std::string>{}, {"feedback.split=teacher", "feedback.train_per_class=1"}}) {
+    std::vector<std::string> args = {"run", (dir / "run.yaml").string(), "--results",
+                                     (dir / "results").string(), "--cache",
+                                     (dir / "cache").string(), "--quiet"};
+    args.insert(args.end(), split.begin(), split.end());
+    const auto run = test::run_irl(args, dir);
+    EXPECT_EQ(run.status, 0) << run.err;
+  }
+}
+
 TEST_F(GestureRecognizer, RefusesAMalformedRecordingNamingIt) {
   auto gwr =
       test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr", {"model_dir="}, env.get());

@@ -134,7 +134,7 @@ void parallel_for(int n, int threads, const std::function<void(int)>& work) {
 }  // namespace
 
 std::string recording_name(const std::string& subject, Gesture gesture, int take) {
-  return fmt::format("{}_{}_{}", subject, kGestureNames[static_cast<int>(gesture)], take);
+  return fmt::format("{}_{}_{}", subject, motion_name(gesture), take);
 }
 
 std::vector<std::string> check_bank_options(const BankOptions& o) {
@@ -148,6 +148,12 @@ std::vector<std::string> check_bank_options(const BankOptions& o) {
   if (o.takes < 1 || o.takes > 100)
     problems.push_back(fmt::format("--takes {} is not in [1, 100]", o.takes));
   if (o.classes.empty()) problems.push_back("--classes names no class");
+  if (o.none_takes < 0 || o.none_takes > 100)
+    problems.push_back(fmt::format("--none {} is not in [0, 100]", o.none_takes));
+  if (o.none_takes > 0 && o.none_motions.empty()) problems.push_back("--none-motions names none");
+  for (Gesture g : o.none_motions)
+    if (is_command(g))
+      problems.push_back(fmt::format("--none-motions: '{}' is an advice class", motion_name(g)));
   if (o.threads < 1 || o.threads > 256)
     problems.push_back(fmt::format("--threads {} is not in [1, 256]", o.threads));
   if (o.out.empty()) problems.push_back("--out is empty");
@@ -170,6 +176,14 @@ std::vector<std::string> check_bank_options(const BankOptions& o) {
   return problems;
 }
 
+/// bank.yaml's lines for the motions of none, if any.
+static std::string none_yaml(const BankOptions& o) {
+  if (o.none_takes == 0) return "";
+  std::string motions;
+  for (Gesture g : o.none_motions) motions += (motions.empty() ? "" : ", ") + std::string(motion_name(g));
+  return fmt::format("none_takes: {}\nnone_motions: [{}]\n", o.none_takes, motions);
+}
+
 BankSummary write_bank(const BankOptions& o, const std::function<void(int, int)>& progress) {
   if (const auto problems = check_bank_options(o); !problems.empty())
     throw std::invalid_argument(problems.front());
@@ -190,9 +204,12 @@ BankSummary write_bank(const BankOptions& o, const std::function<void(int, int)>
       subjects[l].push_back(make_subject(o.seed, k, kDifficulties[l]));
   const bool level_columns = o.difficulty != kDefaultDifficulty.name;
   std::vector<Job> jobs;
-  for (int k = 0; k < o.subjects; ++k)
+  for (int k = 0; k < o.subjects; ++k) {
     for (Gesture g : o.classes)
       for (int take = 0; take < o.takes; ++take) jobs.push_back({k, take, g});
+    for (Gesture g : o.none_motions)
+      for (int take = 0; take < o.none_takes; ++take) jobs.push_back({k, take, g});
+  }
 
   const int total = static_cast<int>(jobs.size());
   std::vector<std::string> rows(jobs.size());
@@ -215,7 +232,7 @@ BankSummary write_bank(const BankOptions& o, const std::function<void(int, int)>
       if (o.depth)
         write_depth_recording(tmp / "depth" / name,
                               render_depth_recording(take.body, depth_options(take, o.seed)));
-      rows[i] = fmt::format("{},{},", name, kGestureNames[static_cast<int>(job.gesture)]) +
+      rows[i] = fmt::format("{},{},", name, class_name(job.gesture)) +
                 annotations(take, job.subject >= o.train_subjects, level_columns ? &level : nullptr);
       frames[i] = static_cast<int>(take.tracked.frames.size());
       const std::lock_guard lock(progress_mutex);
@@ -239,9 +256,10 @@ BankSummary write_bank(const BankOptions& o, const std::function<void(int, int)>
         tmp / kBankFile,
         fmt::format("{} (tools/make_gesture_bank)\n"
                     "seed: {}\nsubjects: {}\ntrain_subjects: {}\ntakes: {}\n"
-                    "classes: [{}]\ndepth: {}\n{}",
+                    "classes: [{}]\ndepth: {}\n{}{}",
                     kBankMark, o.seed, o.subjects, o.train_subjects, o.takes, classes, o.depth,
-                    level_columns ? fmt::format("difficulty: {}\n", o.difficulty) : ""));
+                    level_columns ? fmt::format("difficulty: {}\n", o.difficulty) : "",
+                    none_yaml(o)));
     // Set an earlier bank aside, move the new one in, and only then drop the old one.
     const bool replacing = fs::exists(target);
     if (replacing) fs::rename(target, old);

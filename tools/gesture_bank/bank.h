@@ -1,4 +1,5 @@
-// A gesture bank: every subject performs every chosen gesture `takes` times; the first
+// A gesture bank: every subject performs every chosen gesture `takes` times (and,
+// with none_takes, each motion of none that many times); the first
 // `train_subjects` subjects are the train split, the others the test split, so that
 // test subjects are never trained on. Layout under the output folder:
 //   skeleton/<subject>_<class>_<take>.csv   the tracked skeleton (skeleton.h)
@@ -34,6 +35,9 @@ struct BankOptions {
   std::vector<Gesture> classes{Gesture::go_left, Gesture::go_right, Gesture::go_home,
                                Gesture::grasp,   Gesture::place,    Gesture::wipe,
                                Gesture::abort};
+  /// Recordings per subject of each motion of none (no command; manifest class none).
+  int none_takes = 0;
+  std::vector<Gesture> none_motions{Gesture::idle, Gesture::talk, Gesture::scratch, Gesture::cross};
   bool depth = false;  ///< also render depth recordings (depth_renderer.h)
   /// A level of difficulty.h, or "mixed" (every level, take by take); "default" makes
   /// the bank as it has always been made, without the two extra manifest columns.
@@ -59,7 +63,7 @@ struct BankSummary {
 BankSummary write_bank(const BankOptions& options,
                        const std::function<void(int, int)>& progress = {});
 
-/// The name of a recording: <subject>_<class>_<take>.
+/// The name of a recording: <subject>_<motion>_<take> (the class, or the motion of none).
 std::string recording_name(const std::string& subject, Gesture gesture, int take);
 
 }  // namespace irl::gesture::synth

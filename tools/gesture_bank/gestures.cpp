@@ -41,6 +41,12 @@ struct Planner {
   HandPath place();
   HandPath wipe();
   HandPath wave();
+  HandPath idle();
+  HandPath talk();
+  HandPath scratch();
+  HandPath cross();
+  HandPath reach();
+  HandPath wander();
 };
 
 HandPath Planner::point(double dir) {
@@ -159,6 +165,71 @@ HandPath Planner::wave() {
   return path;
 }
 
+HandPath Planner::idle() {
+  HandPath path(rest);
+  const int drifts = uniform_int(rng, 3, 5);
+  for (int i = 0; i < drifts; ++i) path.to(rest + jitter(u(0.015, 0.035)), d(u(0.5, 0.9)));
+  path.to(rest, d(0.5));
+  return path;
+}
+
+HandPath Planner::talk() {
+  HandPath path(rest);
+  const Vector3d front(g * (s.shoulder_width / 2 - u(0.05, 0.15)),
+                       u(s.table_y() + 0.05, s.chest_y()), -u(0.20, 0.32));
+  path.to(front, d(0.5), outward());
+  const int strokes = uniform_int(rng, 4, 7);
+  for (int i = 0; i < strokes; ++i) path.to(front + jitter(u(0.03, 0.07)), d(u(0.2, 0.4)));
+  path.to(rest, d(0.55), outward());
+  return path;
+}
+
+HandPath Planner::scratch() {
+  HandPath path(rest);
+  const Vector3d side(g * u(0.08, 0.12), s.head_y() + u(-0.06, 0.04), -u(0.02, 0.08));
+  path.to(side, d(0.7), Vector3d(g * 0.10, 0, -0.06));
+  const int rubs = uniform_int(rng, 3, 5);
+  for (int i = 0; i < rubs; ++i) {
+    path.to(side + Vector3d(0, 0.02, 0) + jitter(0.005), d(0.15));
+    path.to(side + jitter(0.005), d(0.15));
+  }
+  path.to(rest, d(0.7), Vector3d(g * 0.10, 0, -0.06));
+  return path;
+}
+
+HandPath Planner::cross() {
+  HandPath path(rest);
+  const Vector3d shoulder_across(-g * s.shoulder_width * u(0.25, 0.45), s.chest_y() + u(-0.06, 0.04),
+                                 -u(0.10, 0.16));
+  path.to(shoulder_across, d(0.7), Vector3d(0, 0.02, -0.08));
+  path.hold(d(u(0.6, 1.2)));
+  path.to(rest, d(0.7), Vector3d(0, 0.02, -0.08));
+  return path;
+}
+
+HandPath Planner::reach() {
+  HandPath path(rest);
+  const Vector3d direction(g * u(0.5, 0.9), u(0.3, 0.8), -u(0.2, 0.6));
+  const Vector3d shelf = shoulder + 0.9 * L * direction.normalized();
+  path.to(shelf, d(u(0.9, 1.3)), outward());
+  path.hold(d(u(0.3, 0.6)));
+  path.to(shelf + Vector3d(0, -0.02, 0.03), d(0.2));
+  path.to(rest, d(u(0.9, 1.2)), outward());
+  return path;
+}
+
+HandPath Planner::wander() {
+  HandPath path(rest);
+  const int points = uniform_int(rng, 2, 4);
+  for (int i = 0; i < points; ++i) {
+    // Anywhere in front of the body within reach, the hand never behind the trunk.
+    const Vector3d direction(normal(rng), normal(rng), -std::abs(normal(rng)) - 0.3);
+    path.to(shoulder + u(0.4, 0.9) * L * direction.normalized(), d(u(0.4, 0.8)));
+  }
+  path.to(rest, d(0.7));
+  return path;
+}
+
 }  // namespace
 
 HandPath plan_gesture(Gesture gesture, const Subject& subject, double tempo, Rng& rng) {
@@ -178,6 +249,18 @@ HandPath plan_gesture(Gesture gesture, const Subject& subject, double tempo, Rng
       return p.wipe();
     case Gesture::abort:
       return p.wave();
+    case Gesture::idle:
+      return p.idle();
+    case Gesture::talk:
+      return p.talk();
+    case Gesture::scratch:
+      return p.scratch();
+    case Gesture::cross:
+      return p.cross();
+    case Gesture::reach:
+      return p.reach();
+    case Gesture::wander:
+      return p.wander();
   }
   return HandPath(p.rest);
 }

@@ -24,6 +24,9 @@ namespace {
 using irl::gesture::synth::BankOptions;
 using irl::gesture::synth::Gesture;
 using irl::gesture::synth::kGestureNames;
+using irl::gesture::synth::kGestures;
+using irl::gesture::synth::kMotionNames;
+using irl::gesture::synth::kMotions;
 
 constexpr const char* kUsage = R"(usage: irl_make_gesture_bank [options]
 
@@ -41,6 +44,13 @@ synthetic trainers facing the sensor; train and test subjects apart.
                         experiments/paper_protocol.yaml reads a bank made with
                         --takes 8 --out banks/gestures_teacher
   --classes LIST        comma-separated subset of go_left,go_right,go_home,grasp,place,wipe,abort
+  --none N              also N recordings per subject of each motion that is no command
+                        (class none in the manifest; default 0): what a person in front
+                        of the camera does without advising, for recognisers that learn
+                        to say no (gesture_gwr) and for measuring it (irl recognizer eval)
+  --none-motions LIST   which: a subset of idle,talk,scratch,cross,reach,wander (default
+                        idle,talk,scratch,cross; reach and wander are kept apart, for
+                        motion the recogniser was not trained to refuse)
   --difficulty LEVEL    clean, default, realistic, hard, or mixed (every level, take by
                         take; default: default, the bank as it has always been made).
                         The levels' knobs (tracker noise, drop-outs, hand losses and
@@ -69,29 +79,32 @@ void parse_int(std::string_view option, std::string_view text, Int& value,
     problems.push_back(fmt::format("{}: '{}' is not a non-negative integer", option, text));
 }
 
-std::vector<Gesture> parse_classes(std::string_view list, std::vector<std::string>& problems) {
-  std::vector<Gesture> classes;
+/// The motions named in `list`, among names [first, last) of kMotionNames; `kind` names
+/// and `kinds` them in a refusal ("advice class", "classes").
+std::vector<Gesture> parse_motions(std::string_view option, std::string_view list, int first,
+                                   int last, std::string_view kind, std::string_view kinds,
+                                   std::vector<std::string>& problems) {
+  std::vector<Gesture> motions;
+  std::vector<std::string_view> known_names(kMotionNames.begin() + first, kMotionNames.begin() + last);
   std::size_t start = 0;
   while (start <= list.size()) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
     const std::string_view name = list.substr(start, comma - start);
     bool known = false;
-    for (int g = 0; g < irl::gesture::synth::kGestures; ++g)
-      if (kGestureNames[g] == name) {
+    for (int g = first; g < last; ++g)
+      if (kMotionNames[static_cast<std::size_t>(g)] == name) {
         known = true;
-        bool repeated = false;
-        for (Gesture c : classes) repeated |= c == static_cast<Gesture>(g);
-        if (repeated)
-          problems.push_back(fmt::format("--classes: '{}' twice", name));
+        if (std::find(motions.begin(), motions.end(), static_cast<Gesture>(g)) != motions.end())
+          problems.push_back(fmt::format("{}: '{}' twice", option, name));
         else
-          classes.push_back(static_cast<Gesture>(g));
+          motions.push_back(static_cast<Gesture>(g));
       }
     if (!known)
-      problems.push_back(fmt::format("--classes: '{}' is no advice class; the classes are: {}",
-                                     name, fmt::join(kGestureNames, ", ")));
+      problems.push_back(fmt::format("{}: '{}' is no {}; the {} are: {}", option, name, kind,
+                                     kinds, fmt::join(known_names, ", ")));
     start = comma + 1;
   }
-  return classes;
+  return motions;
 }
 
 Parsed parse(int argc, char** argv) {
@@ -134,7 +147,12 @@ Parsed parse(int argc, char** argv) {
     } else if (arg == "--difficulty") {
       if (take_value()) p.options.difficulty = std::string(value);
     } else if (arg == "--classes") {
-      if (take_value()) p.options.classes = parse_classes(value, p.problems);
+      if (take_value()) p.options.classes = parse_motions(arg, value, 0, kGestures, "advice class", "classes", p.problems);
+    } else if (arg == "--none") {
+      if (take_value()) parse_int(arg, value, p.options.none_takes, p.problems);
+    } else if (arg == "--none-motions") {
+      if (take_value())
+        p.options.none_motions = parse_motions(arg, value, kGestures, kMotions, "motion of none", "motions of none", p.problems);
     } else {
       p.problems.push_back(fmt::format("unknown argument '{}' (see --help)", argv[i]));
     }
@@ -177,13 +195,18 @@ int main(int argc, char** argv) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << fmt::format(
-        "bank: {} ({} recordings, {} test, {} frames, {} subjects, {} classes{}{}) in {:.1f} s\n",
+        "bank: {} ({} recordings, {} test, {} frames, {} subjects, {} classes{}{}{}) in {:.1f} s\n",
         (p.options.out / "manifest.csv").string(), summary.recordings, summary.test_recordings,
         summary.frames, p.options.subjects, p.options.classes.size(),
         p.options.difficulty == irl::gesture::synth::kDefaultDifficulty.name
             ? ""
             : ", difficulty " + p.options.difficulty,
-        p.options.depth ? ", with depth" : "", seconds);
+        p.options.depth ? ", with depth" : "",
+        p.options.none_takes > 0
+            ? fmt::format(", {} of none per subject", p.options.none_takes *
+                                                      static_cast<int>(p.options.none_motions.size()))
+            : "",
+        seconds);
   } catch (const std::exception& e) {
     std::cerr << "\nmake_gesture_bank: error: " << e.what() << '\n';
     return interrupted ? 130 : 1;

@@ -16,7 +16,11 @@ namespace irl {
 /// One labelled recording of a bank (see recording_bank.h).
 struct Recording {
   std::filesystem::path file;
-  int label = 0;        ///< the advice class: an action of the environment
+  /// The advice class (an action of the environment), or kNoLabel for a recording of
+  /// none (the manifest's class `none`): motion or speech that is no advice, which a
+  /// recogniser should answer with no label or a low confidence. Recognisers may learn
+  /// from such recordings (gesture_gwr does) or ignore them.
+  int label = 0;
   std::string speaker;  ///< the speaker or subject
   int take = 0;
   bool test = false;  ///< in the test split (recordings never trained on)

@@ -31,17 +31,25 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The paper's theta_min, at which the rejection of recordings of none is reported.
+constexpr double kThetaMinOfThePaper = 0.25;
+
 struct Scores {
   int n = 0, right = 0;
   double confidence_right = 0, confidence_wrong = 0;
-  std::vector<std::vector<int>> confusion;  // [true][predicted]
+  std::vector<std::vector<int>> confusion;  // [true][predicted]; the last row: true none
 };
+
+/// The confusion row of a recording's class: its label, or the last row for none.
+std::size_t truth_row(int label, std::size_t classes) {
+  return label < 0 ? classes : static_cast<std::size_t>(label);
+}
 
 Scores score(const Bank& bank, const std::vector<std::size_t>& which,
              const std::vector<Recognition>& predictions, const std::vector<std::size_t>& subset) {
   Scores s;
   const std::size_t k = bank.classes.size();
-  s.confusion.assign(k, std::vector<int>(k + 1, 0));  // the last column: no label
+  s.confusion.assign(k + 1, std::vector<int>(k + 1, 0));  // the last column: no label
   for (std::size_t i : subset) {
     const int truth = bank.recordings[which[i]].label;
     const Prediction& p = predictions[i].prediction;
@@ -50,8 +58,7 @@ Scores score(const Bank& bank, const std::vector<std::size_t>& which,
     s.right += right;
     (right ? s.confidence_right : s.confidence_wrong) += p.confidence;
     const bool labelled = p.label >= 0 && static_cast<std::size_t>(p.label) < k;
-    ++s.confusion[static_cast<std::size_t>(truth)]
-                 [labelled ? static_cast<std::size_t>(p.label) : k];
+    ++s.confusion[truth_row(truth, k)][labelled ? static_cast<std::size_t>(p.label) : k];
   }
   if (s.right > 0) s.confidence_right /= s.right;
   if (s.n - s.right > 0) s.confidence_wrong /= (s.n - s.right);
@@ -68,11 +75,11 @@ void print_scores(const std::string& title, const Scores& s,
   fmt::print("  {:<10}", "true \\ heard");
   for (const auto& c : classes) fmt::print(" {:>8}", c.substr(0, 8));
   fmt::print(" {:>8}  {:>8}\n", "none", "accuracy");
-  for (std::size_t t = 0; t < classes.size(); ++t) {
+  for (std::size_t t = 0; t <= classes.size(); ++t) {
     int total = 0;
     for (int v : s.confusion[t]) total += v;
     if (total == 0) continue;
-    fmt::print("  {:<12}", classes[t]);
+    fmt::print("  {:<12}", t < classes.size() ? classes[t] : std::string(kNoneClass));
     for (int v : s.confusion[t]) fmt::print(" {:>8}", v);
     fmt::print("  {:>7.1f}%\n", 100.0 * s.confusion[t][t] / total);
   }
@@ -89,12 +96,41 @@ std::pair<double, double> mean_sd(const std::vector<double>& v) {
   return {m, v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0};
 }
 
-/// The confusion matrix as simulated_recognizer reads it: `true,CLASS,...,none`.
+/// The confusion matrix as simulated_recognizer reads it: `true,CLASS,...,none`, a row
+/// per advice class (recordings of none are reported by rejection()).
 std::string confusion_csv(const Scores& s, const std::vector<std::string>& classes) {
   std::string out = fmt::format("true,{},none\n", fmt::join(classes, ","));
   for (std::size_t t = 0; t < classes.size(); ++t)
     out += fmt::format("{},{}\n", classes[t], fmt::join(s.confusion[t], ","));
   return out;
+}
+
+/// Where a bank holds recordings of none (no advice): how many of them theta_min
+/// rejects (no label, or a confidence not above it) and how many advice recordings it
+/// keeps, and keeps right.
+void print_rejection(const Bank& bank, const std::vector<std::size_t>& which,
+                     const std::vector<Recognition>& predictions, double theta_min) {
+  int none = 0, rejected = 0, advice = 0, kept = 0, kept_right = 0;
+  for (std::size_t i = 0; i < which.size(); ++i) {
+    const int truth = bank.recordings[which[i]].label;
+    const Prediction& p = predictions[i].prediction;
+    const bool passes = p.label != kNoLabel && p.confidence > theta_min;
+    if (truth == kNoLabel) {
+      ++none;
+      rejected += !passes;
+    } else {
+      ++advice;
+      kept += passes;
+      kept_right += passes && p.label == truth;
+    }
+  }
+  if (none == 0) return;
+  auto pct = [](int a, int b) { return b ? 100.0 * a / b : 0.0; };
+  fmt::print(
+      "saying no at theta_min {}: {} of {} recordings of none rejected ({:.1f}%); {} of {} "
+      "advice recordings kept ({:.1f}%), {} of them right ({:.1f}% of the advice)\n",
+      theta_min, rejected, none, pct(rejected, none), kept, advice, pct(kept, advice), kept_right,
+      pct(kept_right, advice));
 }
 
 /// The measured dials: a simulated_recognizer section that imitates the recogniser
@@ -104,14 +140,17 @@ std::string simulated_yaml(const Bank& bank, const std::vector<std::size_t>& whi
                            const fs::path& confusion) {
   std::vector<double> right, wrong;
   std::size_t none = 0;
+  std::size_t advice = 0;
   for (std::size_t i = 0; i < which.size(); ++i) {
+    if (bank.recordings[which[i]].label == kNoLabel) continue;  // no advice: not a dial
+    ++advice;
     const Prediction& p = predictions[i].prediction;
     if (p.label == kNoLabel)
       ++none;
     else
       (p.label == bank.recordings[which[i]].label ? right : wrong).push_back(p.confidence);
   }
-  const double n = static_cast<double>(which.size());
+  const double n = static_cast<double>(advice);
   const auto [right_mean, right_sd] = mean_sd(right);
   const auto [wrong_mean, wrong_sd] = mean_sd(wrong);
   return fmt::format(
@@ -123,7 +162,7 @@ std::string simulated_yaml(const Bank& bank, const std::vector<std::size_t>& whi
       "  mistakes: confusion\n  confusion: {}\n"
       "  confidence_right_mean: {:.6f}\n  confidence_right_sd: {:.6f}\n"
       "  confidence_wrong_mean: {:.6f}\n  confidence_wrong_sd: {:.6f}\n",
-      what, which.size(), right.size(), wrong.size(), none, right.size() / n, none / n,
+      what, advice, right.size(), wrong.size(), none, right.size() / n, none / n,
       yaml_quote(confusion.string()), right_mean, right_sd, wrong.empty() ? 0.5 : wrong_mean,
       wrong_sd);
 }
@@ -207,6 +246,7 @@ int recognizer_command(int argc, char** argv) {
   std::iota(all.begin(), all.end(), std::size_t{0});
   const Scores scores = score(bank, which, predictions, all);
   print_scores("all", scores, classes);
+  print_rejection(bank, which, predictions, kThetaMinOfThePaper);
   if (by < bank.annotation_names.size()) {
     std::map<std::string, std::vector<std::size_t>> groups;
     for (std::size_t i = 0; i < which.size(); ++i)
@@ -232,11 +272,13 @@ int recognizer_command(int argc, char** argv) {
     std::replace(detail.begin(), detail.end(), '"', '\'');
     rows +=
         fmt::format("{},{},{},{},\"{}\"\n", fs::relative(r.file, manifest.parent_path()).string(),
-                    classes[static_cast<std::size_t>(r.label)],
+                    r.label >= 0 ? classes[static_cast<std::size_t>(r.label)]
+                                 : std::string(kNoneClass),
                     p.label >= 0 && static_cast<std::size_t>(p.label) < classes.size()
                         ? classes[static_cast<std::size_t>(p.label)]
                         : "none",
                     p.confidence, detail);
+    if (r.label == kNoLabel) continue;  // reliability is of advice recordings
     const int b = std::clamp(static_cast<int>(p.confidence * kBins), 0, kBins - 1);
     ++count[static_cast<std::size_t>(b)];
     right[static_cast<std::size_t>(b)] += p.label == r.label;

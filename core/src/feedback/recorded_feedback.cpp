@@ -119,8 +119,10 @@ Bank checked_bank(const Modality& m, const std::vector<std::string>& classes,
     redraw_split(bank, split_seed(point.seed, bank, point.replicate));
   }
   std::vector<int> per_class(classes.size(), 0);
+  // The trainer advises with test recordings of advice classes; recordings of none (no
+  // advice) are only ever trained on.
   for (std::size_t i = 0; i < bank.recordings.size(); ++i)
-    if (bank.recordings[i].test) {
+    if (bank.recordings[i].test && bank.recordings[i].label >= 0) {
       test.push_back(i);
       ++per_class[static_cast<std::size_t>(bank.recordings[i].label)];
     }

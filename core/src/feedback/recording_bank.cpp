@@ -85,12 +85,14 @@ Bank read_bank(const fs::path& manifest, const std::vector<std::string>& classes
       fail("path", fmt::format("'{}' does not exist{}", r.file.string(),
                                file_error ? " (" + file_error.message() + ")" : ""));
     const auto cls = std::find(classes.begin(), classes.end(), fields[1]);
-    if (cls == classes.end()) {
+    if (cls == classes.end() && fields[1] != kNoneClass) {
       const std::string hint = did_you_mean(fields[1], classes);
-      fail("class", fmt::format("'{}' is no advice class{}; the classes are: {}", fields[1],
-                                hint.empty() ? "" : " (" + hint + ")", fmt::join(classes, ", ")));
+      fail("class", fmt::format("'{}' is no advice class{}; the classes are: {} (and none: no "
+                                "advice)",
+                                fields[1], hint.empty() ? "" : " (" + hint + ")",
+                                fmt::join(classes, ", ")));
     }
-    r.label = static_cast<int>(cls - classes.begin());
+    r.label = cls == classes.end() ? kNoLabel : static_cast<int>(cls - classes.begin());
     r.speaker = fields[2];
     auto [p, ec] = std::from_chars(fields[3].data(), fields[3].data() + fields[3].size(), r.take);
     if (ec != std::errc() || p != fields[3].data() + fields[3].size() || r.take < 0)

@@ -1,6 +1,8 @@
 // A bank of labelled recordings (speech utterances, gesture sequences): a manifest
 // CSV beside the files, header `path,class,speaker,take,split` (further columns, such
-// as snr_db, are kept as annotations), paths relative to the manifest's folder.
+// as snr_db, are kept as annotations), paths relative to the manifest's folder. The
+// class is an advice class or `none` (kNoneClass): a recording that is no advice,
+// label kNoLabel, which recognisers may learn to refuse and the loop never draws.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +14,9 @@
 
 namespace irl {
 
+/// The class of recordings that are no advice (motion or speech that is no command).
+inline constexpr std::string_view kNoneClass = "none";
+
 struct Bank {
   std::filesystem::path manifest;
   std::vector<Recording> recordings;
@@ -21,7 +26,7 @@ struct Bank {
 };
 
 /// Reads and checks a manifest: every row's file exists, its class is one of
-/// `classes`, its take an integer and its split train or test. Problems are an
+/// `classes` or `none`, its take an integer and its split train or test. Problems are an
 /// InputError naming the manifest, the line and the column.
 Bank read_bank(const std::filesystem::path& manifest, const std::vector<std::string>& classes);
 

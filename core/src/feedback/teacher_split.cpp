@@ -40,19 +40,24 @@ std::string teacher_of(const Bank& bank, std::uint64_t experiment_seed, int repl
 
 void split_by_teacher(Bank& bank, const std::string& teacher, int train_per_class,
                       const std::string& remedy) {
-  // The teacher's take numbers of each class, in order.
-  std::vector<std::set<int>> takes(bank.classes.size());
+  // The teacher's take numbers of each class, in order; recordings of none (no advice)
+  // in a last slot, split as a class is but never required.
+  const std::size_t none = bank.classes.size();
+  auto slot = [&](const Recording& r) {
+    return r.label < 0 ? none : static_cast<std::size_t>(r.label);
+  };
+  std::vector<std::set<int>> takes(bank.classes.size() + 1);
   bool found = false;
   for (const auto& r : bank.recordings)
     if (r.speaker == teacher) {
       found = true;
-      takes.at(static_cast<std::size_t>(r.label)).insert(r.take);
+      takes.at(slot(r)).insert(r.take);
     }
   if (!found)
     throw InputError(fmt::format("{}: feedback.split teacher: the bank has no speaker '{}'",
                                  bank.manifest.string(), teacher));
   std::vector<std::string> short_of;
-  for (std::size_t c = 0; c < takes.size(); ++c)
+  for (std::size_t c = 0; c < none; ++c)
     if (static_cast<int>(takes[c].size()) <= train_per_class)
       short_of.push_back(fmt::format("{} ({} take{})", bank.classes[c], takes[c].size(),
                                      takes[c].size() == 1 ? "" : "s"));
@@ -66,7 +71,10 @@ void split_by_teacher(Bank& bank, const std::string& teacher, int train_per_clas
   // The train takes of each class: its train_per_class lowest take numbers.
   std::vector<std::set<int>> train(takes.size());
   for (std::size_t c = 0; c < takes.size(); ++c)
-    train[c].insert(takes[c].begin(), std::next(takes[c].begin(), train_per_class));
+    train[c].insert(takes[c].begin(),
+                    std::next(takes[c].begin(),
+                              std::min<std::ptrdiff_t>(train_per_class,
+                                                       static_cast<std::ptrdiff_t>(takes[c].size()))));
   Bank kept;
   kept.manifest = bank.manifest;
   kept.annotation_names = bank.annotation_names;
@@ -74,7 +82,7 @@ void split_by_teacher(Bank& bank, const std::string& teacher, int train_per_clas
   for (std::size_t i = 0; i < bank.recordings.size(); ++i) {
     Recording r = bank.recordings[i];
     if (r.speaker != teacher) continue;
-    r.test = train[static_cast<std::size_t>(r.label)].count(r.take) == 0;
+    r.test = train[slot(r)].count(r.take) == 0;
     kept.recordings.push_back(std::move(r));
     if (i < bank.annotations.size()) kept.annotations.push_back(bank.annotations[i]);
   }

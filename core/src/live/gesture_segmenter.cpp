@@ -109,12 +109,21 @@ GestureSegmenter::Result GestureSegmenter::step(const SkeletonFrame& frame) {
       return r;
     }
     if (length >= o_.max_frames) {
+      // Motion that never comes back to rest (walking about, sport, talking at length)
+      // is no advice by the time limit alone: only a gesture the person marks with the
+      // hold button is cut and recognised.
       state_ = State::wait_for_rest;
-      r.event = Event::truncated;
-      r.why = fmt::format("gesture longer than {} s: recognised from its first {} s",
-                          o_.max_frames / gesture::kFramesPerSecond,
-                          o_.max_frames / gesture::kFramesPerSecond);
-      r.recording = std::move(current_);
+      const int limit = o_.max_frames / gesture::kFramesPerSecond;
+      if (held_) {
+        r.event = Event::truncated;
+        r.why = fmt::format("gesture held longer than {} s: recognised from its first {} s",
+                            limit, limit);
+        r.recording = std::move(current_);
+      } else {
+        r.event = Event::abandoned;
+        r.why = fmt::format("motion for {} s without a return to rest: not taken as a gesture",
+                            limit);
+      }
       current_ = {};
     }
     return r;

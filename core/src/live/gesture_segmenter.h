@@ -21,7 +21,9 @@ struct SegmenterOptions {
   int rest_frames = 12;         ///< frames back at rest that end a gesture (kept in the recording)
   int preroll_frames = 15;      ///< rest frames before the departure kept in the recording
   int min_frames = 12;          ///< shorter gestures (departure to return) are dropped as twitches
-  int max_frames = 300;         ///< 10 s: a longer gesture is cut here and delivered truncated
+  /// 10 s: motion this long without a return to rest is abandoned (no advice); a gesture
+  /// marked by the hold button is cut here and delivered truncated.
+  int max_frames = 300;
   int lost_frames = 15;         ///< the body untracked this long (0.5 s) abandons a gesture
   double max_gap = 0.5;         ///< seconds between frames beyond which nothing is interpolated
 };

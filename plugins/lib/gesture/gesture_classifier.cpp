@@ -1,5 +1,7 @@
 #include "gesture_classifier.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -96,7 +98,13 @@ std::vector<int> GestureClassifier::predictions(const MotionFeatures& f) const {
   const auto b = bmus(f);
   std::vector<int> out;
   for (int t = f.last_active; t >= f.first_active; t -= options_.stride) {
-    const auto label = layer2_.predict(window_input(b, t));
+    const Eigen::VectorXd x = window_input(b, t);
+    if (options_.novelty_activity > 0 &&
+        std::exp(-layer2_.best_matching(x).distance) < options_.novelty_activity) {
+      out.push_back(kNoLabel);
+      continue;
+    }
+    const auto label = layer2_.predict(x);
     out.push_back(label ? *label : kNoLabel);
   }
   std::reverse(out.begin(), out.end());

@@ -25,6 +25,9 @@ struct ClassifierOptions {
   int window = 4;   ///< first-layer BMUs per second-layer input
   int stride = 3;   ///< frames between them, and between predictions
   int vote = 5;     ///< predictions whose mode is the label
+  /// A window whose second-layer best match has an activity exp(-distance) below this
+  /// predicts no label: motion unlike anything learned (0: never).
+  double novelty_activity = 0;
 };
 
 /// The mode of `predictions` (kNoLabel entries do not vote) and N / vote; among tied

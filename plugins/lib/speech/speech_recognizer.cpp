@@ -190,9 +190,11 @@ std::vector<std::int16_t> SpeechRecognizer::samples_heard(const std::filesystem:
 void SpeechRecognizer::train(std::span<const Recording> recordings) {
   if (!adapt_.any()) return;
   namespace fs = std::filesystem;
+  // Adaptation learns the sentences of the advice classes; utterances of none (no
+  // advice) have no sentence to learn and are left out.
   std::vector<Recording> takes;
   for (const auto& r : recordings)
-    if (!r.test) takes.push_back(r);
+    if (!r.test && r.label >= 0) takes.push_back(r);
   if (takes.empty())
     throw std::invalid_argument(fmt::format(
         "{}: adapt: {} learns from the training recordings, and there are none (the bank's "

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <string>
 
@@ -48,6 +49,36 @@ TEST(GestureBank, ManifestKeepsTrainAndTestSubjectsApart) {
   EXPECT_FALSE(fs::exists(dir / "b" / "depth"));
   // Nothing but the bank is left beside it.
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+// Motion of none: each chosen motion `none_takes` times per subject, class none in the
+// manifest (read as kNoLabel), named by the motion, listed in bank.yaml; the advice
+// recordings are the same bytes as a bank made without them.
+TEST(GestureBank, MotionOfNoneIsClassNoneInTheManifest) {
+  const auto dir = test::temp_dir("bank");
+  BankOptions o = small(dir / "none");
+  o.none_takes = 2;
+  const BankSummary summary = write_bank(o);
+  EXPECT_EQ(summary.recordings, 3 * 7 * 2 + 3 * 4 * 2);
+  const Bank bank = read_bank(dir / "none" / "manifest.csv", class_names());
+  std::map<std::string, int> none_by_motion;
+  for (const Recording& r : bank.recordings)
+    if (r.label == kNoLabel) {
+      const std::string name = r.file.stem().string();  // s01_talk_1
+      ++none_by_motion[name.substr(name.find('_') + 1, name.rfind('_') - name.find('_') - 1)];
+      EXPECT_NO_THROW(read_skeleton_csv(r.file)) << r.file;
+    }
+  EXPECT_EQ(none_by_motion, (std::map<std::string, int>{{"cross", 6}, {"idle", 6}, {"scratch", 6},
+                                                        {"talk", 6}}));
+  EXPECT_THAT(test::read_file(dir / "none" / "bank.yaml"),
+              HasSubstr("none_takes: 2\nnone_motions: [idle, talk, scratch, cross]\n"));
+  write_bank(small(dir / "plain"));
+  EXPECT_EQ(test::read_file(dir / "none" / "skeleton" / "s01_wipe_1.csv"),
+            test::read_file(dir / "plain" / "skeleton" / "s01_wipe_1.csv"));
+  BankOptions bad = small(dir / "bad");
+  bad.none_takes = 1;
+  bad.none_motions = {Gesture::wipe};
+  EXPECT_THROW(write_bank(bad), std::invalid_argument);
 }
 
 TEST(GestureBank, ARecordingDoesNotDependOnWhatElseIsGenerated) {
