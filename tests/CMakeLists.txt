@@ -230,7 +230,9 @@ irl_add_script_test(SpeechBank.RefusesAnUnrelatedFolderAndReplacesItsOwnBankWhol
 # Starts a real single-node Slurm (root, slurm-wlm and munge from tools/install-deps.sh).
 irl_add_script_test(Slurm.JobArrayMergedEqualsALocalRun 300
                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_test.sh $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Slurm.JobArrayMergedEqualsALocalRun PROPERTIES RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+# Not RUN_SERIAL: it mostly waits on Slurm's scheduler (1.1 core-seconds in 18 s), so it
+# runs beside other tests; COST starts it early on a fresh clone, not last.
+set_tests_properties(Slurm.JobArrayMergedEqualsALocalRun PROPERTIES COST 40 SKIP_RETURN_CODE 77)
 
 irl_isolate_tests()
 

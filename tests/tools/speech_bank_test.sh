@@ -2,7 +2,8 @@
 # tools/make_speech_bank --out: refuses a non-empty folder that is not a speech bank (and
 # leaves it as it was), and replaces a bank of its own whole, so that a bank made again
 # with fewer speakers keeps no WAV of the first; nothing is left beside the bank;
-# --takes extends the bank it makes without changing its first takes.
+# --takes extends the bank it makes without changing its first takes; --none adds
+# utterances of class none (no advice) without changing the others.
 # Usage: speech_bank_test.sh SOURCE_DIR
 set -euo pipefail
 src=$1
@@ -54,7 +55,17 @@ status=0
 "$tool" --out "$work/none" "${takes[@]}" --takes 0 > /dev/null 2> "$work/err" || status=$?
 [[ $status -eq 2 ]] && grep -q -- "--takes 0 is not in \[1, 1000\]" "$work/err" ||
   { echo "--takes 0: status $status"; cat "$work/err"; exit 1; }
+# --none N: N utterances of class none per speaker, from --none-sentences; the advice
+# utterances are those of the bank without it, bit for bit.
+echo "none: [what time is it, hello there]" > "$work/none.yaml"
+"$tool" --out "$work/withnone" "${takes[@]}" --none 3 --none-sentences "$work/none.yaml" > /dev/null 2>&1
+[[ $(grep -c "^test/s00/none_[0-9]_clean.wav,none,s00," "$work/withnone/manifest.csv") -eq 3 ]] ||
+  { echo "not 3 utterances of none:"; cat "$work/withnone/manifest.csv"; exit 1; }
+[[ $(grep "^test/s00/none_1_clean.wav," "$work/withnone/manifest.csv" | cut -d, -f6) == "hello there" ]] ||
+  { echo "take 1 of none does not say sentence 1"; exit 1; }
+cmp -s "$work/plain/test/s00/go_left_1_clean.wav" "$work/withnone/test/s00/go_left_1_clean.wav" ||
+  { echo "--none changed an advice utterance"; exit 1; }
 left=$(ls -A "$work" | grep -v -x -e mine -e file -e bank -e err -e sentences.yaml -e two.yaml \
-  -e plain -e takes || true)
+  -e plain -e takes -e none.yaml -e withnone || true)
 [[ -z $left ]] || { echo "left beside the bank: $left"; exit 1; }
 echo "ok"

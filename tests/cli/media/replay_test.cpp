@@ -152,16 +152,16 @@ TEST(Replay, BadArgumentsExitTwoAndWriteNothing) {
   EXPECT_EQ(left, (std::vector<std::string>{"a_file", "corridor.yaml"}));
 }
 
-// The grid worlds are drawn by their own views: the cliff, the wind and the agent.
-TEST(Replay, EveryGridWorldPointIsDrawnByItsView) {
+// The grid worlds are drawn by their own views (windy gridworld, and cliff walking with
+// the cliff a failed state): the wind, the cliff and the agent; short episodes, cut off.
+TEST(Replay, TheGridWorldsAreDrawnByTheirViews) {
   const fs::path cwd = test::temp_dir("replay-grid");
-  for (const std::string point : {"cliff_sarsa", "windy_sarsa", "cliff_fails_rl"}) {
+  for (const std::string point : {"windy_sarsa", "cliff_fails_rl"}) {
     const fs::path out = cwd / point;
-    const auto run = test::run_irl({"replay", test::source_path("experiments/textbook.yaml").string(),
-                                    "run.agents=1", "run.episodes=5", "run.max_steps=40", "--point", point,
-                                    "--out",
-                                    out.string()},
-                                   cwd);
+    const auto run = test::run_irl(
+        {"replay", test::source_path("experiments/textbook.yaml").string(), "run.agents=1",
+         "run.episodes=5", "run.max_steps=12", "--point", point, "--out", out.string()},
+        cwd);
     ASSERT_EQ(run.status, 0) << point << ": " << run.err;
     const int steps = static_cast<int>(test::read_csv(out / "trajectory.csv").size()) - 1;
     cv::Size size;
