@@ -88,7 +88,8 @@ TEST(Commands, PluginsListsKindNameVersionFileAndParameters) {
   ASSERT_EQ(run.status, 0) << run.err;
   for (const char* expected : {"environment  cleaning_table 1.0.0", "learner      sarsa 1.0.0",
                                "learner      q_learning 1.0.0", "trainer      oracle 1.0.0",
-                               "irl_sarsa.so", "alpha", "real in (0, 1]", "consistency"})
+                               "irl_sarsa.so", "alpha", "real in (0, 1]", "consistency",
+                               "    view: yes (irl replay and irl live draw it)"})
     EXPECT_NE(run.out.find(expected), std::string::npos) << expected << "\n" << run.out;
 }
 

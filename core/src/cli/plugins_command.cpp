@@ -24,6 +24,9 @@ int plugins_command(int argc, char** argv) {
       const Descriptor& d = *e->descriptor;
       fmt::print("\n{:<12} {} {}  ({})\n  {}\n", kind_name(kind), d.name, d.version,
                  e->file.string(), d.doc);
+      if (kind == Kind::environment)
+        fmt::print("    view: {}\n", d.view != nullptr ? "yes (irl replay and irl live draw it)"
+                                                       : "none (irl replay and irl live refuse it)");
       if (!d.params.empty()) {
         fmt::print("    parameters:\n");
         print_params(d.params);
