@@ -1,7 +1,8 @@
 // The bank manifest reader (core/src/recording_bank.h) on arbitrary CSV text, in a
 // folder holding a.wav, b.wav, c.csv and a depth folder d/ (files the seeds name):
 // every problem must be an InputError; an accepted bank has one annotation row per
-// recording, each as wide as the header's extra columns, and labels among the classes.
+// recording, each as wide as the header's extra columns, and labels among the classes
+// (or kNoLabel for a recording of class `none`, no advice).
 #include <cstdlib>
 
 #include "util/errors.h"
@@ -34,7 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (bank.recordings.empty() || bank.annotations.size() != bank.recordings.size()) std::abort();
     for (std::size_t i = 0; i < bank.recordings.size(); ++i) {
       const auto& r = bank.recordings[i];
-      if (r.label < 0 || static_cast<std::size_t>(r.label) >= kClasses.size() || r.take < 0 ||
+      const bool known = r.label >= 0 && static_cast<std::size_t>(r.label) < kClasses.size();
+      if ((!known && r.label != irl::kNoLabel) || r.take < 0 ||
           bank.annotations[i].size() != bank.annotation_names.size())
         std::abort();
     }
