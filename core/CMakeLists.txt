@@ -18,6 +18,7 @@ add_library(irl_core SHARED
   src/api/optimal_policy.cpp
   src/api/params.cpp
   src/api/q_table_file.cpp
+  src/api/stream.cpp
   src/api/view.cpp
   src/api/wav.cpp
   src/registry/registry.cpp

@@ -14,6 +14,9 @@
 // model_dir, named by a hash of the training recordings and the parameters, and
 // loaded from there the next time (a file that fails its checksum is retrained).
 //
+// Live (irl/stream.h): a stream that segments skeleton frames or depth images into
+// gestures (gesture_stream.h), each then recognised as a recording.
+//
 // Parameters: train_per_class, train_none, model_dir, epochs, layer1_activity, layer2_activity
 // (the insertion thresholds a_T), window, stride, vote, velocity_weight, smoothing.
 #include <dlfcn.h>
@@ -28,6 +31,7 @@
 #include <fmt/format.h>
 
 #include "gesture_classifier.h"
+#include "gesture_stream.h"
 #include "gwr_file.h"
 #include "hand_tracker.h"
 #include "irl/environment.h"
@@ -126,6 +130,10 @@ class GestureGwr final : public Recognizer {
     if (!file.empty()) write_file_atomically(file, c.to_text());
     classifier_ = std::move(c);
   }
+
+  /// Live: the segmenter cuts gestures out of skeleton frames or depth images.
+  std::unique_ptr<RecognizerStream> stream() override { return std::make_unique<GestureStream>(); }
+  std::vector<Chunk> replay(const fs::path& file) override { return replay_recording(file); }
 
   Recognition recognize(const fs::path& file) override {
     if (!classifier_)

@@ -69,11 +69,11 @@ endif()
 
 # The camera modality: skeleton frames, the segmenter, bank recordings played as the camera.
 irl_add_test(live_gesture_tests SOURCES live_gestures_test.cpp)
-target_link_libraries(live_gesture_tests PRIVATE irl_live irl_gesture_synth)
+target_link_libraries(live_gesture_tests PRIVATE irl_live irl_gesture irl_gesture_synth)
 target_compile_definitions(live_gesture_tests PRIVATE IRL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The depth camera: depth recordings through the streaming tracker, OpenNI2's Dummy device.
 irl_add_test(live_depth_tests SOURCES live_depth_test.cpp LOCK chromium)  # CPU-heavy: never beside a browser
-target_link_libraries(live_depth_tests PRIVATE irl_live irl_gesture_synth)
+target_link_libraries(live_depth_tests PRIVATE irl_live irl_gesture irl_gesture_synth)
 target_compile_definitions(live_depth_tests PRIVATE IRL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 get_property(have_openni2 GLOBAL PROPERTY IRL_HAVE_OPENNI2)
 if(have_openni2)

@@ -126,21 +126,28 @@ TEST_F(LiveDepthBank, ADepthRecordingPlayedAsTheCameraReachesTheRecogniser) {
     ++notices;
     std::cout << "notice: " << m << std::endl;
   };
-  LiveGestures live(gestures, *gwr, hooks, 1e6);
-
   int played = 0, missed = 0, split = 0, right_live = 0, right_skeleton = 0, same = 0;
   for (std::size_t i = 0; i < depth.recordings.size(); ++i) {
     const auto& r = depth.recordings[i];
     if (!r.test) continue;
-    // As --sensor plays it, but without waiting: 0.5 s standing still before and after.
-    const gesture::SkeletonRecording s =
-        gesture::track_skeleton(gesture::read_depth_recording(r.file), r.file, 15);
+    // As a depth camera gives it, but without waiting: depth images (chunk_kind::depth),
+    // 0.5 s standing still (the first and last image) before and after.
+    const gesture::DepthRecording d = gesture::read_depth_recording(r.file);
+    const CameraIntrinsics camera{d.intrinsics.fx, d.intrinsics.fy, d.intrinsics.cx, d.intrinsics.cy};
+    const int n = static_cast<int>(d.frames.size());
     const double t0 = 100.0 * played;
     const std::size_t before = [&] {
       std::lock_guard lock(mutex);
       return got.size();
     }();
-    for (std::size_t k = 0; k < s.frames.size(); ++k) live.frame(t0 + k / 30.0, s.frames[k]);
+    // A stream of its own per recording, as a camera started for it (the tracker's
+    // medians start afresh).
+    LiveGestures live(gestures, *gwr, hooks, 1e6);
+    Chunk chunk;
+    for (int f = 0; f < n + 30; ++f) {
+      depth_chunk(t0 + f / 30.0, camera, d.frames[static_cast<std::size_t>(std::clamp(f - 15, 0, n - 1))], chunk);
+      live.frame(chunk);
+    }
     ++played;
     // Whatever the recording made is recognised once nothing waits for recognition (the
     // recording ends standing still, so a gesture has ended by then, or never will).

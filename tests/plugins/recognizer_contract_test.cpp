@@ -4,7 +4,10 @@
 // train split, it answers every test recording (as the host asks: recognize_recording) with one of the environment's classes
 // or none, with a confidence in [0, 1] (0 for none), the same answer twice and the same
 // answer from a second instance trained alike; a file that is not of its modality is an
-// std::invalid_argument. A new recogniser of a known modality is checked without a line
+// std::invalid_argument. A recogniser with a live stream (irl/stream.h) cuts every test
+// recording, replayed as a live source gives it, into at least one recording that it
+// saves and reads back with an answer as above; its chunks come in time order, and
+// what a stream refuses it says why. A new recogniser of a known modality is checked without a line
 // added here; one of a new modality fails until its bank maker is added below.
 #include <gtest/gtest.h>
 
@@ -12,6 +15,8 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+
+#include <fmt/format.h>
 
 #include "contract.h"
 #include "feedback/recording_bank.h"
@@ -123,6 +128,45 @@ TEST_P(RecognizerContract, AFileNotOfItsModalityIsInvalidArgument) {
   const fs::path file = ending_ == "/" ? dir / "recording" : dir / ("recording" + ending_);
   test::write_file(ending_ == "/" ? file / "x.txt" : file, "this is no recording of anything\n");
   EXPECT_THROW(r->recognize(file), std::invalid_argument);
+}
+
+TEST_P(RecognizerContract, AStreamCutsEveryReplayedRecordingIntoOneItReadsBack) {
+  auto r = trained();
+  if (!r->stream()) {
+    EXPECT_TRUE(r->replay(test_.front().file).empty()) << "replay without a stream";
+    GTEST_SKIP() << GetParam().plugin << " takes no live input";
+  }
+  const fs::path dir = test::temp_dir("stream-contract");
+  int saved = 0;
+  for (const auto& rec : test_) {
+    SCOPED_TRACE(rec.file.string());
+    const std::vector<Chunk> chunks = r->replay(rec.file);
+    ASSERT_FALSE(chunks.empty());
+    auto stream = r->stream();  // a fresh one, as a live session starts with
+    int began = 0, ended = 0;
+    for (std::size_t i = 0; i < chunks.size(); ++i) {
+      if (i > 0) {
+        ASSERT_GT(chunks[i].t, chunks[i - 1].t) << "chunk " << i;
+      }
+      StreamEvent e = stream->feed(chunks[i]);
+      ASSERT_EQ(e.why.find("refused"), std::string::npos) << e.why;
+      began += e.kind == StreamEvent::Kind::began;
+      if (e.kind != StreamEvent::Kind::ended) continue;
+      ASSERT_TRUE(e.save) << "an ended recording without save";
+      const fs::path file = dir / fmt::format("{:04d}{}", ++saved, ending_ == "/" ? ".csv" : ending_);
+      e.save(file);
+      ++ended;
+      const Recognition a = r->recognize(file);
+      EXPECT_TRUE(a.prediction.label == kNoLabel ||
+                  (a.prediction.label >= 0 && a.prediction.label < env_->num_actions()));
+      EXPECT_GE(a.prediction.confidence, 0.0);
+      EXPECT_LE(a.prediction.confidence, 1.0);
+    }
+    EXPECT_GE(ended, 1) << "nothing cut out of the replayed recording";
+    EXPECT_LE(ended, began);
+    // A chunk not later than the last one is refused with a reason.
+    EXPECT_NE(stream->feed(chunks.front()).why, "");
+  }
 }
 
 /// Every recogniser with every environment whose actions hold its bank's classes (a

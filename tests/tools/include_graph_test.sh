@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tools/include_graph --check: passes on the source tree, and fails on a copy of a
-# small tree given a loop between two modules, an include that points up, and a room
-# without its README line.
+# small tree given a loop between two modules, an include that points up, an include
+# of a plugin library, and a room without its README line.
 #   include_graph_test.sh SOURCE_DIR
 set -uo pipefail
 src=$1
@@ -40,6 +40,14 @@ printf '#include "low/d.h"\n#include "low/c.h"\n' > "$tree/core/src/low/d.cpp"
 grep -q 'low/c <-> low/d' "$work/out.txt" || fail "the loop in a room is not named: $(cat "$work/out.txt")"
 rm "$tree/core/src/low/c.h"
 sed -i '/low\/c.h/d' "$tree/core/src/low/d.cpp"
+
+# An include of a plugin library's header.
+mkdir -p "$tree/plugins/lib/gesture"
+: > "$tree/plugins/lib/gesture/skeleton.h"
+printf '#include "skeleton.h"\n' >> "$tree/core/src/high/b.cpp"
+/usr/bin/python3 "$tool" --check --source "$tree" > "$work/out.txt" 2>&1 && fail "an include of a plugin library passed"
+grep -q 'core/src/high/b.cpp:2: includes "skeleton.h" of the plugin library plugins/lib/gesture' "$work/out.txt" || fail "the plugin include is not named: $(cat "$work/out.txt")"
+printf '#include "high/b.h"\n' > "$tree/core/src/high/b.cpp"
 
 # A room without its line, and an include of nothing.
 printf '# high\n' > "$tree/core/src/high/README.md"

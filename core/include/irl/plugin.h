@@ -40,7 +40,7 @@
 namespace irl {
 
 /// Raised whenever the layout of Descriptor or of a plugin interface changes.
-inline constexpr int kApiVersion = 8;
+inline constexpr int kApiVersion = 9;
 
 enum class Kind { environment, learner, trainer, recognizer, integration, affordance };
 

@@ -5,11 +5,14 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "irl/plugin.h"
 #include "irl/prediction.h"
+#include "irl/stream.h"
 
 namespace irl {
 
@@ -46,6 +49,17 @@ class IRL_API Recognizer : public Plugin {
   /// instead of signal processing, draws its answer from the recording's class.
   virtual Recognition recognize_recording(const Recording& recording) {
     return recognize(recording.file);
+  }
+  /// A stream of this modality's live input (irl/stream.h), or nullptr: a recogniser
+  /// without one cannot be a live session's camera modality. The stream lives no longer
+  /// than the recogniser.
+  virtual std::unique_ptr<RecognizerStream> stream() { return nullptr; }
+  /// A recording file as a live source would give it, chunk by chunk, with the time a
+  /// person takes before and after (standing still, silence); empty for a recogniser
+  /// without a stream. Throws std::invalid_argument as recognize() does.
+  virtual std::vector<Chunk> replay(const std::filesystem::path& file) {
+    (void)file;
+    return {};
   }
 };
 

@@ -28,9 +28,6 @@
 #include "live/web_server.h"
 #include "config/stage_inputs.h"
 #include "cli/commands.h"
-#include "depth.h"
-#include "depth_skeleton.h"
-#include "skeleton.h"
 #include "cli/frames.h"
 
 namespace irl::cli {
@@ -111,18 +108,32 @@ constexpr const char* kUsage =
     "The first line printed is the page's address with its session token.\n";
 
 /// What --sensor or --depth-camera make the camera, or nothing; everything that can be
-/// refused (a file the readers refuse, no device, no camera modality) is refused here,
-/// before a session folder is made.
+/// refused (a file the readers refuse, no device, no camera modality, a camera
+/// recogniser that takes no live input) is refused here, before a session folder is made.
 live::LiveSession::CameraSource camera_source(const Args& args, const Point& point) {
   const auto sensor = args.flag("sensor");
   const auto device = args.flag("depth-camera");
-  if (!sensor && !device) return {};
   const char* option = sensor ? "--sensor" : "--depth-camera";
   if (sensor && device) throw InputError("--sensor and --depth-camera: one camera at a time");
   const auto& ms = point.feedback.modalities;
-  if (std::none_of(ms.begin(), ms.end(), [](const Modality& m) { return m.source == "camera"; }))
-    throw InputError(
-        fmt::format("{}: point '{}' has no modality of source camera", option, point.id));
+  const auto modality =
+      std::find_if(ms.begin(), ms.end(), [](const Modality& m) { return m.source == "camera"; });
+  if (modality == ms.end()) {
+    if (sensor || device)
+      throw InputError(
+          fmt::format("{}: point '{}' has no modality of source camera", option, point.id));
+    return {};
+  }
+  // The camera modality's recogniser takes the camera's chunks and reads a recording as
+  // a live source gives it: an instance of its own, untrained (the session trains the
+  // one that recognises).
+  const auto recognizer = instantiate<Recognizer>(modality->recognizer, nullptr, point.seed);
+  if (!recognizer->stream())
+    throw InputError(fmt::format(
+        "{}: feedback.modalities.{}.recognizer: '{}' takes no live input (it offers no "
+        "stream, irl/stream.h), so it cannot be the camera's",
+        modality->origin.file, modality->name, modality->recognizer.descriptor().name));
+  if (!sensor && !device) return {};
   if (device) {
     std::shared_ptr<live::DepthCamera> camera;
     try {
@@ -135,23 +146,17 @@ live::LiveSession::CameraSource camera_source(const Args& args, const Point& poi
       live::stream_depth_camera(*camera, gestures, stop, stderr);
     };
   }
-  // Half a second of standing still before and after, as a person in front of a camera
-  // would: the segmenter learns the rest pose from it. A folder is a depth recording,
-  // turned into skeletons as a depth camera's frames are (standing still in depth).
-  constexpr double kStill = 0.5;
-  const bool depth = fs::is_directory(*sensor);
-  gesture::SkeletonRecording recording;
+  // The recording as the recogniser replays it (gesture_gwr: a skeleton CSV, or a
+  // folder of depth images through its tracker, with standing still before and after).
+  std::vector<Chunk> chunks;
   try {
-    recording = depth ? gesture::track_skeleton(
-                            gesture::read_depth_recording(*sensor), *sensor,
-                            static_cast<int>(std::lround(kStill * gesture::kFramesPerSecond)))
-                      : gesture::read_skeleton_csv(*sensor);
+    chunks = recognizer->replay(*sensor);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("--sensor: {}", e.what()));
   }
-  return [r = std::move(recording), still = depth ? 0.0 : kStill](
-             live::LiveGestures& gestures, const std::atomic<bool>& stop) {
-    gestures.play(r, still, stop);
+  if (chunks.empty()) throw InputError(fmt::format("--sensor: {}: nothing to play", *sensor));
+  return [c = std::move(chunks)](live::LiveGestures& gestures, const std::atomic<bool>& stop) {
+    gestures.play(c, stop);
   };
 }
 

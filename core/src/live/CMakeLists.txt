@@ -41,7 +41,6 @@ endif()
 add_library(irl_live STATIC
   depth_camera.cpp
   ${irl_depth_camera}
-  gesture_segmenter.cpp
   live_delivery.cpp
   live_gestures.cpp
   live_session.cpp
@@ -52,8 +51,10 @@ add_library(irl_live STATIC
   session_log.cpp
   signal_watch.cpp)
 target_include_directories(irl_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-# irl_gesture for the skeleton format: the camera's gestures are saved as skeleton CSVs.
-target_link_libraries(irl_live PUBLIC irl_host irl_gesture nlohmann_json::nlohmann_json)
+# Nothing of a modality: the camera's gestures are the recogniser's stream's
+# (irl/stream.h). OpenCV's core for the depth camera's images.
+find_package(OpenCV REQUIRED core)
+target_link_libraries(irl_live PUBLIC irl_host nlohmann_json::nlohmann_json opencv_core)
 if(OPENNI2_FOUND)
   target_link_libraries(irl_live PRIVATE PkgConfig::OPENNI2)
   # OpenNI2's headers define TRUE and FALSE: kept out of the unity sources of the others.

@@ -2,42 +2,47 @@
 #include "live/depth_camera.h"
 
 #include <chrono>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "depth_skeleton.h"
 #include "live/live_gestures.h"
 
 namespace irl::live {
+
+void depth_chunk(double t, const CameraIntrinsics& k, const cv::Mat& depth, Chunk& chunk) {
+  CV_Assert(depth.type() == CV_16UC1);
+  chunk.t = t;
+  chunk.kind = chunk_kind::depth;
+  // The layout: width, height, the intrinsics, then the depths row by row.
+  chunk.values.assign(
+      {static_cast<double>(depth.cols), static_cast<double>(depth.rows), k.fx, k.fy, k.cx, k.cy});
+  for (int r = 0; r < depth.rows; ++r) {
+    const auto* row = depth.ptr<std::uint16_t>(r);
+    chunk.values.insert(chunk.values.end(), row, row + depth.cols);
+  }
+}
 
 void stream_depth_camera(DepthCamera& camera, LiveGestures& gestures, const std::atomic<bool>& stop,
                          std::FILE* log, double report_every) {
   using Clock = std::chrono::steady_clock;
   using Seconds = std::chrono::duration<double>;
-  gesture::DepthSkeletonTracker tracker(camera.intrinsics());
+  const CameraIntrinsics& k = camera.intrinsics();
   const auto start = Clock::now();
   double next_report = 1;
-  long frames = 0, people = 0, refused = 0;
+  long frames = 0, people = 0;
   cv::Mat depth;
+  Chunk chunk{0, chunk_kind::depth, {}};
   while (!stop.load()) {
     const bool got = camera.read(depth, 100);
     const double t = Seconds(Clock::now() - start).count();
-    if (got) {
+    if (got && depth.type() == CV_16UC1) {
       ++frames;
-      try {
-        const gesture::SkeletonFrame skeleton = tracker.add(depth);
-        people += skeleton[gesture::Joint::torso].tracked();
-        gestures.frame(t, skeleton);
-      } catch (const std::invalid_argument& e) {
-        if (refused++ == 0)
-          fmt::print(log, "[irl] depth camera: frame {} skipped: {}\n", frames, e.what());
-      }
+      depth_chunk(t, k, depth, chunk);
+      people += gestures.frame(chunk);
     }
     if (t >= next_report) {
-      fmt::print(log, "[irl] depth camera {}: {} frames in {:.0f} s, a person in {}{}\n",
-                 camera.description(), frames, t, people,
-                 refused ? fmt::format(", {} frames skipped", refused) : std::string());
+      fmt::print(log, "[irl] depth camera {}: {} frames in {:.0f} s, a person in {}\n",
+                 camera.description(), frames, t, people);
       std::fflush(log);
       next_report = t + report_every;
     }

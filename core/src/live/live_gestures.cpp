@@ -1,5 +1,7 @@
 #include "live/live_gestures.h"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 namespace irl::live {
@@ -12,9 +14,11 @@ using Seconds = std::chrono::duration<double>;
 
 LiveGestures::LiveGestures(SessionBank& bank, Recognizer& recognizer, Hooks hooks,
                            double max_frames_per_second)
-    : bank_(bank), recognizer_(recognizer), hooks_(std::move(hooks)),
-      max_fps_(max_frames_per_second), tokens_(max_frames_per_second),
-      worker_([this] { recognise(); }) {}
+    : bank_(bank), recognizer_(recognizer), hooks_(std::move(hooks)), stream_(recognizer.stream()),
+      max_fps_(max_frames_per_second), tokens_(max_frames_per_second) {
+  if (!stream_) throw std::invalid_argument("its recogniser takes no live input (no stream)");
+  worker_ = std::thread([this] { recognise(); });
+}
 
 LiveGestures::~LiveGestures() {
   {
@@ -25,8 +29,8 @@ LiveGestures::~LiveGestures() {
   worker_.join();
 }
 
-void LiveGestures::frame(double t, const gesture::SkeletonFrame& frame) {
-  GestureSegmenter::Result r;
+bool LiveGestures::frame(const Chunk& chunk) {
+  StreamEvent r;
   {
     std::lock_guard lock(frame_mutex_);
     // A token bucket: bursts of up to a second's frames, max_fps_ on average.
@@ -35,51 +39,52 @@ void LiveGestures::frame(double t, const gesture::SkeletonFrame& frame) {
     refilled_ = now;
     if (tokens_ < 1) {
       ++dropped_;
-      if (now - noticed_ < std::chrono::seconds(1)) return;
+      if (now - noticed_ < std::chrono::seconds(1)) return false;
       noticed_ = now;
       r.why = fmt::format("skeleton frames faster than {} per second: {} dropped so far",
                           max_fps_, dropped_);
     } else {
       tokens_ -= 1;
-      r = segmenter_.add(t, frame);
+      r = stream_->feed(chunk);
     }
   }
+  const bool present = r.present;
   handle(std::move(r));
+  return present;
 }
 
 void LiveGestures::hold(bool down) {
-  GestureSegmenter::Result r;
+  StreamEvent r;
   {
     std::lock_guard lock(frame_mutex_);
-    r = segmenter_.hold(down);
+    r = stream_->hold(down);
   }
   handle(std::move(r));
 }
 
-void LiveGestures::handle(GestureSegmenter::Result r) {
-  switch (r.event) {
-    case GestureSegmenter::Event::began:
+void LiveGestures::handle(StreamEvent r) {
+  switch (r.kind) {
+    case StreamEvent::Kind::began:
       if (hooks_.began) hooks_.began();
       break;
-    case GestureSegmenter::Event::abandoned:
+    case StreamEvent::Kind::abandoned:
       if (hooks_.abandoned) hooks_.abandoned();
       break;
-    case GestureSegmenter::Event::ended:
-    case GestureSegmenter::Event::truncated:
-      deliver(std::move(r.recording));
+    case StreamEvent::Kind::ended:
+      deliver(r);
       break;
-    case GestureSegmenter::Event::none:
+    case StreamEvent::Kind::none:
       break;
   }
   if (!r.why.empty() && hooks_.notice) hooks_.notice(r.why);
 }
 
-void LiveGestures::deliver(gesture::SkeletonRecording recording) {
+void LiveGestures::deliver(const StreamEvent& ended) {
   std::filesystem::path file;
   int id = 0;
   try {
-    id = bank_.add_file([&](const std::filesystem::path& tmp) { write_skeleton_csv(tmp, recording); },
-                        file);
+    if (!ended.save) throw std::logic_error("the stream ended a recording without saving it");
+    id = bank_.add_file(ended.save, file);
   } catch (const std::exception& e) {
     if (hooks_.abandoned) hooks_.abandoned();
     if (hooks_.notice) hooks_.notice(fmt::format("gesture not saved: {}", e.what()));
@@ -92,17 +97,13 @@ void LiveGestures::deliver(gesture::SkeletonRecording recording) {
   queue_ready_.notify_one();
 }
 
-void LiveGestures::play(const gesture::SkeletonRecording& recording, double still,
-                        const std::atomic<bool>& stop) {
-  if (recording.frames.empty()) return;
-  const double dt = 1.0 / gesture::kFramesPerSecond;
-  const int hold = static_cast<int>(std::lround(still * gesture::kFramesPerSecond));
-  const int total = static_cast<int>(recording.frames.size()) + 2 * hold;
+void LiveGestures::play(const std::vector<Chunk>& chunks, const std::atomic<bool>& stop) {
   const auto start = Clock::now();
-  for (int i = 0; i < total && !stop.load(); ++i) {
-    const int k = std::clamp(i - hold, 0, static_cast<int>(recording.frames.size()) - 1);
-    std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(Seconds(i * dt)));
-    frame(i * dt, recording.frames[static_cast<std::size_t>(k)]);
+  for (const Chunk& c : chunks) {
+    if (stop.load()) return;
+    std::this_thread::sleep_until(
+        start + std::chrono::duration_cast<Clock::duration>(Seconds(c.t - chunks.front().t)));
+    frame(c);
   }
 }
 

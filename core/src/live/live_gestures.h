@@ -1,10 +1,12 @@
-// The camera modality of a live session (docs/gestures.md): skeleton frames from the
-// page (MediaPipe Pose in the browser, mapped to the skeleton format) or from a
-// recorded skeleton played as the camera (`irl live --sensor FILE`) are rate-limited,
-// segmented into gestures (gesture_segmenter.h), saved as skeleton CSVs in the
-// session's gesture bank, and recognised on a worker thread by the modality's
-// recogniser (gesture_gwr, trained as in `irl run`); each gesture is then delivered to
-// the fusion step as the modality's (label, confidence).
+// The camera modality of a live session (docs/gestures.md): chunks from the page
+// (skeleton frames: MediaPipe Pose in the browser, mapped to the skeleton format), from
+// a recording played as the camera (`irl live --sensor FILE`, Recognizer::replay) or
+// from a depth camera are rate-limited and fed to the modality recogniser's stream
+// (irl/stream.h), which cuts them into gestures; each gesture is saved in the
+// session's gesture bank and recognised on a worker thread by the same recogniser
+// (gesture_gwr, trained as in `irl run`), then delivered to the fusion step as the
+// modality's (label, confidence). What a gesture is, and its file format, are the
+// recogniser's.
 #pragma once
 
 #include <atomic>
@@ -15,9 +17,10 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "irl/recognizer.h"
-#include "live/gesture_segmenter.h"
+#include "irl/stream.h"
 #include "live/live_delivery.h"
 #include "live/session_bank.h"
 
@@ -39,33 +42,34 @@ class LiveGestures final {
     std::function<void(const std::string& message)> notice;
   };
 
-  /// `bank` holds the session's gestures; `recognizer` is used on the worker thread only.
+  /// `bank` holds the session's gestures; `recognizer` makes the stream and is used on
+  /// the worker thread only. std::invalid_argument if it has no stream.
   LiveGestures(SessionBank& bank, Recognizer& recognizer, Hooks hooks,
                double max_frames_per_second = kMaxFramesPerSecond);
   ~LiveGestures();  ///< stops and joins the worker
 
-  /// One frame at source time `t` (seconds); thread-safe. Over the rate limit the frame
-  /// is dropped (a notice at most once a second says so).
-  void frame(double t, const gesture::SkeletonFrame& frame);
-  /// The page's hold button pressed or released (GestureSegmenter::hold); thread-safe.
+  /// One chunk (a frame); thread-safe. Over the rate limit the frame is dropped (a
+  /// notice at most once a second says so). Returns whether it showed a person
+  /// (StreamEvent::present; false when dropped).
+  bool frame(const Chunk& chunk);
+  /// The page's hold button pressed or released (RecognizerStream::hold); thread-safe.
   void hold(bool down);
-  /// Plays `recording` as the camera at 30 fps, standing still for `still` seconds
-  /// before and after it, on the calling thread; returns early when `stop` is set.
-  void play(const gesture::SkeletonRecording& recording, double still,
-            const std::atomic<bool>& stop);
+  /// Plays `chunks` (Recognizer::replay) as the camera at their times on the calling
+  /// thread; returns early when `stop` is set.
+  void play(const std::vector<Chunk>& chunks, const std::atomic<bool>& stop);
   /// Gestures waiting for or in recognition.
   bool busy() const;
 
  private:
   void recognise();  // the worker
-  void handle(GestureSegmenter::Result r);  // a segmenter's event, outside frame_mutex_
-  void deliver(gesture::SkeletonRecording recording);
+  void handle(StreamEvent e);  // a stream's event, outside frame_mutex_
+  void deliver(const StreamEvent& ended);
 
   SessionBank& bank_;
   Recognizer& recognizer_;
   Hooks hooks_;
   std::mutex frame_mutex_;
-  GestureSegmenter segmenter_;
+  std::unique_ptr<RecognizerStream> stream_;
   double max_fps_, tokens_;
   Clock::time_point refilled_ = Clock::now(), noticed_{};
   long dropped_ = 0;

@@ -40,12 +40,10 @@ void LiveSession::start_gestures() {
 void LiveSession::on_skeleton(int client, const SkeletonFrameMessage& message) {
   if (!gestures_)
     return error(client, "refused a skeleton frame: this experiment has no camera modality");
-  gesture::SkeletonFrame frame;
-  for (int j = 0; j < gesture::kJoints; ++j) {
-    const auto& v = message.joints[static_cast<std::size_t>(j)];
-    frame.joints[static_cast<std::size_t>(j)] = {{v[0], v[1], v[2]}, v[3]};
-  }
-  gestures_->frame(message.t, frame);
+  Chunk chunk{message.t, chunk_kind::skeleton, {}};
+  chunk.values.reserve(4 * message.joints.size());
+  for (const auto& joint : message.joints) chunk.values.insert(chunk.values.end(), joint.begin(), joint.end());
+  gestures_->frame(chunk);
 }
 
 bool LiveSession::play_sensor(CameraSource source) {

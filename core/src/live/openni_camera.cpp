@@ -83,7 +83,7 @@ class OpenNiCamera final : public DepthCamera {
   // Stops the stream and keeps OpenNI2's objects (see handles()).
   ~OpenNiCamera() override { stream_.stop(); }
 
-  const gesture::Intrinsics& intrinsics() const override { return k_; }
+  const CameraIntrinsics& intrinsics() const override { return k_; }
   std::string description() const override { return name_; }
 
   bool read(cv::Mat& frame, int timeout_ms) override {
@@ -153,7 +153,7 @@ class OpenNiCamera final : public DepthCamera {
   Handles& handles_ = handles();
   openni::Device& device_ = handles_.device;
   openni::VideoStream& stream_ = handles_.stream;
-  gesture::Intrinsics k_;
+  CameraIntrinsics k_;
   int width_ = 0, height_ = 0, fps_ = 0;
   bool flip_ = false, nominal_ = false;
 };

@@ -1,9 +1,10 @@
-// Gesture segmentation for the live camera (docs/gestures.md): skeleton frames arrive
-// at the page's rate and clock; they are resampled to the skeleton format's 30 frames
-// per second, and a gesture is cut out where a hand leaves its rest pose and comes
-// back, with rest frames before and after as the gesture banks' recordings have (the
-// recogniser finds its active segment from them), or between the press and the release
-// of the page's hold button. A hand's rest pose is where it stays while no gesture is made, relative to the torso in shoulder widths, as the
+// Gesture segmentation for a live camera (docs/gestures.md, gesture_stream.h):
+// skeleton frames arrive at the source's rate and clock; they are resampled to the
+// skeleton format's 30 frames per second, and a gesture is cut out where a hand leaves
+// its rest pose and comes back, with rest frames before and after as the gesture banks'
+// recordings have (the recogniser finds its active segment from them), or between the
+// press and the release of the page's hold button. A hand's rest pose is where it
+// stays while no gesture is made, relative to the torso in shoulder widths, as the
 // recogniser's features measure it. Not thread-safe: one caller.
 #pragma once
 
@@ -13,7 +14,7 @@
 
 #include "skeleton.h"
 
-namespace irl::live {
+namespace irl::gesture {
 
 struct SegmenterOptions {
   double begin_distance = 0.5;  ///< shoulder widths from rest: a gesture begins
@@ -33,7 +34,7 @@ class GestureSegmenter final {
   enum class Event { none, began, ended, truncated, abandoned };
   struct Result {
     Event event = Event::none;
-    gesture::SkeletonRecording recording;  ///< ended, truncated: the gesture at 30 fps
+    SkeletonRecording recording;  ///< ended, truncated: the gesture at 30 fps
     std::string why;                       ///< abandoned, truncated: a sentence for the page
   };
 
@@ -42,7 +43,7 @@ class GestureSegmenter final {
   /// Takes one frame at page time `t` (seconds). Returns the first event it caused (at
   /// most one gesture ends per frame at 30 fps or less; faster frames are resampled).
   /// A frame not later than the previous one is refused with `why` set and nothing changed.
-  Result add(double t, const gesture::SkeletonFrame& frame);
+  Result add(double t, const SkeletonFrame& frame);
   /// The page's button held while gesturing (docs/gestures.md, "Segmentation"): pressed,
   /// it begins a gesture at once (with the rest frames before, as the hand's departure
   /// does; a gesture the hand has begun goes on), and while it is held the hand's return
@@ -56,19 +57,19 @@ class GestureSegmenter final {
 
  private:
   enum class State { learning_rest, idle, gesture, wait_for_rest };
-  Result step(const gesture::SkeletonFrame& frame);
+  Result step(const SkeletonFrame& frame);
 
   SegmenterOptions o_;
   State state_ = State::learning_rest;
   std::optional<double> last_t_;
-  gesture::SkeletonFrame last_;
+  SkeletonFrame last_;
   double next_t_ = 0;  ///< the next 30 fps sample time
-  std::deque<gesture::SkeletonFrame> preroll_;
-  gesture::SkeletonRecording current_;
+  std::deque<SkeletonFrame> preroll_;
+  SkeletonRecording current_;
   std::array<Eigen::Vector3d, 2> rest_{};
   int rest_count_ = 0, back_ = 0, lost_ = 0, hand_ = 0, departure_ = 0;
   bool held_ = false, rest_known_ = false;
   long frames_ = 0;
 };
 
-}  // namespace irl::live
+}  // namespace irl::gesture

@@ -1,15 +1,13 @@
-#include "live/gesture_segmenter.h"
+#include "gesture_segmenter.h"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
-namespace irl::live {
+namespace irl::gesture {
 
 namespace {
 
-using gesture::Joint;
-using gesture::SkeletonFrame;
 
 /// How fast a hand's rest pose follows the hand while no gesture is made (per frame).
 constexpr double kRestFollow = 0.05;
@@ -30,7 +28,7 @@ std::optional<std::array<Eigen::Vector3d, 2>> hands_of(const SkeletonFrame& f) {
 
 SkeletonFrame interpolate(const SkeletonFrame& a, const SkeletonFrame& b, double w) {
   SkeletonFrame out;
-  for (int j = 0; j < gesture::kJoints; ++j) {
+  for (int j = 0; j < kJoints; ++j) {
     const auto& ja = a.joints[j];
     const auto& jb = b.joints[j];
     if (ja.tracked() && jb.tracked())
@@ -51,7 +49,7 @@ GestureSegmenter::Result GestureSegmenter::add(double t, const SkeletonFrame& fr
                             t, *last_t_);
     return first;
   }
-  const double dt = 1.0 / gesture::kFramesPerSecond;
+  const double dt = 1.0 / kFramesPerSecond;
   if (!last_t_ || t - *last_t_ > o_.max_gap) {
     // Nothing in between is known: the gap counts as untracked frames, then this frame.
     if (last_t_) {
@@ -113,7 +111,7 @@ GestureSegmenter::Result GestureSegmenter::step(const SkeletonFrame& frame) {
       // is no advice by the time limit alone: only a gesture the person marks with the
       // hold button is cut and recognised.
       state_ = State::wait_for_rest;
-      const int limit = o_.max_frames / gesture::kFramesPerSecond;
+      const int limit = o_.max_frames / kFramesPerSecond;
       if (held_) {
         r.event = Event::truncated;
         r.why = fmt::format("gesture held longer than {} s: recognised from its first {} s",
@@ -196,7 +194,7 @@ GestureSegmenter::Result GestureSegmenter::hold(bool down) {
   if (static_cast<int>(current_.frames.size()) - departure_ < o_.min_frames) {
     current_.frames.clear();
     r.why = fmt::format("gesture held for less than {:.1f} s: dropped",
-                        o_.min_frames / gesture::kFramesPerSecond);
+                        o_.min_frames / kFramesPerSecond);
     return r;
   }
   r.event = Event::ended;
@@ -205,4 +203,4 @@ GestureSegmenter::Result GestureSegmenter::hold(bool down) {
   return r;
 }
 
-}  // namespace irl::live
+}  // namespace irl::gesture
