@@ -8,6 +8,7 @@
 (() => {
   const SAMPLE_RATE = 16000;
   const MAX_UTTERANCE_SECONDS = 30;
+  const STREAM_BLOCK_SAMPLES = 640;  // 40 ms: a block of audio sent while the person speaks
   const MESSAGES_KEPT = 500;
   const PACE_MIN = 0.5;
   const PACE_MAX = 50;
@@ -233,6 +234,8 @@
       // Frames of 20 ms: live.vad_end seconds of quiet end an utterance.
       if (typeof m.vad_end === "number" && m.vad_end > 0) VAD.hangoverFrames = Math.max(1, Math.round(m.vad_end / 0.02));
       irlLive.vadEndFrames = VAD.hangoverFrames;
+      // The recogniser decodes while the person speaks: the audio goes in blocks.
+      session.speechStream = m.speech_stream === true;
       session.episodes = m.episodes ?? null;
       session.maxSteps = m.max_steps ?? null;
       session.curve = curveFrom(m.curve);
@@ -943,6 +946,8 @@
     recording: false,
     chunks: [],        // Float32Array blocks of the utterance being recorded
     recorded: 0,       // samples in chunks
+    sentChunks: 0,     // of chunks, how many went to the server as blocks (streaming)
+    unsent: 0,         // samples in chunks not sent yet
     preroll: [],       // the last ~300 ms, for voice activity
     prerollSamples: 0,
     pttHeld: false,
@@ -1072,6 +1077,8 @@
     if (mic.recording) {
       mic.chunks.push(samples);
       mic.recorded += samples.length;
+      mic.unsent += samples.length;
+      if (session.speechStream && mic.unsent >= STREAM_BLOCK_SAMPLES) sendBlocks();
       if (mic.recorded >= (MAX_UTTERANCE_SECONDS - 0.1) * SAMPLE_RATE) {
         endUtterance(true);
         mic.pttHeld = false;
@@ -1115,12 +1122,39 @@
     }
   }
 
+  // The samples as 16-bit PCM, as encodeWav writes them.
+  function pcm16(samples, view, offset) {
+    for (let i = 0; i < samples.length; i += 1) {
+      const s = Math.max(-1, Math.min(1, samples[i]));
+      view.setInt16(offset + i * 2, Math.round(s < 0 ? s * 0x8000 : s * 0x7fff), true);
+    }
+  }
+
+  // Streaming: the utterance's blocks not sent yet, as one binary frame "PCM " + samples.
+  function sendBlocks() {
+    if (mic.unsent === 0) return;
+    const buffer = new ArrayBuffer(4 + mic.unsent * 2);
+    const view = new DataView(buffer);
+    for (let i = 0; i < 4; i += 1) view.setUint8(i, "PCM ".charCodeAt(i));
+    let offset = 4;
+    for (; mic.sentChunks < mic.chunks.length; mic.sentChunks += 1) {
+      const c = mic.chunks[mic.sentChunks];
+      pcm16(c, view, offset);
+      offset += c.length * 2;
+    }
+    mic.unsent = 0;
+    send(buffer);
+  }
+
   function beginUtterance(withPreroll, announce = true) {
     mic.recording = true;
     irlLive.mic.recording = true;
     mic.chunks = withPreroll ? mic.preroll.slice() : [];
     mic.recorded = mic.chunks.reduce((n, c) => n + c.length, 0);
+    mic.sentChunks = 0;
+    mic.unsent = mic.recorded;
     if (announce) sendJson({ type: "speech_begin" });
+    if (session.speechStream && mic.unsent > 0) sendBlocks();
     const speech = session.modalities.find((m) => m.source === "microphone");
     if (speech) showModalityBusy(speech.name, "listening…");
     setMicStatus("listening…");
@@ -1146,7 +1180,15 @@
     let offset = 0;
     for (const c of chunks) { samples.set(c, offset); offset += c.length; }
     const wav = encodeWav(samples, SAMPLE_RATE);
-    if (!send(wav)) return;
+    if (session.speechStream) {
+      // The rest of the blocks, then the end: the server has decoded the rest already.
+      mic.chunks = chunks;
+      sendBlocks();
+      mic.chunks = [];
+      if (!sendJson({ type: "speech_end" })) return;
+    } else if (!send(wav)) {
+      return;
+    }
     session.pendingSpeech = { t, label: null };
     if (speech) showModalityBusy(speech.name, "recognising…");
     addPendingUtterance();
@@ -1171,10 +1213,7 @@
     view.setUint16(34, 16, true);        // bits per sample
     text(36, "data");
     view.setUint32(40, samples.length * 2, true);
-    for (let i = 0; i < samples.length; i += 1) {
-      const s = Math.max(-1, Math.min(1, samples[i]));
-      view.setInt16(44 + i * 2, Math.round(s < 0 ? s * 0x8000 : s * 0x7fff), true);
-    }
+    pcm16(samples, view, 44);
     return buffer;
   }
 

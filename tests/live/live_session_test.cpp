@@ -3,6 +3,7 @@
 // session log read back after a kill, and the session's bank.
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -20,6 +21,7 @@
 #include "live/session_bank.h"
 #include "live/session_log.h"
 #include "feedback/recording_bank.h"
+#include "irl/wav.h"
 #include "test_support.h"
 
 namespace irl::live {
@@ -76,6 +78,8 @@ TEST(PageMessage, TakesEveryKnownMessage) {
   EXPECT_EQ(std::get<Correction>(std::get<PageMessage>(g)).recording, 2);
   EXPECT_EQ(std::get<Correction>(std::get<PageMessage>(g)).label, 3);
   EXPECT_TRUE(std::get<Correction>(std::get<PageMessage>(g)).gesture);
+  auto end = parse_page_message(R"({"type":"speech_end"})", kClasses);
+  EXPECT_TRUE(std::holds_alternative<SpeechEnd>(std::get<PageMessage>(end)));
   auto step = parse_page_message(R"({"type":"step"})", kClasses);
   EXPECT_EQ(std::get<Control>(std::get<PageMessage>(step)), Control::step);
 }
@@ -576,6 +580,84 @@ TEST(LiveSession, EveryAskedDecisionReachesThePagesAtFullPace) {
     EXPECT_TRUE(decided.count(at)) << "no decision sent for the ask at episode " << at.first
                                    << " step " << at.second;
   }
+}
+
+}  // namespace
+}  // namespace irl::live
+
+namespace irl::live {
+namespace {
+
+// Speech decoded while it is spoken: the page's audio in blocks ("PCM " and 16-bit
+// samples) between speech_begin and speech_end reaches the recogniser's stream; the
+// utterance is saved as the WAV of exactly those samples, recognised, and its
+// prediction sent. Blocks that are no samples, blocks for a recogniser without a
+// stream and speech_end without one are refused by name.
+TEST(LiveSession, AStreamedUtteranceIsSavedAsItsSamplesAndRecognised) {
+  const auto dir = test::temp_dir("live_stream");
+  test::write_file(dir / "e.yaml", "name: t\n"
+                                   "environment: {plugin: cleaning_table}\n"
+                                   "learner: {plugin: sarsa}\n"
+                                   "trainer: {plugin: oracle}\n"
+                                   "run: {agents: 1, episodes: 1, max_steps: 2}\n"
+                                   "feedback:\n"
+                                   "  delivery: live\n"
+                                   "  integration: {plugin: unimodal}\n"
+                                   "  theta_min: 0.25\n"
+                                   "  modalities:\n"
+                                   "    speech: {source: microphone, recognizer: {plugin: speech_grammar}}\n"
+                                   "live: {ask: probability}\n");
+  const Experiment e = load_experiment(dir / "e.yaml", {}, test::built_plugins());
+  std::filesystem::create_directories(dir / "session");
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<nlohmann::json> predictions, errors, hellos;
+  Outbox outbox;
+  outbox.text = [&](int, std::string text) {
+    const auto m = nlohmann::json::parse(text);
+    std::lock_guard lock(mutex);
+    const std::string type = m.value("type", "");
+    if (type == "prediction") predictions.push_back(m);
+    if (type == "error") errors.push_back(m);
+    if (type == "hello") hellos.push_back(m);
+    changed.notify_all();
+  };
+  LiveSession session(e, e.points[0], {.dir = dir / "session", .name = "t", .wait_for_page = false},
+                      outbox);
+  session.on_open(1);
+  // 0.6 s of a 300 Hz tone in three blocks, as the page sends them.
+  std::vector<std::int16_t> samples(9600);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    samples[i] = static_cast<std::int16_t>(6000 * std::sin(2 * M_PI * 300.0 * static_cast<double>(i) / 16000));
+  const auto block = [&](std::size_t from, std::size_t to) {
+    std::string b = "PCM ";
+    for (std::size_t i = from; i < to; ++i) {
+      b.push_back(static_cast<char>(samples[i] & 0xff));
+      b.push_back(static_cast<char>((samples[i] >> 8) & 0xff));
+    }
+    return b;
+  };
+  session.on_message(1, false, R"({"type":"speech_begin"})");
+  session.on_message(1, true, block(0, 3200));
+  session.on_message(1, true, block(3200, 6400));
+  session.on_message(1, true, "PCM abc");  // an odd number of bytes: refused, nothing lost
+  session.on_message(1, true, block(6400, 9600));
+  session.on_message(1, false, R"({"type":"speech_end"})");
+  {
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(changed.wait_for(lock, 20s, [&] { return !predictions.empty(); }));
+    ASSERT_EQ(hellos.size(), 1u);
+    EXPECT_EQ(hellos[0]["speech_stream"], true);
+    EXPECT_EQ(predictions[0]["utterance"], 1);
+    EXPECT_EQ(predictions[0]["modality"], "speech");
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_NE(errors[0]["message"].get<std::string>().find("refused an audio block of 3 bytes"),
+              std::string::npos)
+        << errors[0].dump();
+  }
+  const std::string saved = test::read_file(dir / "session" / "utterances" / "0001.wav");
+  EXPECT_EQ(saved, wav_bytes(samples));
+  session.stop();
 }
 
 }  // namespace

@@ -4,10 +4,12 @@
 // train split, it answers every test recording (as the host asks: recognize_recording) with one of the environment's classes
 // or none, with a confidence in [0, 1] (0 for none), the same answer twice and the same
 // answer from a second instance trained alike; a file that is not of its modality is an
-// std::invalid_argument. A recogniser with a live stream (irl/stream.h) cuts every test
-// recording, replayed as a live source gives it, into at least one recording that it
-// saves and reads back with an answer as above; its chunks come in time order, and
-// what a stream refuses it says why. A new recogniser of a known modality is checked without a line
+// std::invalid_argument. A recogniser with a live stream (irl/stream.h), given every test
+// recording replayed as a live source gives it and held from its first chunk to its
+// last (as the page's push-to-talk or hold button does), ends at least one recording,
+// which it saves and reads back with an answer as above (and so is the answer it made
+// on the way, if it made one); its chunks come in time order, and what a stream refuses
+// it says why. A new recogniser of a known modality is checked without a line
 // added here; one of a new modality fails until its bank maker is added below.
 #include <gtest/gtest.h>
 
@@ -130,7 +132,7 @@ TEST_P(RecognizerContract, AFileNotOfItsModalityIsInvalidArgument) {
   EXPECT_THROW(r->recognize(file), std::invalid_argument);
 }
 
-TEST_P(RecognizerContract, AStreamCutsEveryReplayedRecordingIntoOneItReadsBack) {
+TEST_P(RecognizerContract, AStreamEndsEveryHeldReplayedRecordingAndReadsItBack) {
   auto r = trained();
   if (!r->stream()) {
     EXPECT_TRUE(r->replay(test_.front().file).empty()) << "replay without a stream";
@@ -144,27 +146,37 @@ TEST_P(RecognizerContract, AStreamCutsEveryReplayedRecordingIntoOneItReadsBack) 
     ASSERT_FALSE(chunks.empty());
     auto stream = r->stream();  // a fresh one, as a live session starts with
     int began = 0, ended = 0;
+    const auto check = [&](const Recognition& a) {
+      EXPECT_TRUE(a.prediction.label == kNoLabel ||
+                  (a.prediction.label >= 0 && a.prediction.label < env_->num_actions()))
+          << a.prediction.label;
+      EXPECT_GE(a.prediction.confidence, 0.0);
+      EXPECT_LE(a.prediction.confidence, 1.0);
+    };
+    const auto take = [&](StreamEvent e) {
+      began += e.kind == StreamEvent::Kind::began;
+      if (e.kind != StreamEvent::Kind::ended) return;
+      ASSERT_TRUE(e.save) << "an ended recording without save";
+      const fs::path file = dir / fmt::format("{:04d}{}", ++saved, ending_ == "/" ? ".csv" : ending_);
+      e.save(file);
+      ++ended;
+      check(r->recognize(file));
+      if (e.recognition) check(*e.recognition);
+    };
+    take(stream->hold(true));
     for (std::size_t i = 0; i < chunks.size(); ++i) {
       if (i > 0) {
         ASSERT_GT(chunks[i].t, chunks[i - 1].t) << "chunk " << i;
       }
       StreamEvent e = stream->feed(chunks[i]);
       ASSERT_EQ(e.why.find("refused"), std::string::npos) << e.why;
-      began += e.kind == StreamEvent::Kind::began;
-      if (e.kind != StreamEvent::Kind::ended) continue;
-      ASSERT_TRUE(e.save) << "an ended recording without save";
-      const fs::path file = dir / fmt::format("{:04d}{}", ++saved, ending_ == "/" ? ".csv" : ending_);
-      e.save(file);
-      ++ended;
-      const Recognition a = r->recognize(file);
-      EXPECT_TRUE(a.prediction.label == kNoLabel ||
-                  (a.prediction.label >= 0 && a.prediction.label < env_->num_actions()));
-      EXPECT_GE(a.prediction.confidence, 0.0);
-      EXPECT_LE(a.prediction.confidence, 1.0);
+      take(std::move(e));
     }
+    take(stream->hold(false));
     EXPECT_GE(ended, 1) << "nothing cut out of the replayed recording";
     EXPECT_LE(ended, began);
-    // A chunk not later than the last one is refused with a reason.
+    // A chunk not later than the last one (or outside an utterance) is refused with a
+    // reason.
     EXPECT_NE(stream->feed(chunks.front()).why, "");
   }
 }

@@ -2,6 +2,8 @@
 // piece of advice: a class label and a confidence in [0, 1].
 #pragma once
 
+#include <string>
+
 namespace irl {
 
 /// The label of a recogniser that gives no answer (silence, nothing heard); its
@@ -11,6 +13,12 @@ inline constexpr int kNoLabel = -1;
 struct Prediction {
   int label = kNoLabel;   ///< an advice class (an action of the environment), or kNoLabel
   double confidence = 0;  ///< in [0, 1]
+};
+
+/// A recogniser's answer, with what it based it on.
+struct Recognition {
+  Prediction prediction;
+  std::string detail;  ///< e.g. the hypothesis and the sentence matched, or why confidence is 0
 };
 
 }  // namespace irl

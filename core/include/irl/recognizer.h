@@ -29,12 +29,6 @@ struct Recording {
   bool test = false;  ///< in the test split (recordings never trained on)
 };
 
-/// A recogniser's answer, with what it based it on.
-struct Recognition {
-  Prediction prediction;
-  std::string detail;  ///< e.g. the hypothesis and the sentence matched, or why confidence is 0
-};
-
 /// Not thread-safe: the host gives every worker thread an instance of its own.
 class IRL_API Recognizer : public Plugin {
  public:

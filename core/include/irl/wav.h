@@ -21,4 +21,8 @@ inline constexpr int kWavSampleRate = 16000;
 IRL_API std::vector<std::int16_t> parse_wav(std::span<const unsigned char> bytes,
                                             const std::string& name);
 
+/// `samples` as a 16 kHz mono 16-bit PCM WAV: the 44-byte header (RIFF, fmt, data) and
+/// the samples little-endian, as the live page encodes its recordings.
+IRL_API std::string wav_bytes(std::span<const std::int16_t> samples);
+
 }  // namespace irl

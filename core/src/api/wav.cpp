@@ -63,4 +63,31 @@ std::vector<std::int16_t> parse_wav(std::span<const unsigned char> bytes, const 
   return {};
 }
 
+std::string wav_bytes(std::span<const std::int16_t> samples) {
+  std::string out;
+  out.reserve(44 + 2 * samples.size());
+  const auto put32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+  };
+  const auto put16 = [&](std::uint16_t v) {
+    out.push_back(static_cast<char>(v & 0xff));
+    out.push_back(static_cast<char>(v >> 8));
+  };
+  const auto data = static_cast<std::uint32_t>(2 * samples.size());
+  out += "RIFF";
+  put32(36 + data);
+  out += "WAVEfmt ";
+  put32(16);  // the fmt chunk's size
+  put16(1);   // PCM
+  put16(1);   // mono
+  put32(kWavSampleRate);
+  put32(2 * kWavSampleRate);  // bytes per second
+  put16(2);                   // block align
+  put16(16);                  // bits per sample
+  out += "data";
+  put32(data);
+  for (const std::int16_t s : samples) put16(static_cast<std::uint16_t>(s));
+  return out;
+}
+
 }  // namespace irl

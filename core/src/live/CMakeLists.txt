@@ -46,6 +46,7 @@ add_library(irl_live STATIC
   live_session.cpp
   live_session_gestures.cpp
   live_session_page.cpp
+  live_session_speech.cpp
   page_message.cpp
   session_bank.cpp
   session_log.cpp

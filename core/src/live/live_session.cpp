@@ -198,6 +198,8 @@ LiveSession::LiveSession(const Experiment& experiment, const Point& point, Sessi
     if (modality.source == "microphone" && !microphone_) {
       microphone_ = m;
       recognizer_ = trained_recognizer(modality);
+      speech_stream_ = recognizer_->stream();
+      speech_streams_ = speech_stream_ != nullptr;
     }
     if (modality.source == "camera" && !camera_) {
       camera_ = m;

@@ -93,9 +93,20 @@ class LiveSession final {
  private:
   class Observer;
   class LoggingLearner;
-  struct Utterance {
-    int id;
-    std::filesystem::path file;
+  /// A job of the speech worker, in the order the page sent it.
+  struct SpeechJob {
+    enum class Kind { file, begin, audio, end, cancel };
+    Kind kind = Kind::file;
+    int id = 0;                  ///< file: the utterance's number in the bank
+    std::filesystem::path file;  ///< file: the saved WAV
+    Chunk audio;                 ///< audio: one block (chunk_kind::audio)
+    static SpeechJob of(Kind kind, int id = 0, std::filesystem::path file = {}) {
+      SpeechJob job;
+      job.kind = kind;
+      job.id = id;
+      job.file = std::move(file);
+      return job;
+    }
   };
 
   /// The class's name, or null for no label.
@@ -104,6 +115,12 @@ class LiveSession final {
   void error(int client, const std::string& message) const;
   void control(int client, const PageMessage& message);
   void recognise_utterances();  // the speech worker
+  void run_speech_job(SpeechJob& job);  // on the worker
+  /// A recognised utterance to the bank, the pages and the fusion step.
+  void deliver_utterance(int id, const Recognition& r, double seconds);
+  /// The page's audio: a whole utterance (a WAV) or a block of one (`PCM ` and samples).
+  void on_audio(int client, std::string_view data);
+  void queue_speech(SpeechJob job);
   /// The recogniser of `modality`, trained on its bank's train split as in `irl run`.
   std::unique_ptr<Recognizer> trained_recognizer(const Modality& modality) const;
   /// The camera modality's gestures: recognised ones to the fusion step and the pages.
@@ -141,8 +158,12 @@ class LiveSession final {
 
   std::optional<std::size_t> keys_, microphone_;  ///< modality indices by source
   std::unique_ptr<Recognizer> recognizer_;        ///< the microphone modality's
+  /// recognizer_'s stream (nullptr: it decodes whole recordings), used on the worker only.
+  std::unique_ptr<RecognizerStream> speech_stream_;
+  bool speech_streams_ = false;
+  long speech_samples_ = 0;  ///< of the utterance streaming in (the page's thread)
   std::thread speech_worker_;
-  std::deque<Utterance> utterances_;
+  std::deque<SpeechJob> speech_jobs_;
   std::mutex speech_mutex_;
   std::condition_variable speech_ready_;
 

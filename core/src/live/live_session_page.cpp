@@ -48,6 +48,7 @@ json LiveSession::hello() const {
               {"modalities", std::move(modalities)},
               {"theta_min", point_.feedback.theta_min},
               {"vad_end", point_.live.vad_end},
+              {"speech_stream", speech_streams_},
               {"episodes", point_.run.episodes},
               {"max_steps", point_.run.max_steps},
               {"episodes_done", episodes_done_.load()}};
@@ -94,24 +95,7 @@ void LiveSession::on_open(int client) {
 }
 
 void LiveSession::on_message(int client, bool binary, std::string_view data) {
-  if (binary) {
-    if (!microphone_) return error(client, "refused audio: this experiment has no microphone modality");
-    fs::path file;
-    int id = 0;
-    try {
-      id = bank_->add({reinterpret_cast<const unsigned char*>(data.data()), data.size()}, file);
-    } catch (const std::invalid_argument& e) {
-      channel_->cancel(*microphone_);
-      return error(client, fmt::format("refused audio: {}", e.what()));
-    }
-    channel_->begin(*microphone_);
-    {
-      std::lock_guard lock(speech_mutex_);
-      utterances_.push_back({id, file});
-    }
-    speech_ready_.notify_one();
-    return;
-  }
+  if (binary) return on_audio(client, data);
   auto parsed = parse_page_message(data, classes_);
   if (const auto* refusal = std::get_if<std::string>(&parsed)) return error(client, *refusal);
   const PageMessage& message = std::get<PageMessage>(parsed);
@@ -124,12 +108,21 @@ void LiveSession::on_message(int client, bool binary, std::string_view data) {
     channel_->deliver_modality(*keys_, {{key->label, 1.0}, -1, "key"});
     return;
   }
-  if (std::holds_alternative<SpeechBegin>(message) || std::holds_alternative<SpeechCancel>(message)) {
+  if (std::holds_alternative<SpeechBegin>(message) || std::holds_alternative<SpeechCancel>(message) ||
+      std::holds_alternative<SpeechEnd>(message)) {
     if (!microphone_) return error(client, "refused: this experiment has no microphone modality");
-    if (std::holds_alternative<SpeechBegin>(message))
+    if (std::holds_alternative<SpeechBegin>(message)) {
       channel_->begin(*microphone_);
-    else
+      speech_samples_ = 0;
+      if (speech_streams_) queue_speech(SpeechJob::of(SpeechJob::Kind::begin));
+    } else if (std::holds_alternative<SpeechCancel>(message)) {
       channel_->cancel(*microphone_);
+      if (speech_streams_) queue_speech(SpeechJob::of(SpeechJob::Kind::cancel));
+    } else {
+      if (!speech_streams_)
+        return error(client, "refused speech_end: this session's recogniser takes whole recordings");
+      queue_speech(SpeechJob::of(SpeechJob::Kind::end));
+    }
     return;
   }
   if (const auto* frame = std::get_if<SkeletonFrameMessage>(&message))
@@ -188,43 +181,6 @@ void LiveSession::control(int, const PageMessage& message) {
   if (finish) channel_->set_waiting(false);
   control_changed_.notify_all();
   send(0, state);
-}
-
-void LiveSession::recognise_utterances() {
-  for (;;) {
-    Utterance u;
-    {
-      std::unique_lock lock(speech_mutex_);
-      speech_ready_.wait(lock, [&] {
-        std::lock_guard control(control_mutex_);
-        return stopping_ || !utterances_.empty();
-      });
-      if (utterances_.empty()) return;
-      u = utterances_.front();
-      utterances_.pop_front();
-    }
-    const std::size_t m = *microphone_;
-    try {
-      const auto t0 = Clock::now();
-      const Recognition r = recognizer_->recognize(u.file);
-      const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-      Prediction p = r.prediction;
-      if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || !(p.confidence > 0))
-        p = {kNoLabel, 0.0};
-      bank_->recognized(u.id, p);
-      send(0, {{"type", "prediction"},
-               {"modality", point_.feedback.modalities[m].name},
-               {"label", class_json(p.label)},
-               {"confidence", p.confidence},
-               {"utterance", u.id},
-               {"seconds", seconds},
-               {"detail", r.detail}});
-      channel_->deliver_modality(m, {p, u.id, r.detail});
-    } catch (const std::exception& e) {
-      channel_->cancel(m);
-      error(0, fmt::format("utterance {} not recognised: {}", u.id, e.what()));
-    }
-  }
 }
 
 }  // namespace irl::live

@@ -75,6 +75,7 @@ Result parse_page_message(std::string_view text, const std::vector<std::string>&
   }
   if (type == "speech_begin") return PageMessage{SpeechBegin{}};
   if (type == "speech_cancel") return PageMessage{SpeechCancel{}};
+  if (type == "speech_end") return PageMessage{SpeechEnd{}};
   if (type == "correct") {
     const int label = class_of(j, "label", classes);
     if (label < 0)
@@ -109,7 +110,7 @@ Result parse_page_message(std::string_view text, const std::vector<std::string>&
   if (type == "finish_episode") return PageMessage{Control::finish_episode};
   return fmt::format(
       "refused a message of unknown type '{}'; known: advice, speech_begin, speech_cancel, "
-      "correct, pace, pause, play, step, finish_episode, skeleton, gesture_hold",
+      "speech_end, correct, pace, pause, play, step, finish_episode, skeleton, gesture_hold",
       type.substr(0, 40));
 }
 

@@ -21,6 +21,8 @@ struct KeyAdvice {
 };
 struct SpeechBegin {};
 struct SpeechCancel {};
+/// The end of an utterance whose audio came in blocks (binary `PCM ` frames).
+struct SpeechEnd {};
 /// What the person meant by one of the session's recordings: utterance N, or gesture N.
 struct Correction {
   int recording;  ///< its number in its bank, from 1
@@ -45,7 +47,7 @@ inline constexpr double kMaxJointDistance = 20;
 
 enum class Control { pause, play, step, finish_episode };
 
-using PageMessage = std::variant<KeyAdvice, SpeechBegin, SpeechCancel, Correction, SetPace, Control,
+using PageMessage = std::variant<KeyAdvice, SpeechBegin, SpeechCancel, SpeechEnd, Correction, SetPace, Control,
                                  SkeletonFrameMessage, GestureHold>;
 
 /// The message in `text`, or the reason it is refused (`error` set, result unset).

@@ -73,20 +73,7 @@ int SessionBank::add(std::span<const unsigned char> wav, fs::path& file) {
   if (seconds > kMaxUtteranceSeconds)
     throw std::invalid_argument(fmt::format("the recording lasts {:.1f} s; at most {:.0f} s",
                                             seconds, kMaxUtteranceSeconds));
-  {
-    std::lock_guard lock(mutex_);
-    const auto now = std::chrono::steady_clock::now();
-    tokens_ = std::min(kUtteranceBurst,
-                       tokens_ + kUtterancesPerSecond *
-                                     std::chrono::duration<double>(now - refilled_).count());
-    refilled_ = now;
-    if (tokens_ < 1)
-      throw std::invalid_argument(fmt::format(
-          "more recordings than a person speaks: at most {:.0f} at once, then {:.0f} a second; "
-          "this one was not stored",
-          kUtteranceBurst, kUtterancesPerSecond));
-    tokens_ -= 1;
-  }
+  admit();
   return add_file(
       [&](const fs::path& tmp) {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -95,6 +82,21 @@ int SessionBank::add(std::span<const unsigned char> wav, fs::path& file) {
         if (!out) throw std::runtime_error(fmt::format("{}: cannot write", tmp.string()));
       },
       file);
+}
+
+void SessionBank::admit() {
+  std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  tokens_ = std::min(kUtteranceBurst,
+                     tokens_ + kUtterancesPerSecond *
+                                   std::chrono::duration<double>(now - refilled_).count());
+  refilled_ = now;
+  if (tokens_ < 1)
+    throw std::invalid_argument(fmt::format(
+        "more recordings than a person speaks: at most {:.0f} at once, then {:.0f} a second; "
+        "this one was not stored",
+        kUtteranceBurst, kUtterancesPerSecond));
+  tokens_ -= 1;
 }
 
 int SessionBank::add_file(const std::function<void(const fs::path&)>& write, fs::path& file) {

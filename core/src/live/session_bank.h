@@ -40,6 +40,9 @@ class SessionBank final {
 
   static constexpr double kUtteranceBurst = 10;
   static constexpr double kUtterancesPerSecond = 2;
+  /// Counts one recording against add()'s rate limit (std::invalid_argument beyond it),
+  /// for a recording streamed in and saved with add_file().
+  void admit();
   /// Saves one recording that `write` writes to the path it is given (then renamed into
   /// place); returns its number and sets `file`. What `write` throws is passed on.
   int add_file(const std::function<void(const std::filesystem::path&)>& write,

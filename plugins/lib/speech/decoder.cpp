@@ -129,13 +129,32 @@ double Decoder::option(const char* name) const {
 }
 
 Hypotheses Decoder::decode(const std::vector<std::int16_t>& samples) {
-  Hypotheses h;
+  begin();
+  // The whole utterance at once: its cepstral mean is its own (pocketsphinx's full_utt).
+  ps_process_raw(decoder_, samples.data(), samples.size(), FALSE, TRUE);
+  return end();
+}
+
+void Decoder::begin() {
+  if (in_utterance_) end();
   // A new stream per recording: channel parameters such as the noise level are reset,
   // so that a recognition depends on the recording alone, not on the ones before it.
   if (ps_start_stream(decoder_) < 0 || ps_start_utt(decoder_) < 0)
     throw std::runtime_error("pocketsphinx: cannot start an utterance");
+  in_utterance_ = true;
+}
 
-  ps_process_raw(decoder_, samples.data(), samples.size(), FALSE, TRUE);
+void Decoder::process(std::span<const std::int16_t> samples) {
+  if (!in_utterance_) throw std::logic_error("Decoder::process outside an utterance");
+  if (samples.empty()) return;
+  // Searched as it comes (full_utt false): the cepstral mean is the running estimate.
+  ps_process_raw(decoder_, samples.data(), samples.size(), FALSE, FALSE);
+}
+
+Hypotheses Decoder::end() {
+  Hypotheses h;
+  if (!in_utterance_) return h;
+  in_utterance_ = false;
   ps_end_utt(decoder_);
   int32 score = 0;
   const char* hyp = ps_get_hyp(decoder_, &score);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -57,7 +58,16 @@ class Decoder final {
   Decoder(const Decoder&) = delete;
   Decoder& operator=(const Decoder&) = delete;
 
+  /// One recording decoded whole (its own cepstral mean).
   Hypotheses decode(const std::vector<std::int16_t>& samples);
+
+  /// An utterance decoded as it is spoken: begin(), process() for each block as it
+  /// comes (searched at once, with a running cepstral mean), end() for the hypotheses:
+  /// only the last block's search and the N-best list are left to do at the end.
+  /// begin() during an utterance drops it; end() outside one gives no hypotheses.
+  void begin();
+  void process(std::span<const std::int16_t> samples);
+  Hypotheses end();
 
   /// decode() with the grammar `name` of DecoderSettings::grammars.
   Hypotheses decode_with(const std::string& name, const std::vector<std::int16_t>& samples);
@@ -69,6 +79,7 @@ class Decoder final {
   DecoderSettings settings_;
   cmd_ln_s* config_ = nullptr;
   ps_decoder_s* decoder_ = nullptr;
+  bool in_utterance_ = false;
 };
 
 /// A hypothesis without fillers (<sil>, [noise]) and pronunciation variants (word(2)).

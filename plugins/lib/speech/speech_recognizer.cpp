@@ -14,6 +14,7 @@
 #include "irl/file_io.h"
 #include "irl/hash.h"
 #include "program.h"
+#include "speech_stream.h"
 #include "wav.h"
 
 namespace irl::speech {
@@ -174,7 +175,11 @@ std::unique_ptr<Decoder> SpeechRecognizer::make_decoder(const DecoderSettings& b
 
 std::vector<std::int16_t> SpeechRecognizer::samples_heard(const std::filesystem::path& file,
                                                           std::string* reason) const {
-  const std::vector<std::int16_t> samples = read_wav(file);
+  return samples_heard(read_wav(file), reason);
+}
+
+std::vector<std::int16_t> SpeechRecognizer::samples_heard(const std::vector<std::int16_t>& samples,
+                                                          std::string* reason) const {
   if (samples.empty()) {
     *reason = "empty recording";
     return {};
@@ -313,7 +318,46 @@ Recognition SpeechRecognizer::recognize(const std::filesystem::path& file) {
   std::string reason;
   const std::vector<std::int16_t> samples = samples_heard(file, &reason);
   if (samples.empty()) return {{kNoLabel, 0.0}, reason};
-  const Hypotheses h = decoder_->decode(samples);
+  return answer(decoder_->decode(samples));
+}
+
+std::unique_ptr<RecognizerStream> SpeechRecognizer::stream() {
+  return std::make_unique<SpeechStream>(*this);
+}
+
+std::vector<Chunk> SpeechRecognizer::replay(const std::filesystem::path& file) {
+  const std::vector<std::int16_t> samples = read_wav(file);
+  constexpr std::size_t kBlock = kSampleRate / 50;  // 20 ms
+  std::vector<Chunk> chunks;
+  for (std::size_t i = 0; i < samples.size(); i += kBlock) {
+    Chunk c{static_cast<double>(i) / kSampleRate, chunk_kind::audio, {}};
+    c.values.assign(samples.begin() + static_cast<std::ptrdiff_t>(i),
+                    samples.begin() + static_cast<std::ptrdiff_t>(std::min(samples.size(), i + kBlock)));
+    chunks.push_back(std::move(c));
+  }
+  return chunks;
+}
+
+void SpeechRecognizer::begin_utterance() {
+  if (!denoise_) decoder_->begin();
+}
+
+void SpeechRecognizer::hear(std::span<const std::int16_t> block) {
+  if (!denoise_) decoder_->process(block);
+}
+
+Recognition SpeechRecognizer::end_utterance(const std::vector<std::int16_t>& utterance) {
+  std::string reason;
+  const std::vector<std::int16_t> samples = samples_heard(utterance, &reason);
+  if (denoise_ || samples.empty()) {
+    decoder_->end();  // what was searched on the way (nothing with denoise) is dropped
+    if (samples.empty()) return {{kNoLabel, 0.0}, reason};
+    return answer(decoder_->decode(samples));
+  }
+  return answer(decoder_->end());
+}
+
+Recognition SpeechRecognizer::answer(const Hypotheses& h) const {
   if (h.texts.empty()) return {{kNoLabel, 0.0}, "no hypothesis"};
   std::vector<PhonemeSequence> heard;
   for (const auto& t : h.texts) heard.push_back(phonemizer_->sequence(t));

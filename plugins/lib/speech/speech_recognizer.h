@@ -1,6 +1,7 @@
 // What both speech plugins do around their decoder: read the WAV, refuse silence
 // with a reason, decode, and turn hypotheses into a label and confidence; and, with
-// `adapt` other than none, learn from the training recordings (adaptation.h).
+// `adapt` other than none, learn from the training recordings (adaptation.h). Live,
+// an utterance is decoded while it is spoken (speech_stream.h).
 #pragma once
 
 #include <memory>
@@ -33,6 +34,20 @@ class SpeechRecognizer : public Recognizer {
   /// what it learned from them before (adaptation.h).
   void train(std::span<const Recording> recordings) override;
   Recognition recognize(const std::filesystem::path& file) override;
+  /// Live: the page's audio decoded while the person speaks (speech_stream.h).
+  std::unique_ptr<RecognizerStream> stream() override;
+  /// A WAV as the page's microphone sends it: blocks of 20 ms.
+  std::vector<Chunk> replay(const std::filesystem::path& file) override;
+
+  /// An utterance heard as it is spoken (what the stream uses): begin_utterance(),
+  /// hear() each block as it comes, end_utterance() with all its samples. The decoder
+  /// searches each block at once, so only the last block's search and the N-best list
+  /// are left for the end. With `denoise` on, nothing is decoded before the end (the
+  /// suppressor estimates the noise over the whole utterance first), and the end decodes
+  /// the utterance as recognize() does.
+  void begin_utterance();
+  void hear(std::span<const std::int16_t> block);
+  Recognition end_utterance(const std::vector<std::int16_t>& utterance);
 
   const std::vector<Sentence>& sentences() const { return sentences_; }
   /// The templates learned by `adapt: templates` (none before train()).
@@ -42,6 +57,10 @@ class SpeechRecognizer : public Recognizer {
   /// The samples the decoder hears, or why there are none ("silent (RMS 3.2)").
   std::vector<std::int16_t> samples_heard(const std::filesystem::path& file,
                                           std::string* reason) const;
+  std::vector<std::int16_t> samples_heard(const std::vector<std::int16_t>& samples,
+                                          std::string* reason) const;
+  /// The label and confidence of the decoder's hypotheses.
+  Recognition answer(const Hypotheses& h) const;
   /// A decoder of `settings` (speech_grammar's grammar file written for it, then removed).
   std::unique_ptr<Decoder> make_decoder(const DecoderSettings& settings) const;
   /// Learns from the takes into the empty folder `model`, working in `work`; the list of
