@@ -641,6 +641,7 @@ TEST(LiveSession, AStreamedUtteranceIsSavedAsItsSamplesAndRecognised) {
   session.on_message(1, true, block(0, 3200));
   session.on_message(1, true, block(3200, 6400));
   session.on_message(1, true, "PCM abc");  // an odd number of bytes: refused, nothing lost
+  session.on_message(2, true, block(0, 320));  // another page: refused, nothing mixed in
   session.on_message(1, true, block(6400, 9600));
   session.on_message(1, false, R"({"type":"speech_end"})");
   {
@@ -650,13 +651,24 @@ TEST(LiveSession, AStreamedUtteranceIsSavedAsItsSamplesAndRecognised) {
     EXPECT_EQ(hellos[0]["speech_stream"], true);
     EXPECT_EQ(predictions[0]["utterance"], 1);
     EXPECT_EQ(predictions[0]["modality"], "speech");
-    ASSERT_EQ(errors.size(), 1u);
+    ASSERT_EQ(errors.size(), 2u);
     EXPECT_NE(errors[0]["message"].get<std::string>().find("refused an audio block of 3 bytes"),
               std::string::npos)
         << errors[0].dump();
+    EXPECT_NE(errors[1]["message"].get<std::string>().find("another page's utterance"),
+              std::string::npos)
+        << errors[1].dump();
   }
   const std::string saved = test::read_file(dir / "session" / "utterances" / "0001.wav");
   EXPECT_EQ(saved, wav_bytes(samples));
+  session.on_message(1, false, R"({"type":"speech_end"})");
+  session.on_message(1, true, block(0, 320));
+  {
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(changed.wait_for(lock, 5s, [&] { return errors.size() >= 4; }));
+    EXPECT_NE(errors[2]["message"].get<std::string>().find("no utterance began"), std::string::npos);
+    EXPECT_NE(errors[3]["message"].get<std::string>().find("no utterance began"), std::string::npos);
+  }
   session.stop();
 }
 

@@ -316,6 +316,9 @@ int live_command(int argc, char** argv) {
   handler.on_message = [&](int client, bool binary, std::string_view data) {
     if (session) session->on_message(client, binary, data);
   };
+  handler.on_close = [&](int client) {
+    if (session) session->on_close(client);
+  };
   live::WebServerOptions server_options;
   server_options.address = address;
   server_options.port = static_cast<std::uint16_t>(port);

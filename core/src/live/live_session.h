@@ -83,6 +83,8 @@ class LiveSession final {
 
   /// A page connected: it is sent `hello`.
   void on_open(int client);
+  /// A page's socket closed: an utterance it was streaming in is dropped.
+  void on_close(int client);
   /// A page's message; a refused one is answered with an `error` to that page.
   void on_message(int client, bool binary, std::string_view data);
 
@@ -161,7 +163,8 @@ class LiveSession final {
   /// recognizer_'s stream (nullptr: it decodes whole recordings), used on the worker only.
   std::unique_ptr<RecognizerStream> speech_stream_;
   bool speech_streams_ = false;
-  long speech_samples_ = 0;  ///< of the utterance streaming in (the page's thread)
+  long speech_samples_ = 0;  ///< of the utterance streaming in (the server's thread)
+  int speech_client_ = 0;    ///< the page whose utterance is streaming in (0: none)
   std::thread speech_worker_;
   std::deque<SpeechJob> speech_jobs_;
   std::mutex speech_mutex_;

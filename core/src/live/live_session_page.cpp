@@ -111,16 +111,26 @@ void LiveSession::on_message(int client, bool binary, std::string_view data) {
   if (std::holds_alternative<SpeechBegin>(message) || std::holds_alternative<SpeechCancel>(message) ||
       std::holds_alternative<SpeechEnd>(message)) {
     if (!microphone_) return error(client, "refused: this experiment has no microphone modality");
+    if (speech_streams_ && speech_client_ != 0 && client != speech_client_)
+      return error(client, "refused: another page's utterance is streaming in");
     if (std::holds_alternative<SpeechBegin>(message)) {
       channel_->begin(*microphone_);
       speech_samples_ = 0;
-      if (speech_streams_) queue_speech(SpeechJob::of(SpeechJob::Kind::begin));
+      if (speech_streams_) {
+        speech_client_ = client;
+        queue_speech(SpeechJob::of(SpeechJob::Kind::begin));
+      }
     } else if (std::holds_alternative<SpeechCancel>(message)) {
       channel_->cancel(*microphone_);
-      if (speech_streams_) queue_speech(SpeechJob::of(SpeechJob::Kind::cancel));
+      if (speech_streams_) {
+        speech_client_ = 0;
+        queue_speech(SpeechJob::of(SpeechJob::Kind::cancel));
+      }
     } else {
       if (!speech_streams_)
         return error(client, "refused speech_end: this session's recogniser takes whole recordings");
+      if (speech_client_ == 0) return error(client, "refused speech_end: no utterance began");
+      speech_client_ = 0;
       queue_speech(SpeechJob::of(SpeechJob::Kind::end));
     }
     return;

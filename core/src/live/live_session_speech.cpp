@@ -30,11 +30,22 @@ void LiveSession::queue_speech(SpeechJob job) {
   speech_ready_.notify_one();
 }
 
+void LiveSession::on_close(int client) {
+  if (!speech_streams_ || client != speech_client_) return;
+  speech_client_ = 0;
+  channel_->cancel(*microphone_);
+  queue_speech(SpeechJob::of(SpeechJob::Kind::cancel));
+}
+
 void LiveSession::on_audio(int client, std::string_view data) {
   if (!microphone_) return error(client, "refused audio: this experiment has no microphone modality");
   if (data.substr(0, kBlockTag.size()) == kBlockTag) {
     if (!speech_streams_)
       return error(client, "refused an audio block: this session's recogniser takes whole recordings");
+    if (client != speech_client_)
+      return error(client, speech_client_ == 0
+                               ? "refused an audio block: no utterance began (speech_begin)"
+                               : "refused an audio block: another page's utterance is streaming in");
     const std::size_t bytes = data.size() - kBlockTag.size();
     if (bytes == 0 || bytes % 2 != 0 || bytes / 2 > kMaxBlockSamples)
       return error(client, fmt::format("refused an audio block of {} bytes: 16-bit samples, 1 to "
