@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "denoise.h"
+#include "filler.h"
 #include "heard_takes.h"
 #include "irl/file_io.h"
 #include "irl/hash.h"
@@ -90,13 +91,17 @@ std::vector<ParamSpec> speech_params(const DecoderSettings& defaults, bool templ
   };
 }
 
-std::string jsgf_grammar(const std::vector<Sentence>& sentences) {
-  std::string g = "#JSGF V1.0;\ngrammar advice;\npublic <advice> = ";
+std::string jsgf_grammar(const std::vector<Sentence>& sentences,
+                         const std::vector<std::string>& filler) {
+  std::string g = "#JSGF V1.0;\ngrammar advice;\n";
+  g += filler.empty() ? "public <advice> = " : "public <utterance> = <advice> | <filler>;\n<advice> = ";
   for (std::size_t i = 0; i < sentences.size(); ++i) {
     if (i > 0) g += " | ";
     g += fmt::format("{}", fmt::join(split_words(sentences[i].text), " "));
   }
-  return g + ";\n";
+  g += ";\n";
+  if (!filler.empty()) g += fmt::format("<filler> = ({})+;\n", fmt::join(filler, " | "));
+  return g;
 }
 
 SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
@@ -140,6 +145,12 @@ SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
 
   phonemizer_ = std::make_unique<Phonemizer>(settings.model_dir / "cmudict-en-us.dict");
   for (const auto& s : sentences_) sentence_phonemes_.push_back(phonemizer_->sequence(s.text));
+  if (grammar_ && !args.params.get_text("filler_words").empty())
+    filler_ = load_filler_words(find_config_file(args.params.get_text("filler_words")), sentences_);
+  for (const auto& w : filler_)
+    if (!phonemizer_->lookup(w))
+      throw std::invalid_argument(fmt::format(
+          "{}: the filler word '{}' is not in the decoder's dictionary", name_, w));
   if (grammar_ || adapt_.acoustic) {
     // A grammar, and acoustic adaptation's transcripts, can only hold dictionary words.
     for (const auto& s : sentences_)
@@ -160,7 +171,7 @@ SpeechRecognizer::SpeechRecognizer(const CreateArgs& args, bool grammar)
 std::unique_ptr<Decoder> SpeechRecognizer::make_decoder(const DecoderSettings& base) const {
   if (!grammar_) return std::make_unique<Decoder>(base);
   DecoderSettings settings = base;
-  const std::string g = jsgf_grammar(sentences_);
+  const std::string g = jsgf_grammar(sentences_, filler_);
   // One file per decoder: several threads create recognisers at once.
   static std::atomic<int> instances{0};
   settings.grammar = std::filesystem::temp_directory_path() /
@@ -364,6 +375,9 @@ Recognition SpeechRecognizer::answer(const Hypotheses& h) const {
   const Match m = best_match(heard, sentence_phonemes_);
   const Sentence& s = sentences_[static_cast<std::size_t>(m.sentence)];
   const std::string& said = h.texts[static_cast<std::size_t>(m.hypothesis)];
+  if (!filler_.empty() && fmt::format("{}", fmt::join(split_words(said), " ")) !=
+                              fmt::format("{}", fmt::join(split_words(s.text), " ")))
+    return {{kNoLabel, 0.0}, fmt::format("\"{}\": filler, no sentence", said)};
   if (grammar_) {
     return {{s.label, std::clamp(h.posterior, 0.0, 1.0)},
             fmt::format("\"{}\" (posterior {:.3f})", said, h.posterior)};

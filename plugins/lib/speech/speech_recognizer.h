@@ -84,12 +84,15 @@ class SpeechRecognizer : public Recognizer {
   std::vector<Sentence> sentences_;
   std::vector<PhonemeSequence> sentence_phonemes_;
   std::vector<Template> templates_;
+  std::vector<std::string> filler_;  ///< speech_grammar's filler words (none: off)
   DecoderSettings settings_;
   std::unique_ptr<Phonemizer> phonemizer_;
   std::unique_ptr<Decoder> decoder_;
 };
 
-/// A JSGF grammar accepting exactly the sentences.
-std::string jsgf_grammar(const std::vector<Sentence>& sentences);
+/// A JSGF grammar accepting exactly the sentences, or with `filler` words also any
+/// sequence of those (an utterance that is no sentence).
+std::string jsgf_grammar(const std::vector<Sentence>& sentences,
+                         const std::vector<std::string>& filler = {});
 
 }  // namespace irl::speech

@@ -15,9 +15,11 @@
 #include "decoder.h"
 #include "denoise.h"
 #include "docks.h"
+#include "filler.h"
 #include "irl/edit_distance.h"
 #include "phonemes.h"
 #include "sentences.h"
+#include "speech_recognizer.h"
 #include "test_support.h"
 #include "wav.h"
 
@@ -229,6 +231,33 @@ TEST(Sentences, ReadsTheListAndRefusesBadOnes) {
   EXPECT_NE(error("{}\n").find("the sentence list is empty"), std::string::npos);
   EXPECT_NE(error("go_left: [a\n").find("malformed YAML"), std::string::npos);
   EXPECT_NE(error("- a\n").find("must map advice classes"), std::string::npos);
+}
+
+// speech_grammar's filler: the words of the list that are no advice sentence's, once
+// each, lower case; in the grammar an alternative to the sentences, any number in a row.
+TEST(Filler, DropsTheSentencesWordsAndBecomesAGrammarAlternative) {
+  const auto dir = test::temp_dir("filler");
+  const std::vector<Sentence> sentences{{"go left", 0}, {"take it", 1}};
+  test::write_file(dir / "f.yaml", "filler: [The, it, of, the, go, I]\n");
+  const auto words = load_filler_words(dir / "f.yaml", sentences);
+  EXPECT_EQ(words, (std::vector<std::string>{"the", "of", "i"}));
+  EXPECT_EQ(jsgf_grammar(sentences, words),
+            "#JSGF V1.0;\ngrammar advice;\npublic <utterance> = <advice> | <filler>;\n"
+            "<advice> = go left | take it;\n<filler> = (the | of | i)+;\n");
+  EXPECT_EQ(jsgf_grammar(sentences), "#JSGF V1.0;\ngrammar advice;\npublic <advice> = go left | take it;\n");
+  auto error = [&](const std::string& text) {
+    test::write_file(dir / "bad.yaml", text);
+    try {
+      load_filler_words(dir / "bad.yaml", sentences);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("words: [a]\n").find("bad.yaml:1:1: expected 'filler:'"), std::string::npos);
+  EXPECT_NE(error("filler: [a, \"b c\"]\n").find("bad.yaml:1:13: 'b c' is no word"), std::string::npos);
+  EXPECT_NE(error("filler: [go, left]\n").find("no filler word left"), std::string::npos);
+  EXPECT_NE(load_filler_words(test::source_path("configs/speech/filler_words.yaml"), sentences).size(), 0u);
 }
 
 TEST(Decoder, HypothesesLoseFillersAndVariants) {
