@@ -21,6 +21,7 @@ add_library(irl_core SHARED
   src/api/stream.cpp
   src/api/view.cpp
   src/api/wav.cpp
+  src/registry/plugin_code.cpp
   src/registry/registry.cpp
   src/config/comparison.cpp
   src/config/config_node.cpp

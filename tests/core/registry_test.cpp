@@ -8,6 +8,8 @@
 #include <set>
 
 #include "util/errors.h"
+#include "irl/hash.h"
+#include "registry/plugin_code.h"
 #include "registry/registry.h"
 #include "test_support.h"
 
@@ -192,6 +194,25 @@ TEST(Registry, APluginOwnedByAnotherUserIsRefusedWhateverTheCallersRights) {
   EXPECT_NE(untrusted_because("/p", "directory is", S_IFDIR | 0775, 0, 1000)
                 .find("writable by its group (mode 0775)"),
             std::string::npos);
+}
+
+// The code hash of a plugin: its file's, and for a plugin that needs one of the
+// project's shared libraries (the speech plugins, libirl_speech.so) that library's too,
+// so that the prediction cache forgets what a rebuilt library decoded.
+TEST(PluginCode, HashesThePluginAndTheProjectLibrariesItNeeds) {
+  const Registry& r = test::built_plugins();
+  const PluginEntry* table = r.find(Kind::environment, "cleaning_table");
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(plugin_code_hash(*table), file_hash(table->file));
+  const PluginEntry* docks = r.find(Kind::recognizer, "speech_docks");
+  ASSERT_NE(docks, nullptr);
+  const std::string h = plugin_code_hash(*docks);
+  const auto plus = h.find('+');
+  ASSERT_NE(plus, std::string::npos) << h;
+  EXPECT_EQ(h.substr(0, plus), file_hash(docks->file));
+  const auto lib = docks->file.parent_path().parent_path().parent_path() / "libirl_speech.so";
+  ASSERT_TRUE(std::filesystem::exists(lib)) << lib;
+  EXPECT_EQ(h.substr(plus + 1), file_hash(lib));
 }
 
 }  // namespace

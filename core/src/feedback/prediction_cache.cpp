@@ -17,6 +17,7 @@
 #include "config/instantiate.h"
 #include "irl/file_io.h"
 #include "irl/hash.h"
+#include "registry/plugin_code.h"
 #include "util/progress_line.h"
 #include "util/threads.h"
 
@@ -58,9 +59,10 @@ void hash_named_files(Fnv1a& h, const std::string& value) {
 std::string cache_key(const PluginChoice& recognizer, const Bank& bank) {
   Fnv1a h;
   const Descriptor& d = recognizer.descriptor();
-  // The plugin's code, its parameters and the content of the files they name
-  // (sentence list, model), so that a changed file is never answered from the cache.
-  h.update(d.name + "|" + d.version + "|" + file_hash(recognizer.entry->file));
+  // The plugin's code (with the project's libraries it needs), its parameters and the
+  // content of the files they name (sentence list, model), so that a changed file is
+  // never answered from the cache.
+  h.update(d.name + "|" + d.version + "|" + plugin_code_hash(*recognizer.entry));
   for (const auto& [k, v] : recognizer.params.values()) {
     const auto spec = std::find_if(d.params.begin(), d.params.end(),
                                    [&name = k](const ParamSpec& p) { return p.name == name; });
