@@ -18,7 +18,7 @@ irl_add_plugin_library(speech SHARED
                        SOURCES wav.cpp phonemes.cpp sentences.cpp decoder.cpp docks.cpp denoise.cpp
                                heard_takes.cpp teacher_templates.cpp mixture_weights.cpp program.cpp
                                acoustic_adaptation.cpp adaptation.cpp speech_recognizer.cpp
-                               speech_stream.cpp filler.cpp
+                               speech_stream.cpp filler.cpp yaml_file.cpp
                        LIBRARIES fmt::fmt
                        PRIVATE_LIBRARIES ${POCKETSPHINX_LINK_LIBRARIES} ${IRL_YAML_CPP} ${ESPEAK_NG_LIBRARY}
                                          PkgConfig::SPEEXDSP)

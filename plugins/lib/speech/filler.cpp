@@ -8,24 +8,16 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "yaml_file.h"
+
 #include "phonemes.h"
 
 namespace irl::speech {
 
 std::vector<std::string> load_filler_words(const std::filesystem::path& file,
                                            const std::vector<Sentence>& sentences) {
-  auto fail = [&](const YAML::Mark& m, const std::string& what) {
-    throw std::invalid_argument(
-        fmt::format("{}:{}:{}: {}", file.string(), m.line + 1, m.column + 1, what));
-  };
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(file.string() + ": cannot open the filler word list");
-  } catch (const YAML::ParserException& e) {
-    fail(e.mark, "malformed YAML: " + e.msg);
-  }
+  const auto fail = [&](const YAML::Mark& m, const std::string& what) { fail_at(file, m, what); };
+  const YAML::Node root = load_yaml_file(file, "filler word list");
   if (!root.IsMap() || !root["filler"] || !root["filler"].IsSequence())
     fail(root.Mark(), "expected 'filler:' with a list of words");
   std::set<std::string> advice;

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "yaml_file.h"
+
 namespace irl::speech {
 
 std::filesystem::path find_config_file(const std::string& path) {
@@ -17,18 +19,8 @@ std::filesystem::path find_config_file(const std::string& path) {
 
 std::vector<Sentence> load_sentences(const std::filesystem::path& file,
                                      const std::vector<std::string>& classes) {
-  auto fail = [&](const YAML::Mark& m, const std::string& what) {
-    throw std::invalid_argument(
-        fmt::format("{}:{}:{}: {}", file.string(), m.line + 1, m.column + 1, what));
-  };
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(file.string() + ": cannot open the sentence list");
-  } catch (const YAML::ParserException& e) {
-    fail(e.mark, "malformed YAML: " + e.msg);
-  }
+  const auto fail = [&](const YAML::Mark& m, const std::string& what) { fail_at(file, m, what); };
+  const YAML::Node root = load_yaml_file(file, "sentence list");
   if (!root.IsMap())
     fail(root.Mark(), "the sentence list must map advice classes to lists of sentences");
   std::vector<Sentence> sentences;
