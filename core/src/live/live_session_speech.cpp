@@ -20,6 +20,9 @@ namespace {
 constexpr std::string_view kBlockTag = "PCM ";
 /// The most samples a block may hold (1 s; the page sends about 40 ms).
 constexpr std::size_t kMaxBlockSamples = 16000;
+/// Blocks waiting for the worker beyond which more are refused (a minute of 40 ms
+/// blocks: the worker decodes several times faster than speech comes).
+constexpr std::size_t kMaxWaitingBlocks = 1500;
 }  // namespace
 
 void LiveSession::queue_speech(SpeechJob job) {
@@ -51,6 +54,11 @@ void LiveSession::on_audio(int client, std::string_view data) {
       return error(client, fmt::format("refused an audio block of {} bytes: 16-bit samples, 1 to "
                                        "{} of them",
                                        bytes, kMaxBlockSamples));
+    {
+      std::lock_guard lock(speech_mutex_);
+      if (speech_jobs_.size() >= kMaxWaitingBlocks)
+        return error(client, "refused an audio block: the recogniser is behind by a minute of audio");
+    }
     SpeechJob job = SpeechJob::of(SpeechJob::Kind::audio);
     job.audio.t = static_cast<double>(speech_samples_) / kWavSampleRate;
     job.audio.kind = chunk_kind::audio;
