@@ -40,6 +40,7 @@ if(NOT IRL_SANITIZE)
   add_test(NAME Live.Speech COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/speech.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Refusals COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/refusals.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.TwoPages COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/twopages.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
+  add_test(NAME Live.Enrolment COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/enrol.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.OtherLocalPagesAreRefused
            COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/origin.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
   add_test(NAME Live.Frames COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/frames.mjs $<TARGET_FILE:irl> ${PROJECT_SOURCE_DIR})
@@ -63,7 +64,7 @@ if(NOT IRL_SANITIZE)
   # fill the other core (after a run, ctest's measured times take over).
   set_tests_properties(Live.HttpsOverTheNetwork PROPERTIES SKIP_RETURN_CODE 77)
   set_tests_properties(Live.Keyboard Live.KeyboardOnCliffWalking Live.Speech Live.Refusals Live.TwoPages Live.Frames
-                       Live.OtherLocalPagesAreRefused Live.HttpsOverTheNetwork Live.Accessibility
+                       Live.OtherLocalPagesAreRefused Live.HttpsOverTheNetwork Live.Accessibility Live.Enrolment
                        PROPERTIES TIMEOUT 90 RESOURCE_LOCK chromium COST 10 FIXTURES_REQUIRED live_network)
 endif()
 

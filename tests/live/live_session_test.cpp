@@ -5,11 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdlib>
 #include <deque>
+#include <iostream>
 #include <mutex>
 #include <set>
 #include <thread>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -669,6 +672,125 @@ TEST(LiveSession, AStreamedUtteranceIsSavedAsItsSamplesAndRecognised) {
     EXPECT_NE(errors[2]["message"].get<std::string>().find("no utterance began"), std::string::npos);
     EXPECT_NE(errors[3]["message"].get<std::string>().find("no utterance began"), std::string::npos);
   }
+  session.stop();
+}
+
+}  // namespace
+}  // namespace irl::live
+
+namespace irl::live {
+namespace {
+
+// Enrolment: the person's recordings made while the page asks for a class are takes of
+// that class (the train split, not advice: no fusion waits for them), and at enrol_done
+// the microphone's recogniser is trained on them (speech_docks with adapt: templates
+// learns the phonetic strings heard for each class) and recognises what follows. "The
+// person" is one test speaker of a bank made with --takes 8 (takes 0-3 enrolled, 4 and
+// 5 said before and after). IRL_ENROL_CLASSES=all measures on every class and takes 4-7
+// (docs/live.md, "Enrolment" gives the figures).
+TEST(LiveSession, EnrolledTakesTrainTheRecogniserThatHearsTheRest) {
+  const auto dir = test::temp_dir("live_enrol");
+  const char* all = std::getenv("IRL_ENROL_CLASSES");
+  const bool every = all && std::string(all) == "all";
+  const std::string classes = every ? "" : " --classes go_left,go_right";
+  const auto bank_dir = dir / "bank";
+  const std::string command = test::source_path("tools/make_speech_bank").string() +
+                              " --speakers 2 --train-speakers 1 --takes 8 --snr inf" + classes +
+                              " --out " + bank_dir.string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  test::write_file(dir / "e.yaml", "name: t\n"
+                                   "environment: {plugin: cleaning_table}\n"
+                                   "learner: {plugin: sarsa}\n"
+                                   "trainer: {plugin: oracle}\n"
+                                   "run: {agents: 1, episodes: 1, max_steps: 2}\n"
+                                   "feedback:\n"
+                                   "  delivery: live\n"
+                                   "  integration: {plugin: unimodal}\n"
+                                   "  theta_min: 0.25\n"
+                                   "  modalities:\n"
+                                   "    speech: {source: microphone, recognizer: {plugin: speech_docks,\n"
+                                   "             adapt: templates, adapt_dir: \"\"}}\n"
+                                   "live: {ask: probability}\n");
+  const Experiment e = load_experiment(dir / "e.yaml", {}, test::built_plugins());
+  std::vector<std::string> names;
+  const auto env = test::make_plugin<Environment>(Kind::environment, "cleaning_table");
+  for (int a = 0; a < env->num_actions(); ++a) names.emplace_back(env->action_name(a));
+  const Bank bank = read_bank(bank_dir / "manifest.csv", names);
+  std::vector<Recording> enrol, said;
+  for (const auto& r : bank.recordings)
+    if (r.test && (every || r.take < 6)) (r.take < 4 ? enrol : said).push_back(r);
+  ASSERT_FALSE(enrol.empty());
+
+  std::filesystem::create_directories(dir / "session");
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<nlohmann::json> predictions, enrolled, trained, errors;
+  Outbox outbox;
+  outbox.text = [&](int, std::string text) {
+    const auto m = nlohmann::json::parse(text);
+    std::lock_guard lock(mutex);
+    const std::string type = m.value("type", "");
+    if (type == "prediction") predictions.push_back(m);
+    if (type == "enrolled") enrolled.push_back(m);
+    if (type == "enrol_trained") trained.push_back(m);
+    if (type == "error") errors.push_back(m);
+    changed.notify_all();
+  };
+  LiveSession session(e, e.points[0], {.dir = dir / "session", .name = "person", .wait_for_page = false},
+                      outbox);
+  // Sends one recording as the page does and waits for its prediction (paced under the
+  // bank's rate limit of two recordings a second).
+  int sent = 0;
+  const auto say = [&](const Recording& r) {
+    std::size_t before;
+    {
+      std::lock_guard lock(mutex);
+      before = predictions.size();
+    }
+    session.on_message(1, true, test::read_file(r.file));
+    std::unique_lock lock(mutex);
+    EXPECT_TRUE(changed.wait_for(lock, 20s, [&] { return predictions.size() > before || !errors.empty(); }));
+    EXPECT_TRUE(errors.empty()) << errors.front().dump();
+    // The bank's burst of 10 used up, two a second.
+    if (++sent >= 9) std::this_thread::sleep_for(std::chrono::milliseconds(510));
+    return predictions.empty() ? nlohmann::json() : predictions.back();
+  };
+  const auto right = [&](const Recording& r, const nlohmann::json& p) {
+    return p["label"].is_string() && p["label"] == names[static_cast<std::size_t>(r.label)];
+  };
+  int before = 0, after = 0;
+  for (const auto& r : said) before += right(r, say(r));
+  for (const auto& r : enrol) {
+    session.on_message(1, false, nlohmann::json{{"type", "enrol"}, {"source", "microphone"},
+                                                {"label", names[static_cast<std::size_t>(r.label)]}}.dump());
+    say(r);
+  }
+  session.on_message(1, false, R"({"type":"enrol_done","source":"microphone"})");
+  {
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(changed.wait_for(lock, 60s, [&] { return !trained.empty() || !errors.empty(); }));
+    ASSERT_TRUE(errors.empty()) << errors.front().dump();
+    EXPECT_EQ(trained[0]["takes"], enrol.size());
+    ASSERT_EQ(enrolled.size(), enrol.size());
+    EXPECT_EQ(enrolled[0]["label"], names[static_cast<std::size_t>(enrol[0].label)]);
+    EXPECT_EQ(enrolled[0]["takes"], 1);
+  }
+  int templates = 0;
+  for (const auto& r : said) {
+    const auto p = say(r);
+    after += right(r, p);
+    templates += p["detail"].get<std::string>().find("template") != std::string::npos;
+  }
+  std::cout << fmt::format("[ enrolment ] {} test utterances of the enrolled speaker: {} right "
+                           "before enrolment, {} after ({} takes enrolled; {} answered by a "
+                           "template)\n",
+                           said.size(), before, after, enrol.size(), templates);
+  // The session's bank: the enrolled takes are the train split, the rest the test split.
+  const Bank session_bank = read_bank(dir / "session" / "manifest.csv", names);
+  int train = 0;
+  for (const auto& r : session_bank.recordings) train += !r.test;
+  EXPECT_EQ(train, static_cast<int>(enrol.size()));
+  EXPECT_GE(templates, 1) << "the recogniser after enrolment is not the one trained on the takes";
   session.stop();
 }
 

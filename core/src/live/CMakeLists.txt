@@ -47,6 +47,7 @@ add_library(irl_live STATIC
   live_session_gestures.cpp
   live_session_page.cpp
   live_session_speech.cpp
+  live_session_enrol.cpp
   page_message.cpp
   session_bank.cpp
   session_log.cpp

@@ -14,7 +14,7 @@ using Seconds = std::chrono::duration<double>;
 
 LiveGestures::LiveGestures(SessionBank& bank, Recognizer& recognizer, Hooks hooks,
                            double max_frames_per_second)
-    : bank_(bank), recognizer_(recognizer), hooks_(std::move(hooks)), stream_(recognizer.stream()),
+    : bank_(bank), recognizer_(&recognizer), hooks_(std::move(hooks)), stream_(recognizer.stream()),
       max_fps_(max_frames_per_second), tokens_(max_frames_per_second) {
   if (!stream_) throw std::invalid_argument("its recogniser takes no live input (no stream)");
   worker_ = std::thread([this] { recognise(); });
@@ -92,9 +92,25 @@ void LiveGestures::deliver(const StreamEvent& ended) {
   }
   {
     std::lock_guard lock(queue_mutex_);
-    queue_.emplace_back(id, file);
+    queue_.push_back({id, file, {}});
   }
   queue_ready_.notify_one();
+}
+
+void LiveGestures::run_on_worker(std::function<void()> job) {
+  {
+    std::lock_guard lock(queue_mutex_);
+    queue_.push_back({0, {}, std::move(job)});
+  }
+  queue_ready_.notify_one();
+}
+
+void LiveGestures::use(Recognizer& recognizer) {
+  auto stream = recognizer.stream();
+  if (!stream) throw std::invalid_argument("its recogniser takes no live input (no stream)");
+  std::lock_guard lock(frame_mutex_);
+  recognizer_ = &recognizer;
+  stream_ = std::move(stream);
 }
 
 void LiveGestures::play(const std::vector<Chunk>& chunks, const std::atomic<bool>& stop) {
@@ -114,7 +130,7 @@ bool LiveGestures::busy() const {
 
 void LiveGestures::recognise() {
   for (;;) {
-    std::pair<int, std::filesystem::path> g;
+    Item g;
     {
       std::unique_lock lock(queue_mutex_);
       recognising_ = false;
@@ -124,18 +140,22 @@ void LiveGestures::recognise() {
       queue_.pop_front();
       recognising_ = true;
     }
+    if (g.job) {
+      g.job();
+      continue;
+    }
     try {
       const auto t0 = Clock::now();
-      const Recognition r = recognizer_.recognize(g.second);
+      const Recognition r = recognizer_->recognize(g.file);
       const double seconds = Seconds(Clock::now() - t0).count();
       Prediction p = r.prediction;
       if (p.label < 0 || !(p.confidence > 0)) p = {kNoLabel, 0.0};
-      bank_.recognized(g.first, p);
-      if (hooks_.recognised) hooks_.recognised(g.first, {p, g.first, r.detail}, seconds);
+      bank_.recognized(g.id, p);
+      if (hooks_.recognised) hooks_.recognised(g.id, {p, g.id, r.detail}, seconds);
     } catch (const std::exception& e) {
       if (hooks_.abandoned) hooks_.abandoned();
       if (hooks_.notice)
-        hooks_.notice(fmt::format("gesture {} not recognised: {}", g.first, e.what()));
+        hooks_.notice(fmt::format("gesture {} not recognised: {}", g.id, e.what()));
     }
   }
 }

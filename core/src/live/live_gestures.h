@@ -59,6 +59,12 @@ class LiveGestures final {
   void play(const std::vector<Chunk>& chunks, const std::atomic<bool>& stop);
   /// Gestures waiting for or in recognition.
   bool busy() const;
+  /// Runs `job` on the worker after the gestures queued before it (enrolment: training
+  /// a new recogniser while no gesture is recognised); thread-safe.
+  void run_on_worker(std::function<void()> job);
+  /// From the next gesture on, `recognizer` recognises, and its stream segments (the
+  /// one begun is dropped). Call on the worker (from a job of run_on_worker).
+  void use(Recognizer& recognizer);
 
  private:
   void recognise();  // the worker
@@ -66,7 +72,7 @@ class LiveGestures final {
   void deliver(const StreamEvent& ended);
 
   SessionBank& bank_;
-  Recognizer& recognizer_;
+  Recognizer* recognizer_;
   Hooks hooks_;
   std::mutex frame_mutex_;
   std::unique_ptr<RecognizerStream> stream_;
@@ -76,7 +82,12 @@ class LiveGestures final {
 
   mutable std::mutex queue_mutex_;
   std::condition_variable queue_ready_;
-  std::deque<std::pair<int, std::filesystem::path>> queue_;
+  struct Item {
+    int id = 0;
+    std::filesystem::path file;
+    std::function<void()> job;  ///< set: a job, not a gesture
+  };
+  std::deque<Item> queue_;
   bool recognising_ = false, stopping_ = false;
   std::thread worker_;
 };

@@ -191,6 +191,7 @@ LiveSession::LiveSession(const Experiment& experiment, const Point& point, Sessi
   trainer_ = instantiate<Trainer>(point.trainer, &env, seeds.trainer);
 
   std::vector<std::string> names;
+  enrolling_.assign(point.feedback.modalities.size(), kNoLabel);
   for (std::size_t m = 0; m < point.feedback.modalities.size(); ++m) {
     const Modality& modality = point.feedback.modalities[m];
     names.push_back(modality.name);

@@ -58,6 +58,9 @@ struct SessionOptions {
   bool wait_for_page = true;  ///< the agent starts when the first page connects
 };
 
+/// Takes of each class the page asks for when a person enrols (4, as in the paper).
+inline constexpr int kEnrolTakes = 4;
+
 class LiveSession final {
  public:
   using Clock = std::chrono::steady_clock;
@@ -97,7 +100,7 @@ class LiveSession final {
   class LoggingLearner;
   /// A job of the speech worker, in the order the page sent it.
   struct SpeechJob {
-    enum class Kind { file, begin, audio, end, cancel };
+    enum class Kind { file, begin, audio, end, cancel, retrain };
     Kind kind = Kind::file;
     int id = 0;                  ///< file: the utterance's number in the bank
     std::filesystem::path file;  ///< file: the saved WAV
@@ -125,6 +128,15 @@ class LiveSession final {
   void queue_speech(SpeechJob job);
   /// The recogniser of `modality`, trained on its bank's train split as in `irl run`.
   std::unique_ptr<Recognizer> trained_recognizer(const Modality& modality) const;
+  // Enrolment (live_session_enrol.cpp).
+  void on_enrol(int client, const Enrol& enrol);
+  void on_enrol_done(int client, const EnrolDone& done);
+  /// If the person is enrolling modality `m`, recording `id` of `bank` becomes a take of
+  /// the class asked for (not advice: the fusion stops waiting for it); true then.
+  bool take_enrolment(std::size_t m, SessionBank& bank, int id, const char* kind);
+  /// A new recogniser of modality `m` trained on the takes of `bank`, or nullptr with
+  /// the reason sent to the pages; `seconds` the training took.
+  std::unique_ptr<Recognizer> enrolled_recognizer(std::size_t m, const SessionBank& bank);
   /// The camera modality's gestures: recognised ones to the fusion step and the pages.
   void start_gestures();
   /// A skeleton frame from a page.
@@ -169,6 +181,9 @@ class LiveSession final {
   std::deque<SpeechJob> speech_jobs_;
   std::mutex speech_mutex_;
   std::condition_variable speech_ready_;
+
+  std::mutex enrol_mutex_;
+  std::vector<int> enrolling_;  ///< per modality: the class of its next take (kNoLabel: none)
 
   std::optional<std::size_t> camera_;           ///< the camera modality's index
   std::unique_ptr<Recognizer> gesture_recognizer_;

@@ -31,6 +31,7 @@ void LiveSession::start_gestures() {
              {"gesture", gesture},
              {"seconds", seconds},
              {"detail", a.detail}});
+    if (take_enrolment(m, *gesture_bank_, gesture, "gesture")) return;
     channel_->deliver_modality(m, std::move(a));
   };
   hooks.notice = [this](const std::string& message) { error(0, message); };

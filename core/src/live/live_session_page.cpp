@@ -49,6 +49,7 @@ json LiveSession::hello() const {
               {"theta_min", point_.feedback.theta_min},
               {"vad_end", point_.live.vad_end},
               {"speech_stream", speech_streams_},
+              {"enrol_takes", kEnrolTakes},
               {"episodes", point_.run.episodes},
               {"max_steps", point_.run.max_steps},
               {"episodes_done", episodes_done_.load()}};
@@ -75,7 +76,8 @@ json LiveSession::hello() const {
                             {"label", class_json(r.heard.label)},
                             {"confidence", r.heard.confidence},
                             {"meant", class_json(r.label)},
-                            {"corrected", r.corrected}});
+                            {"corrected", r.corrected},
+                            {"enrolled", r.train}});
   }
   out["recordings"] = std::move(recordings);
   std::lock_guard lock(view_mutex_);
@@ -135,6 +137,8 @@ void LiveSession::on_message(int client, bool binary, std::string_view data) {
     }
     return;
   }
+  if (const auto* enrol = std::get_if<Enrol>(&message)) return on_enrol(client, *enrol);
+  if (const auto* done = std::get_if<EnrolDone>(&message)) return on_enrol_done(client, *done);
   if (const auto* frame = std::get_if<SkeletonFrameMessage>(&message))
     return on_skeleton(client, *frame);
   if (const auto* hold = std::get_if<GestureHold>(&message)) {

@@ -123,6 +123,12 @@ void LiveSession::run_speech_job(SpeechJob& job) {
     case Kind::cancel:
       speech_stream_ = recognizer_->stream();  // the open utterance is dropped
       return;
+    case Kind::retrain:
+      if (auto r = enrolled_recognizer(*microphone_, *bank_)) {
+        recognizer_ = std::move(r);
+        speech_stream_ = recognizer_->stream();
+      }
+      return;
     case Kind::end: {
       try {
         bank_->admit();
@@ -158,6 +164,7 @@ void LiveSession::deliver_utterance(int id, const Recognition& r, double seconds
            {"utterance", id},
            {"seconds", seconds},
            {"detail", r.detail}});
+  if (take_enrolment(m, *bank_, id, "utterance")) return;
   channel_->deliver_modality(m, {p, id, r.detail});
 }
 

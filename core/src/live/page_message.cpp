@@ -76,6 +76,18 @@ Result parse_page_message(std::string_view text, const std::vector<std::string>&
   if (type == "speech_begin") return PageMessage{SpeechBegin{}};
   if (type == "speech_cancel") return PageMessage{SpeechCancel{}};
   if (type == "speech_end") return PageMessage{SpeechEnd{}};
+  if (type == "enrol" || type == "enrol_done") {
+    const std::string source = j.contains("source") && j["source"].is_string() ? j["source"].get<std::string>() : "";
+    if (source != "microphone" && source != "camera")
+      return fmt::format("refused {} without a 'source' that enrols: microphone or camera", type);
+    if (type == "enrol_done") return PageMessage{EnrolDone{source}};
+    if (j.contains("label") && j["label"].is_null()) return PageMessage{Enrol{source, -1}};
+    const int label = class_of(j, "label", classes);
+    if (label < 0)
+      return fmt::format("refused enrol for '{}': not a class (or null to stop); the classes are {}",
+                         j.contains("label") ? j["label"].dump() : "(none)", known_classes(classes));
+    return PageMessage{Enrol{source, label}};
+  }
   if (type == "correct") {
     const int label = class_of(j, "label", classes);
     if (label < 0)
@@ -110,7 +122,8 @@ Result parse_page_message(std::string_view text, const std::vector<std::string>&
   if (type == "finish_episode") return PageMessage{Control::finish_episode};
   return fmt::format(
       "refused a message of unknown type '{}'; known: advice, speech_begin, speech_cancel, "
-      "speech_end, correct, pace, pause, play, step, finish_episode, skeleton, gesture_hold",
+      "speech_end, enrol, enrol_done, correct, pace, pause, play, step, finish_episode, "
+      "skeleton, gesture_hold",
       type.substr(0, 40));
 }
 

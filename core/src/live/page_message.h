@@ -23,6 +23,16 @@ struct SpeechBegin {};
 struct SpeechCancel {};
 /// The end of an utterance whose audio came in blocks (binary `PCM ` frames).
 struct SpeechEnd {};
+/// Enrolment (docs/live.md, "Enrolment"): the next recording of the source
+/// ("microphone" or "camera") is a take of class `label` (kNoLabel: enrolment stops).
+struct Enrol {
+  std::string source;
+  int label;
+};
+/// Enrolment of the source is done: its recogniser learns the takes.
+struct EnrolDone {
+  std::string source;
+};
 /// What the person meant by one of the session's recordings: utterance N, or gesture N.
 struct Correction {
   int recording;  ///< its number in its bank, from 1
@@ -47,7 +57,8 @@ inline constexpr double kMaxJointDistance = 20;
 
 enum class Control { pause, play, step, finish_episode };
 
-using PageMessage = std::variant<KeyAdvice, SpeechBegin, SpeechCancel, SpeechEnd, Correction, SetPace, Control,
+using PageMessage = std::variant<KeyAdvice, SpeechBegin, SpeechCancel, SpeechEnd, Enrol, EnrolDone,
+                                 Correction, SetPace, Control,
                                  SkeletonFrameMessage, GestureHold>;
 
 /// The message in `text`, or the reason it is refused (`error` set, result unset).

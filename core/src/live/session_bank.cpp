@@ -52,7 +52,8 @@ SessionBank::SessionBank(fs::path dir, std::string speaker, std::vector<std::str
         if (classes_[c] == f[5]) e.heard.label = static_cast<int>(c);
       }
       e.heard.confidence = std::strtod(f[6].c_str(), nullptr);
-      e.corrected = e.label != e.heard.label;
+      e.train = f[4] == "train";
+      e.corrected = e.train || e.label != e.heard.label;
       listed[e.path] = e;
     }
   }
@@ -137,7 +138,33 @@ std::vector<SessionBank::Recording> SessionBank::recordings() const {
   out.reserve(entries_.size());
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     const Entry& e = entries_[i];
-    out.push_back({static_cast<int>(i) + 1, e.heard, e.label, e.corrected});
+    out.push_back({static_cast<int>(i) + 1, e.heard, e.label, e.corrected, e.train});
+  }
+  return out;
+}
+
+int SessionBank::enrol(int id, int label) {
+  std::lock_guard lock(mutex_);
+  if (id < 1 || id > static_cast<int>(entries_.size()) || label < 0 ||
+      label >= static_cast<int>(classes_.size()))
+    return 0;
+  Entry& e = entries_[static_cast<std::size_t>(id - 1)];
+  e.label = label;
+  e.corrected = true;
+  e.train = true;
+  write_manifest();
+  return static_cast<int>(std::count_if(entries_.begin(), entries_.end(), [&](const Entry& x) {
+    return x.train && x.label == label;
+  }));
+}
+
+std::vector<irl::Recording> SessionBank::train_takes() const {
+  std::lock_guard lock(mutex_);
+  std::vector<irl::Recording> out;
+  std::vector<int> takes(classes_.size(), 0);
+  for (const Entry& e : entries_) {
+    if (!e.train || e.label < 0) continue;
+    out.push_back({dir_ / e.path, e.label, speaker_, takes[static_cast<std::size_t>(e.label)]++, false});
   }
   return out;
 }
@@ -149,11 +176,13 @@ int SessionBank::size() const {
 
 void SessionBank::write_manifest() const {
   std::string text = std::string(kHeader) + "\n";
-  std::vector<int> takes(classes_.size(), 0);
+  // Takes counted per class and split, from 0 as the banks' tools count them.
+  std::vector<int> train(classes_.size(), 0), test(classes_.size(), 0);
   for (const auto& e : entries_) {
     if (e.label < 0) continue;
     const auto c = static_cast<std::size_t>(e.label);
-    text += fmt::format("{},{},{},{},test,{},{:.6f}\n", e.path, classes_[c], speaker_, ++takes[c],
+    text += fmt::format("{},{},{},{},{},{},{:.6f}\n", e.path, classes_[c], speaker_,
+                        e.train ? train[c]++ : test[c]++, e.train ? "train" : "test",
                         e.heard.label >= 0 ? classes_[static_cast<std::size_t>(e.heard.label)]
                                            : "none",
                         e.heard.confidence);

@@ -4,7 +4,10 @@
 // bank format (path,class,speaker,take,split, then recognized,confidence), class
 // being what the person meant: the recognised label unless they corrected it. An
 // utterance without a class (nothing recognised, not corrected) is kept as a file
-// but not listed. The manifest is rewritten through a temporary file on every
+// but not listed. Recordings the person made when enrolling (docs/live.md,
+// "Enrolment") are the train split, of the class they were asked for; every other one is
+// the test split, so the session folder is a bank with the paper's protocol: one
+// teacher, the takes they enrolled, then what they said while teaching. The manifest is rewritten through a temporary file on every
 // change, so `irl run` and `irl recognizer eval` can read it at any time.
 #pragma once
 
@@ -17,6 +20,7 @@
 #include <vector>
 
 #include "irl/prediction.h"
+#include "irl/recognizer.h"
 
 namespace irl::live {
 
@@ -51,6 +55,11 @@ class SessionBank final {
   void recognized(int utterance, const Prediction& p);
   /// What the person meant; false if there is no such utterance.
   bool correct(int utterance, int label);
+  /// Recording `id` is an enrolment take of class `label` (the train split); returns
+  /// how many takes of that class there are now (0: no such recording).
+  int enrol(int id, int label);
+  /// The enrolment takes, as the recognisers train on them (speaker: the session's).
+  std::vector<irl::Recording> train_takes() const;
   /// Utterances so far.
   int size() const;
 
@@ -61,6 +70,7 @@ class SessionBank final {
     Prediction heard;
     int label = kNoLabel;  ///< what was meant
     bool corrected = false;
+    bool train = false;  ///< an enrolment take
   };
   /// Every recording so far, in order (for a page that connects or reloads).
   std::vector<Recording> recordings() const;
@@ -71,6 +81,7 @@ class SessionBank final {
     int label = kNoLabel;  ///< what was meant
     Prediction heard;
     bool corrected = false;
+    bool train = false;  ///< an enrolment take (the train split)
   };
   void write_manifest() const;  // lock held
 
