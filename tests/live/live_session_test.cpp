@@ -790,7 +790,11 @@ TEST(LiveSession, EnrolledTakesTrainTheRecogniserThatHearsTheRest) {
   int train = 0;
   for (const auto& r : session_bank.recordings) train += !r.test;
   EXPECT_EQ(train, static_cast<int>(enrol.size()));
-  EXPECT_GE(templates, 1) << "the recogniser after enrolment is not the one trained on the takes";
+  // An enrolled take said again is heard as it was when enrolled: the recogniser now is
+  // the one that learned it (its template).
+  const auto again = say(enrol.front());
+  EXPECT_NE(again["detail"].get<std::string>().find("template"), std::string::npos) << again.dump();
+  EXPECT_EQ(again["label"], names[static_cast<std::size_t>(enrol.front().label)]) << again.dump();
   session.stop();
 }
 

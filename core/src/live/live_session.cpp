@@ -270,6 +270,12 @@ LiveSession::LiveSession(const Experiment& experiment, const Point& point, Sessi
   }
   write_metadata(0);
   bank_ = std::make_unique<SessionBank>(options_.dir, options_.name, classes_);
+  // A resumed session whose person enrolled: the recogniser learns their takes again.
+  if (microphone_ && !bank_->train_takes().empty())
+    if (auto r = enrolled_recognizer(*microphone_, *bank_)) {
+      recognizer_ = std::move(r);
+      speech_stream_ = recognizer_->stream();
+    }
   if (microphone_) speech_worker_ = std::thread([this] { recognise_utterances(); });
   if (camera_) start_gestures();
 }

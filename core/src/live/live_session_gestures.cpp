@@ -15,6 +15,8 @@ void LiveSession::start_gestures() {
   gesture_bank_ = std::make_unique<SessionBank>(
       options_.dir, options_.name, classes_,
       BankLayout{.folder = "gestures", .extension = "csv", .manifest = "manifest_gestures.csv"});
+  if (!gesture_bank_->train_takes().empty())  // resumed after an enrolment
+    if (auto r = enrolled_recognizer(m, *gesture_bank_)) gesture_recognizer_ = std::move(r);
   LiveGestures::Hooks hooks;
   hooks.began = [this, m, name] {
     channel_->begin(m);
