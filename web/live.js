@@ -260,7 +260,8 @@
       for (const r of Array.isArray(m.recordings) ? m.recordings : []) {
         const kind = r.kind === "gesture" ? "gesture" : "utterance";
         addRecording(r, kind, { restored: true });
-        if (r.corrected) handlers.corrected({ [kind]: r[kind], label: r.meant });
+        if (r.enrolled) handlers.enrolled({ [kind]: r[kind], label: r.meant });
+        else if (r.corrected) handlers.corrected({ [kind]: r[kind], label: r.meant });
       }
       const last = [m.last_decision, m.last_step].filter((x) => x && typeof x === "object");
       last.sort((a, b) => (a.episode - b.episode) || (a.step - b.step) || (a.type === "decision" ? -1 : 1));
@@ -349,6 +350,16 @@
       const changed = m.label !== entry.label;
       entry.li.classList.toggle("corrected", changed);
       entry.state.textContent = changed ? `corrected to ${m.label}` : "confirmed";
+    },
+
+    // An enrolment take (enrol.js asks for them): of the class asked for, no advice.
+    enrolled(m) {
+      const kind = m.gesture !== undefined && m.gesture !== null ? "gesture" : "utterance";
+      const entry = session.recordings.get(`${kind}:${m[kind]}`);
+      if (!entry) return;
+      entry.select.value = m.label;
+      entry.li.classList.add("enrolled");
+      entry.state.textContent = `enrolment take of ${m.label}`;
     },
 
     pace(m) {

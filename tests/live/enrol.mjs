@@ -23,7 +23,8 @@ await test.run(async (t) => {
     wavs[label] = path.join(t.tmp, `${label}.wav`);
     let r = await runCommand("espeak-ng", ["-v", "en-us", "-w", raw, text]);
     check(r.code === 0, `espeak-ng failed: ${r.stderr}`);
-    r = await runCommand("sox", [raw, "-r", "16000", "-c", "1", "-b", "16", wavs[label], "pad", "0.3", "0.3"]);
+    // -R: without it sox dithers with a random seed, and the takes would differ per run.
+    r = await runCommand("sox", ["-R", raw, "-r", "16000", "-c", "1", "-b", "16", wavs[label], "pad", "0.3", "0.3"]);
     check(r.code === 0, `sox failed: ${r.stderr}`);
   }
   const irl = await t.startIrl({
@@ -56,6 +57,7 @@ await test.run(async (t) => {
   const paused = await page.evaluate(() => window.irlLive.messages.filter((m) => m.type === "pace").pop());
   check(paused && paused.paused === true, `the agent was not paused: ${JSON.stringify(paused)}`);
   t.log(`enrolled ${trained.takes} takes, learned in ${trained.seconds.toFixed(2)} s`);
+  await t.screenshot(page, "live-enrolment");
 
   // The session folder is a bank: the takes are the train split, each of its class.
   const rows = fs.readFileSync(path.join(irl.session, "manifest.csv"), "utf8").trim().split("\n").slice(1)

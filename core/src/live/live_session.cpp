@@ -273,6 +273,7 @@ LiveSession::LiveSession(const Experiment& experiment, const Point& point, Sessi
   // A resumed session whose person enrolled: the recogniser learns their takes again.
   if (microphone_ && !bank_->train_takes().empty())
     if (auto r = enrolled_recognizer(*microphone_, *bank_)) {
+      speech_stream_.reset();  // it uses the recogniser it came from
       recognizer_ = std::move(r);
       speech_stream_ = recognizer_->stream();
     }

@@ -125,6 +125,7 @@ void LiveSession::run_speech_job(SpeechJob& job) {
       return;
     case Kind::retrain:
       if (auto r = enrolled_recognizer(*microphone_, *bank_)) {
+        speech_stream_.reset();  // it uses the recogniser it came from
         recognizer_ = std::move(r);
         speech_stream_ = recognizer_->stream();
       }
