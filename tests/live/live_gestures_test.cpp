@@ -154,6 +154,66 @@ TEST_F(LiveGesturesBank, ABankRecordingPlayedAsTheCameraGetsTheLabelOfTheRecordi
             static_cast<std::size_t>(played));
 }
 
+// Enrolment swaps the recogniser on the worker, between gestures: after use(), the next
+// gesture is recognised by the new one (here an untrained gesture_gwr, which says so).
+TEST_F(LiveGesturesBank, AJobOnTheWorkerSwapsTheRecogniserForTheNextGesture) {
+  const Bank bank = read_bank(*dir_ / "bank" / "manifest.csv", kClasses);
+  auto trained = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr",
+                                               {"model_dir=" + (*dir_ / "models").string()}, env.get());
+  std::vector<Recording> training;
+  for (const auto& r : bank.recordings)
+    if (!r.test) training.push_back(r);
+  trained->train(training);
+  auto untrained = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr", {}, env.get());
+  SessionBank gestures(*dir_ / "swap", "tester", kClasses,
+                       {.folder = "gestures", .extension = "csv", .manifest = "m.csv"});
+  std::mutex mutex;
+  std::condition_variable done;
+  int recognised = 0;
+  std::vector<std::string> notices;
+  LiveGestures::Hooks hooks;
+  hooks.recognised = [&](int, const ModalityAdvice&, double) {
+    std::lock_guard lock(mutex);
+    ++recognised;
+    done.notify_all();
+  };
+  hooks.notice = [&](const std::string& m) {
+    std::lock_guard lock(mutex);
+    notices.push_back(m);
+    done.notify_all();
+  };
+  LiveGestures live(gestures, *trained, hooks, 1e6);
+  const Recording* take = nullptr;
+  for (const auto& r : bank.recordings)
+    if (r.test) take = &r;
+  ASSERT_NE(take, nullptr);
+  const std::vector<Chunk> chunks = trained->replay(take->file);
+  for (auto c : chunks) live.frame(c);
+  {
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(done.wait_for(lock, std::chrono::seconds(30), [&] { return recognised == 1; }));
+  }
+  bool swapped = false;
+  live.run_on_worker([&] {
+    live.use(*untrained);
+    std::lock_guard lock(mutex);
+    swapped = true;
+    done.notify_all();
+  });
+  {
+    std::unique_lock lock(mutex);
+    ASSERT_TRUE(done.wait_for(lock, std::chrono::seconds(30), [&] { return swapped; }));
+  }
+  for (auto c : chunks) {
+    c.t += 100;
+    live.frame(c);
+  }
+  std::unique_lock lock(mutex);
+  ASSERT_TRUE(done.wait_for(lock, std::chrono::seconds(30), [&] { return !notices.empty(); }));
+  EXPECT_EQ(recognised, 1);
+  EXPECT_NE(notices[0].find("recognize before train"), std::string::npos) << notices[0];
+}
+
 TEST_F(LiveGesturesBank, AFrameFloodIsDroppedWithANotice) {
   auto gwr = test::make_plugin<Recognizer>(Kind::recognizer, "gesture_gwr",
                                            {"model_dir=" + (*dir_ / "models").string()}, env.get());
