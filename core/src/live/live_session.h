@@ -131,9 +131,13 @@ class LiveSession final {
   // Enrolment (live_session_enrol.cpp).
   void on_enrol(int client, const Enrol& enrol);
   void on_enrol_done(int client, const EnrolDone& done);
-  /// If the person is enrolling modality `m`, recording `id` of `bank` becomes a take of
-  /// the class asked for (not advice: the fusion stops waiting for it); true then.
-  bool take_enrolment(std::size_t m, SessionBank& bank, int id, const char* kind);
+  /// The class of the take the person is asked for on modality `m` (kNoLabel: none),
+  /// taken: it is asked for once. Called as a recording is recognised, before the pages
+  /// hear of it (the page asks for the next take when it has heard).
+  int enrolment_label(std::size_t m);
+  /// Recording `id` of `bank` becomes a take of `label` (not advice: the fusion stops
+  /// waiting for it), and the pages are told.
+  void enrol_take(std::size_t m, SessionBank& bank, int id, const char* kind, int label);
   /// A new recogniser of modality `m` trained on the takes of `bank`, or nullptr with
   /// the reason sent to the pages; `seconds` the training took.
   std::unique_ptr<Recognizer> enrolled_recognizer(std::size_t m, const SessionBank& bank);

@@ -23,13 +23,14 @@ void LiveSession::on_enrol(int client, const Enrol& enrol) {
   enrolling_[*m] = enrol.label;
 }
 
-bool LiveSession::take_enrolment(std::size_t m, SessionBank& bank, int id, const char* kind) {
+int LiveSession::enrolment_label(std::size_t m) {
   int label = kNoLabel;
-  {
-    std::lock_guard lock(enrol_mutex_);
-    std::swap(label, enrolling_[m]);  // one take per request
-  }
-  if (label < 0) return false;
+  std::lock_guard lock(enrol_mutex_);
+  std::swap(label, enrolling_[m]);  // one take per request
+  return label;
+}
+
+void LiveSession::enrol_take(std::size_t m, SessionBank& bank, int id, const char* kind, int label) {
   const int takes = bank.enrol(id, label);
   channel_->cancel(m);
   send(0, {{"type", "enrolled"},
@@ -37,7 +38,6 @@ bool LiveSession::take_enrolment(std::size_t m, SessionBank& bank, int id, const
            {kind, id},
            {"label", classes_[static_cast<std::size_t>(label)]},
            {"takes", takes}});
-  return true;
 }
 
 std::unique_ptr<Recognizer> LiveSession::enrolled_recognizer(std::size_t m, const SessionBank& bank) {

@@ -26,6 +26,7 @@ void LiveSession::start_gestures() {
   hooks.recognised = [this, m, name](int gesture, const ModalityAdvice& advice, double seconds) {
     ModalityAdvice a = advice;
     if (a.prediction.label >= static_cast<int>(classes_.size())) a.prediction = {kNoLabel, 0.0};
+    const int enrolment = enrolment_label(m);
     send(0, {{"type", "prediction"},
              {"modality", name},
              {"label", class_json(a.prediction.label)},
@@ -33,7 +34,7 @@ void LiveSession::start_gestures() {
              {"gesture", gesture},
              {"seconds", seconds},
              {"detail", a.detail}});
-    if (take_enrolment(m, *gesture_bank_, gesture, "gesture")) return;
+    if (enrolment >= 0) return enrol_take(m, *gesture_bank_, gesture, "gesture", enrolment);
     channel_->deliver_modality(m, std::move(a));
   };
   hooks.notice = [this](const std::string& message) { error(0, message); };

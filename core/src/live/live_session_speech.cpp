@@ -158,6 +158,7 @@ void LiveSession::deliver_utterance(int id, const Recognition& r, double seconds
   if (p.label < 0 || p.label >= static_cast<int>(classes_.size()) || !(p.confidence > 0))
     p = {kNoLabel, 0.0};
   bank_->recognized(id, p);
+  const int enrolment = enrolment_label(m);
   send(0, {{"type", "prediction"},
            {"modality", point_.feedback.modalities[m].name},
            {"label", class_json(p.label)},
@@ -165,7 +166,7 @@ void LiveSession::deliver_utterance(int id, const Recognition& r, double seconds
            {"utterance", id},
            {"seconds", seconds},
            {"detail", r.detail}});
-  if (take_enrolment(m, *bank_, id, "utterance")) return;
+  if (enrolment >= 0) return enrol_take(m, *bank_, id, "utterance", enrolment);
   channel_->deliver_modality(m, {p, id, r.detail});
 }
 
