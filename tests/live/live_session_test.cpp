@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <deque>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -591,13 +592,26 @@ TEST(LiveSession, EveryAskedDecisionReachesThePagesAtFullPace) {
 namespace irl::live {
 namespace {
 
-// Speech decoded while it is spoken: the page's audio in blocks ("PCM " and 16-bit
-// samples) between speech_begin and speech_end reaches the recogniser's stream; the
-// utterance is saved as the WAV of exactly those samples, recognised, and its
-// prediction sent. Blocks that are no samples, blocks for a recogniser without a
-// stream and speech_end without one are refused by name.
-TEST(LiveSession, AStreamedUtteranceIsSavedAsItsSamplesAndRecognised) {
-  const auto dir = test::temp_dir("live_stream");
+/// What a session sends to the pages, by message type, for tests that wait on it.
+struct Inbox {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::map<std::string, std::vector<nlohmann::json>> of;  ///< by type
+  Outbox outbox() {
+    Outbox o;
+    o.text = [this](int, std::string text) {
+      auto m = nlohmann::json::parse(text);
+      std::lock_guard lock(mutex);
+      of[m.value("type", "")].push_back(std::move(m));
+      changed.notify_all();
+    };
+    return o;
+  }
+};
+
+/// A live experiment whose one modality is the microphone, recognised by `recognizer`
+/// (a YAML flow mapping), written to DIR/e.yaml and loaded.
+Experiment microphone_experiment(const std::filesystem::path& dir, const std::string& recognizer) {
   test::write_file(dir / "e.yaml", "name: t\n"
                                    "environment: {plugin: cleaning_table}\n"
                                    "learner: {plugin: sarsa}\n"
@@ -608,25 +622,28 @@ TEST(LiveSession, AStreamedUtteranceIsSavedAsItsSamplesAndRecognised) {
                                    "  integration: {plugin: unimodal}\n"
                                    "  theta_min: 0.25\n"
                                    "  modalities:\n"
-                                   "    speech: {source: microphone, recognizer: {plugin: speech_grammar}}\n"
+                                   "    speech: {source: microphone, recognizer: " + recognizer + "}\n"
                                    "live: {ask: probability}\n");
-  const Experiment e = load_experiment(dir / "e.yaml", {}, test::built_plugins());
+  return load_experiment(dir / "e.yaml", {}, test::built_plugins());
+}
+
+// Speech decoded while it is spoken: the page's audio in blocks ("PCM " and 16-bit
+// samples) between speech_begin and speech_end reaches the recogniser's stream; the
+// utterance is saved as the WAV of exactly those samples, recognised, and its
+// prediction sent. Blocks that are no samples, blocks for a recogniser without a
+// stream and speech_end without one are refused by name.
+TEST(LiveSession, AStreamedUtteranceIsSavedAsItsSamplesAndRecognised) {
+  const auto dir = test::temp_dir("live_stream");
+  const Experiment e = microphone_experiment(dir, "{plugin: speech_grammar}");
   std::filesystem::create_directories(dir / "session");
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<nlohmann::json> predictions, errors, hellos;
-  Outbox outbox;
-  outbox.text = [&](int, std::string text) {
-    const auto m = nlohmann::json::parse(text);
-    std::lock_guard lock(mutex);
-    const std::string type = m.value("type", "");
-    if (type == "prediction") predictions.push_back(m);
-    if (type == "error") errors.push_back(m);
-    if (type == "hello") hellos.push_back(m);
-    changed.notify_all();
-  };
+  Inbox inbox;
+  auto& mutex = inbox.mutex;
+  auto& changed = inbox.changed;
+  auto& predictions = inbox.of["prediction"];
+  auto& errors = inbox.of["error"];
+  auto& hellos = inbox.of["hello"];
   LiveSession session(e, e.points[0], {.dir = dir / "session", .name = "t", .wait_for_page = false},
-                      outbox);
+                      inbox.outbox());
   session.on_open(1);
   // 0.6 s of a 300 Hz tone in three blocks, as the page sends them.
   std::vector<std::int16_t> samples(9600);
@@ -675,12 +692,6 @@ TEST(LiveSession, AStreamedUtteranceIsSavedAsItsSamplesAndRecognised) {
   session.stop();
 }
 
-}  // namespace
-}  // namespace irl::live
-
-namespace irl::live {
-namespace {
-
 // Enrolment: the person's recordings made while the page asks for a class are takes of
 // that class (the train split, not advice: no fusion waits for them), and at enrol_done
 // the microphone's recogniser is trained on them (speech_docks with adapt: templates
@@ -698,20 +709,8 @@ TEST(LiveSession, EnrolledTakesTrainTheRecogniserThatHearsTheRest) {
                               " --speakers 2 --train-speakers 1 --takes 8 --snr inf" + classes +
                               " --out " + bank_dir.string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  test::write_file(dir / "e.yaml", "name: t\n"
-                                   "environment: {plugin: cleaning_table}\n"
-                                   "learner: {plugin: sarsa}\n"
-                                   "trainer: {plugin: oracle}\n"
-                                   "run: {agents: 1, episodes: 1, max_steps: 2}\n"
-                                   "feedback:\n"
-                                   "  delivery: live\n"
-                                   "  integration: {plugin: unimodal}\n"
-                                   "  theta_min: 0.25\n"
-                                   "  modalities:\n"
-                                   "    speech: {source: microphone, recognizer: {plugin: speech_docks,\n"
-                                   "             adapt: templates, adapt_dir: \"\"}}\n"
-                                   "live: {ask: probability}\n");
-  const Experiment e = load_experiment(dir / "e.yaml", {}, test::built_plugins());
+  const Experiment e =
+      microphone_experiment(dir, "{plugin: speech_docks, adapt: templates, adapt_dir: \"\"}");
   std::vector<std::string> names;
   const auto env = test::make_plugin<Environment>(Kind::environment, "cleaning_table");
   for (int a = 0; a < env->num_actions(); ++a) names.emplace_back(env->action_name(a));
@@ -722,22 +721,15 @@ TEST(LiveSession, EnrolledTakesTrainTheRecogniserThatHearsTheRest) {
   ASSERT_FALSE(enrol.empty());
 
   std::filesystem::create_directories(dir / "session");
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<nlohmann::json> predictions, enrolled, trained, errors;
-  Outbox outbox;
-  outbox.text = [&](int, std::string text) {
-    const auto m = nlohmann::json::parse(text);
-    std::lock_guard lock(mutex);
-    const std::string type = m.value("type", "");
-    if (type == "prediction") predictions.push_back(m);
-    if (type == "enrolled") enrolled.push_back(m);
-    if (type == "enrol_trained") trained.push_back(m);
-    if (type == "error") errors.push_back(m);
-    changed.notify_all();
-  };
+  Inbox inbox;
+  auto& mutex = inbox.mutex;
+  auto& changed = inbox.changed;
+  auto& predictions = inbox.of["prediction"];
+  auto& enrolled = inbox.of["enrolled"];
+  auto& trained = inbox.of["enrol_trained"];
+  auto& errors = inbox.of["error"];
   LiveSession session(e, e.points[0], {.dir = dir / "session", .name = "person", .wait_for_page = false},
-                      outbox);
+                      inbox.outbox());
   // Sends one recording as the page does and waits for its prediction (paced under the
   // bank's rate limit of two recordings a second).
   int sent = 0;
