@@ -28,7 +28,7 @@ await test.run(async (t) => {
   const wav = path.join(t.tmp, "utterance.wav");
   let r = await runCommand("espeak-ng", ["-v", "en-us", "-w", raw, SAID]);
   check(r.code === 0, `espeak-ng failed: ${r.stderr}`);
-  r = await runCommand("sox", [raw, "-r", "16000", "-c", "1", "-b", "16", wav, "pad", "0.5", "0.5"]);
+  r = await runCommand("sox", ["-R", raw, "-r", "16000", "-c", "1", "-b", "16", wav, "pad", "0.5", "0.5"]);
   check(r.code === 0, `sox failed: ${r.stderr}`);
   r = await runCommand("soxi", ["-D", wav]);
   const seconds = Number(r.stdout.trim());
