@@ -1,8 +1,7 @@
 #include "speech_stream.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -79,9 +78,7 @@ StreamEvent SpeechStream::hold(bool down) {
   e.kind = StreamEvent::Kind::ended;
   e.recognition = r_.end_utterance(samples_);
   e.save = [wav = wav_bytes(samples_)](const std::filesystem::path& file) {
-    std::ofstream out(file, std::ios::binary);
-    out.write(wav.data(), static_cast<std::streamsize>(wav.size()));
-    if (!out.flush()) throw std::runtime_error(fmt::format("{}: cannot write", file.string()));
+    write_file_atomically(file, wav);
   };
   samples_.clear();
   return e;
